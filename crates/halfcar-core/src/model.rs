@@ -1,0 +1,343 @@
+//! The 7-DOF nonlinear half-car: state layout, element deflections and the state derivative (spec §1–4).
+
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+use crate::body::BodyProperties;
+use crate::element::{Spring, SpringDamper};
+use crate::params::Vehicle;
+use crate::road::RoadInput;
+
+/// The 14 states: the seven coordinates of spec §1, then their seven velocities.
+pub type State = SVector<f64, 14>;
+/// The seven generalised coordinates (or accelerations), in the order of spec §1.
+pub type Coordinates = SVector<f64, 7>;
+
+/// Index of each coordinate in [`Coordinates`] (and in the first half of [`State`]), spec §1.
+pub mod dof {
+    /// Rear in-wheel motor `y_MR`, m.
+    pub const REAR_MOTOR: usize = 0;
+    /// Front in-wheel motor `y_MF`, m.
+    pub const FRONT_MOTOR: usize = 1;
+    /// Rear unsprung mass `y_UR`, m.
+    pub const REAR_UNSPRUNG: usize = 2;
+    /// Front unsprung mass `y_UF`, m.
+    pub const FRONT_UNSPRUNG: usize = 3;
+    /// Driver and seat `y_S`, m.
+    pub const SEAT: usize = 4;
+    /// Body CG `y_B`, m.
+    pub const BODY: usize = 5;
+    /// Body pitch `θ` (positive raises the rear), rad.
+    pub const PITCH: usize = 6;
+    /// Offset of the velocities in [`super::State`].
+    pub const VELOCITY: usize = 7;
+    /// Column names of the coordinates, in order.
+    pub const NAMES: [&str; 7] = [
+        "y_rear_motor_m",
+        "y_front_motor_m",
+        "y_rear_unsprung_m",
+        "y_front_unsprung_m",
+        "y_seat_m",
+        "y_body_m",
+        "theta_rad",
+    ];
+}
+
+/// How the seat's lever arm about the body CG is taken (spec §9).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SeatOffset {
+    /// `d_S = x_seat − l_CG`: the seat stays where it is bolted (physical; the default).
+    #[default]
+    Signed,
+    /// `d_S = |x_seat − l_CG|`: the published tables' convention, which mirrors the seat ahead of the
+    /// CG whenever the CG lies ahead of it. For reproducing the thesis only.
+    Thesis,
+}
+
+impl SeatOffset {
+    /// The name used in configuration files and outputs.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SeatOffset::Signed => "signed",
+            SeatOffset::Thesis => "thesis",
+        }
+    }
+}
+
+/// Modelling choices that are not vehicle parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ModelOptions {
+    /// Seat lever-arm convention (spec §9).
+    pub seat_offset: SeatOffset,
+    /// Whether the in-wheel motors' rotating unbalance excites the motors (spec §4).
+    pub motor_unbalance: bool,
+}
+
+impl Default for ModelOptions {
+    fn default() -> Self {
+        Self {
+            seat_offset: SeatOffset::Signed,
+            motor_unbalance: true,
+        }
+    }
+}
+
+/// The rotating-unbalance force of one motor, `F = m_unb ω² e sin(ω t)` (spec §4).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Unbalance {
+    /// Force amplitude `m_unb ω² e`, N.
+    pub amplitude_n: f64,
+    /// Wheel speed `ω = V / (D/2)`, rad/s.
+    pub omega_rad_s: f64,
+}
+
+impl Unbalance {
+    fn new(
+        unbalance_mass_kg: f64,
+        eccentricity_m: f64,
+        diameter_m: f64,
+        speed_m_s: f64,
+        on: bool,
+    ) -> Self {
+        let omega = speed_m_s / (0.5 * diameter_m);
+        let amplitude = if on {
+            unbalance_mass_kg * omega * omega * eccentricity_m
+        } else {
+            0.0
+        };
+        Self {
+            amplitude_n: amplitude,
+            omega_rad_s: omega,
+        }
+    }
+
+    #[inline(always)]
+    fn force(&self, t: f64) -> f64 {
+        if self.amplitude_n == 0.0 {
+            0.0
+        } else {
+            self.amplitude_n * (self.omega_rad_s * t).sin()
+        }
+    }
+}
+
+/// Deflections of the seven pairs (spec §3), m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Deflections {
+    /// Rear suspension `δ_SR`.
+    pub rear_suspension: f64,
+    /// Front suspension `δ_SF`.
+    pub front_suspension: f64,
+    /// Rear motor isolator `δ_MR`.
+    pub rear_isolator: f64,
+    /// Front motor isolator `δ_MF`.
+    pub front_isolator: f64,
+    /// Rear tyre `δ_TR`.
+    pub rear_tire: f64,
+    /// Front tyre `δ_TF`.
+    pub front_tire: f64,
+    /// Seat `δ_St`.
+    pub seat: f64,
+}
+
+/// The half-car for one case, flattened for the hot loop: every mass inverted, every lever arm and the
+/// unbalance at the case's speed precomputed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HalfCar {
+    pub(crate) m_rear_motor: f64,
+    pub(crate) m_front_motor: f64,
+    pub(crate) m_rear_unsprung: f64,
+    pub(crate) m_front_unsprung: f64,
+    pub(crate) m_seat: f64,
+    pub(crate) body: BodyProperties,
+    inv_m_rear_motor: f64,
+    inv_m_front_motor: f64,
+    inv_m_rear_unsprung: f64,
+    inv_m_front_unsprung: f64,
+    inv_m_seat: f64,
+    inv_m_body: f64,
+    inv_i_body: f64,
+    /// `l_CG`: rear-suspension lever arm, m.
+    pub(crate) arm_rear: f64,
+    /// `l − l_CG`: front-suspension lever arm, m.
+    pub(crate) arm_front: f64,
+    /// `d_S`: seat lever arm (signed or the thesis' absolute value), m.
+    pub(crate) arm_seat: f64,
+    pub(crate) g: f64,
+    pub(crate) rear_suspension: SpringDamper,
+    pub(crate) front_suspension: SpringDamper,
+    pub(crate) rear_isolator: SpringDamper,
+    pub(crate) front_isolator: SpringDamper,
+    pub(crate) rear_tire: SpringDamper,
+    pub(crate) front_tire: SpringDamper,
+    pub(crate) seat: SpringDamper,
+    rear_unbalance: Unbalance,
+    front_unbalance: Unbalance,
+}
+
+impl HalfCar {
+    /// The model of `vehicle` under `options`, driven at `speed_m_s` (which sets the motors' unbalance).
+    /// The vehicle should have passed [`Vehicle::validate`].
+    pub fn new(vehicle: &Vehicle, options: &ModelOptions, speed_m_s: f64) -> Self {
+        let body = BodyProperties::of(vehicle);
+        let signed_arm = vehicle.seat.position_m - body.cg_m;
+        let arm_seat = match options.seat_offset {
+            SeatOffset::Signed => signed_arm,
+            SeatOffset::Thesis => signed_arm.abs(),
+        };
+        let tire = |t: &crate::params::Tire| SpringDamper {
+            spring: t.spring,
+            damper: t.damper,
+        };
+        let unbalance = |axle: &crate::params::Axle| {
+            Unbalance::new(
+                axle.motor.unbalance_mass_kg,
+                axle.motor.eccentricity_m,
+                axle.tire.diameter_m,
+                speed_m_s,
+                options.motor_unbalance,
+            )
+        };
+        Self {
+            m_rear_motor: vehicle.rear.motor.mass_kg,
+            m_front_motor: vehicle.front.motor.mass_kg,
+            m_rear_unsprung: vehicle.rear.unsprung_mass_kg,
+            m_front_unsprung: vehicle.front.unsprung_mass_kg,
+            m_seat: vehicle.seat.mass_kg,
+            body,
+            inv_m_rear_motor: 1.0 / vehicle.rear.motor.mass_kg,
+            inv_m_front_motor: 1.0 / vehicle.front.motor.mass_kg,
+            inv_m_rear_unsprung: 1.0 / vehicle.rear.unsprung_mass_kg,
+            inv_m_front_unsprung: 1.0 / vehicle.front.unsprung_mass_kg,
+            inv_m_seat: 1.0 / vehicle.seat.mass_kg,
+            inv_m_body: 1.0 / body.mass_kg,
+            inv_i_body: 1.0 / body.pitch_inertia_kg_m2,
+            arm_rear: body.cg_m,
+            arm_front: vehicle.wheelbase_m - body.cg_m,
+            arm_seat,
+            g: vehicle.gravity_m_s2,
+            rear_suspension: vehicle.rear.suspension,
+            front_suspension: vehicle.front.suspension,
+            rear_isolator: vehicle.rear.motor.isolator,
+            front_isolator: vehicle.front.motor.isolator,
+            rear_tire: tire(&vehicle.rear.tire),
+            front_tire: tire(&vehicle.front.tire),
+            seat: SpringDamper {
+                spring: vehicle.seat.spring,
+                damper: vehicle.seat.damper,
+            },
+            rear_unbalance: unbalance(&vehicle.rear),
+            front_unbalance: unbalance(&vehicle.front),
+        }
+    }
+
+    /// The lumped body (spec §2).
+    pub fn body(&self) -> &BodyProperties {
+        &self.body
+    }
+
+    /// The seat's lever arm `d_S` actually used, m (spec §9).
+    pub fn seat_arm_m(&self) -> f64 {
+        self.arm_seat
+    }
+
+    /// The rear and front motors' unbalance at this case's speed.
+    pub fn unbalance(&self) -> (Unbalance, Unbalance) {
+        (self.rear_unbalance, self.front_unbalance)
+    }
+
+    /// The mass (or, for pitch, the inertia) of each coordinate, in the order of spec §1.
+    pub fn masses(&self) -> Coordinates {
+        Coordinates::from([
+            self.m_rear_motor,
+            self.m_front_motor,
+            self.m_rear_unsprung,
+            self.m_front_unsprung,
+            self.m_seat,
+            self.body.mass_kg,
+            self.body.pitch_inertia_kg_m2,
+        ])
+    }
+
+    /// Deflections of the seven pairs at coordinates `q` over road heights `road` (spec §3).
+    #[inline(always)]
+    pub fn deflections(&self, q: &[f64], sin_theta: f64, road: &RoadInput) -> Deflections {
+        let y_b = q[dof::BODY];
+        Deflections {
+            rear_suspension: y_b + self.arm_rear * sin_theta - q[dof::REAR_UNSPRUNG],
+            front_suspension: y_b - self.arm_front * sin_theta - q[dof::FRONT_UNSPRUNG],
+            rear_isolator: q[dof::REAR_MOTOR] - q[dof::REAR_UNSPRUNG],
+            front_isolator: q[dof::FRONT_MOTOR] - q[dof::FRONT_UNSPRUNG],
+            rear_tire: q[dof::REAR_UNSPRUNG] - road.rear,
+            front_tire: q[dof::FRONT_UNSPRUNG] - road.front,
+            seat: q[dof::SEAT] - (y_b - self.arm_seat * sin_theta),
+        }
+    }
+
+    /// The state derivative `ẋ = (q̇, q̈)` at time `t`, state `x` and road input `road` (spec §3–4).
+    #[inline(always)]
+    pub fn derivative(&self, t: f64, x: &State, road: &RoadInput) -> State {
+        let q = &x.as_slice()[..7];
+        let v = &x.as_slice()[7..];
+        let (sin_theta, cos_theta) = x[dof::PITCH].sin_cos();
+        let d = self.deflections(q, sin_theta, road);
+
+        // Rates: the time derivatives of the deflections (spec §3).
+        let v_b = v[dof::BODY];
+        let pitch_rate = v[dof::PITCH] * cos_theta;
+        let r_sr = v_b + self.arm_rear * pitch_rate - v[dof::REAR_UNSPRUNG];
+        let r_sf = v_b - self.arm_front * pitch_rate - v[dof::FRONT_UNSPRUNG];
+        let r_mr = v[dof::REAR_MOTOR] - v[dof::REAR_UNSPRUNG];
+        let r_mf = v[dof::FRONT_MOTOR] - v[dof::FRONT_UNSPRUNG];
+        let r_tr = v[dof::REAR_UNSPRUNG] - road.rear_rate;
+        let r_tf = v[dof::FRONT_UNSPRUNG] - road.front_rate;
+        let r_st = v[dof::SEAT] - (v_b - self.arm_seat * pitch_rate);
+
+        let f_sr = self.rear_suspension.force(d.rear_suspension, r_sr);
+        let f_sf = self.front_suspension.force(d.front_suspension, r_sf);
+        let f_mr = self.rear_isolator.force(d.rear_isolator, r_mr);
+        let f_mf = self.front_isolator.force(d.front_isolator, r_mf);
+        let f_tr = self.rear_tire.force(d.rear_tire, r_tr);
+        let f_tf = self.front_tire.force(d.front_tire, r_tf);
+        let f_st = self.seat.force(d.seat, r_st);
+
+        let g = self.g;
+        // Equations of motion, spec §4.
+        let a_mr = (-f_mr + self.rear_unbalance.force(t)) * self.inv_m_rear_motor - g;
+        let a_mf = (-f_mf + self.front_unbalance.force(t)) * self.inv_m_front_motor - g;
+        let a_ur = (f_sr + f_mr - f_tr) * self.inv_m_rear_unsprung - g;
+        let a_uf = (f_sf + f_mf - f_tf) * self.inv_m_front_unsprung - g;
+        let a_s = -f_st * self.inv_m_seat - g;
+        let a_b = (-f_sr - f_sf + f_st) * self.inv_m_body - g;
+        let a_theta = (-f_st * self.arm_seat + f_sf * self.arm_front - f_sr * self.arm_rear)
+            * cos_theta
+            * self.inv_i_body;
+
+        State::from([
+            v[0], v[1], v[2], v[3], v[4], v[5], v[6], a_mr, a_mf, a_ur, a_uf, a_s, a_b, a_theta,
+        ])
+    }
+
+    /// Total mechanical energy `H` of spec §4 with the road flat (`u = 0`), J. Conserved when every
+    /// damper, the road input and the unbalance are removed.
+    pub fn energy(&self, x: &State) -> f64 {
+        let masses = self.masses();
+        let q = &x.as_slice()[..7];
+        let kinetic: f64 = (0..7).map(|i| 0.5 * masses[i] * x[7 + i] * x[7 + i]).sum();
+        let d = self.deflections(q, x[dof::PITCH].sin(), &RoadInput::default());
+        let springs: [(&Spring, f64); 7] = [
+            (&self.rear_suspension.spring, d.rear_suspension),
+            (&self.front_suspension.spring, d.front_suspension),
+            (&self.rear_isolator.spring, d.rear_isolator),
+            (&self.front_isolator.spring, d.front_isolator),
+            (&self.rear_tire.spring, d.rear_tire),
+            (&self.front_tire.spring, d.front_tire),
+            (&self.seat.spring, d.seat),
+        ];
+        let elastic: f64 = springs.iter().map(|(s, delta)| s.energy(*delta)).sum();
+        let gravity: f64 = (0..6).map(|i| masses[i] * q[i]).sum::<f64>() * self.g;
+        kinetic + elastic + gravity
+    }
+}

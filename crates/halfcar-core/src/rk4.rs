@@ -1,0 +1,78 @@
+//! The classic fourth-order Runge–Kutta method at a fixed step: the thesis' integrator.
+
+use nalgebra::SVector;
+
+use crate::ode::{all_finite, interior, OdeSystem, Stats};
+use crate::Error;
+
+/// One classic RK4 step of size `h` from `(t, y)`, given `k1 = f(t, y)` (Kutta 1901; Hairer,
+/// Nørsett & Wanner, *Solving ODEs I*, Table II.1.2).
+#[inline(always)]
+pub fn step<const N: usize, S: OdeSystem<N>>(
+    system: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    k1: &SVector<f64, N>,
+    h: f64,
+) -> SVector<f64, N> {
+    let half = 0.5 * h;
+    let k2 = system.rhs(t + half, &(y + k1 * half));
+    let k3 = system.rhs(t + half, &(y + k2 * half));
+    let k4 = system.rhs(t + h, &(y + k3 * h));
+    y + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0)
+}
+
+/// Integrates from `(0, y0)` to `t_end` on the uniform grid `t_k = k h`, ending with a shorter step
+/// when `t_end` is not on the grid. A step that straddles a breakpoint is split there, so that no stage
+/// samples across a kink of the input, while the grid itself stays uniform.
+///
+/// `observe(t, y, f(t, y))` is called at every grid point, `t = 0` and `t_end` included; the derivative
+/// it receives is the first stage of the next step, so observing costs nothing.
+pub fn integrate<const N: usize, S: OdeSystem<N>>(
+    system: &S,
+    y0: SVector<f64, N>,
+    t_end: f64,
+    h: f64,
+    breakpoints: &[f64],
+    mut observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
+) -> Result<(SVector<f64, N>, Stats), Error> {
+    // A grid point within a millionth of a step of t_end is t_end: that absorbs the rounding in L / V.
+    let ratio = t_end / h;
+    let n_steps = if (ratio - ratio.round()).abs() < 1e-6 {
+        ratio.round() as u64
+    } else {
+        ratio.ceil() as u64
+    };
+    let eps = 1e-9 * h;
+    let mut stats = Stats::default();
+    let mut y = y0;
+    let mut k1 = system.rhs(0.0, &y);
+    stats.rhs_evals += 1;
+    observe(0.0, &y, &k1);
+    for k in 0..n_steps {
+        let t0 = k as f64 * h;
+        let t1 = if k + 1 == n_steps {
+            t_end
+        } else {
+            (k + 1) as f64 * h
+        };
+        let mut t = t0;
+        for b in interior(breakpoints, t0, t1, eps) {
+            y = step(system, t, &y, &k1, b - t);
+            t = b;
+            k1 = system.rhs(t, &y);
+            stats.rhs_evals += 4;
+            stats.steps += 1;
+        }
+        y = step(system, t, &y, &k1, t1 - t);
+        stats.rhs_evals += 4;
+        stats.steps += 1;
+        if !all_finite(&y) {
+            return Err(Error::Diverged { t: t0, step: h });
+        }
+        k1 = system.rhs(t1, &y);
+        observe(t1, &y, &k1);
+    }
+    stats.accepted = stats.steps;
+    Ok((y, stats))
+}

@@ -1,0 +1,280 @@
+//! Road inputs (spec §6): the profile as configured, and its time signal at each axle for one speed.
+
+use serde::{Deserialize, Serialize};
+
+use crate::validate::{finite, join, positive};
+use crate::Error;
+
+/// A road profile, as the configuration describes it (`road.kind` selects the variant).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Road {
+    /// `N` back-to-back sine-squared obstacles (speed humps or bumps), then flat road.
+    SineSquared(SineSquaredRoad),
+    /// A sinusoid that continues for the whole road, behind the car too.
+    Sine(SineRoad),
+}
+
+/// `u(x) = h sin²(N π x / L_o)` on `0 ≤ x < L_o`, flat after it up to `L` (spec §6).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SineSquaredRoad {
+    /// Label of the road in the results (`road.name`); optional.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Obstacle height `h`, m; finite.
+    pub height_m: f64,
+    /// Number of obstacles `N`; ≥ 1.
+    pub count: u32,
+    /// Length of the section with obstacles `L_o`, m; > 0.
+    pub obstacle_length_m: f64,
+    /// Total road length `L`, m; > 0. The simulation lasts `L / V`.
+    pub length_m: f64,
+}
+
+/// `u(x) = A sin(2π x / λ)` over the whole road (spec §6).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SineRoad {
+    /// Label of the road in the results (`road.name`); optional.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Amplitude `A`, m; finite.
+    pub amplitude_m: f64,
+    /// Wavelength `λ`, m; > 0.
+    pub wavelength_m: f64,
+    /// Road length `L`, m; > 0. The simulation lasts `L / V`.
+    pub length_m: f64,
+}
+
+impl Default for SineSquaredRoad {
+    /// The thesis' speed humps (spec §6): h = 0.12 m, N = 14, L_o = 70 m, L = 140 m.
+    fn default() -> Self {
+        Self {
+            name: None,
+            height_m: 0.12,
+            count: 14,
+            obstacle_length_m: 70.0,
+            length_m: 140.0,
+        }
+    }
+}
+
+impl Default for SineRoad {
+    /// The thesis' sinusoid road length (60 m), with A = 0.01 m, λ = 5 m.
+    fn default() -> Self {
+        Self {
+            name: None,
+            amplitude_m: 0.01,
+            wavelength_m: 5.0,
+            length_m: 60.0,
+        }
+    }
+}
+
+impl Default for Road {
+    /// The thesis' speed humps.
+    fn default() -> Self {
+        Road::SineSquared(SineSquaredRoad::default())
+    }
+}
+
+impl Road {
+    /// Checks the profile's parameters; `path` is the key of the road (`"road"`).
+    pub fn validate(&self, path: &str) -> Result<(), Error> {
+        match self {
+            Road::SineSquared(r) => {
+                finite(&join(path, "height_m"), r.height_m)?;
+                if r.count == 0 {
+                    return Err(Error::InvalidParameter {
+                        path: join(path, "count"),
+                        value: 0.0,
+                        expected: "a whole number >= 1",
+                    });
+                }
+                positive(&join(path, "obstacle_length_m"), r.obstacle_length_m)?;
+                positive(&join(path, "length_m"), r.length_m)
+            }
+            Road::Sine(r) => {
+                finite(&join(path, "amplitude_m"), r.amplitude_m)?;
+                positive(&join(path, "wavelength_m"), r.wavelength_m)?;
+                positive(&join(path, "length_m"), r.length_m)
+            }
+        }
+    }
+
+    /// The road's label, if it has one.
+    pub fn name(&self) -> Option<&str> {
+        match self {
+            Road::SineSquared(r) => r.name.as_deref(),
+            Road::Sine(r) => r.name.as_deref(),
+        }
+    }
+
+    /// Total road length `L`, m.
+    pub fn length_m(&self) -> f64 {
+        match self {
+            Road::SineSquared(r) => r.length_m,
+            Road::Sine(r) => r.length_m,
+        }
+    }
+}
+
+/// Road height and its rate under both tyres at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RoadInput {
+    /// `u_F`, m.
+    pub front: f64,
+    /// `u̇_F`, m/s.
+    pub front_rate: f64,
+    /// `u_R`, m.
+    pub rear: f64,
+    /// `u̇_R`, m/s.
+    pub rear_rate: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Shape {
+    /// `u = h sin²(Ω t / 2) = (h/2)(1 − cos Ω t)` for `0 ≤ t < t_end`.
+    SineSquared {
+        half_height: f64,
+        omega: f64,
+        t_end: f64,
+    },
+    /// `u = A sin(Ω t)` for every `t`.
+    Sine { amplitude: f64, omega: f64 },
+}
+
+/// A road driven at a fixed speed: the input of each axle as a function of time (spec §6).
+///
+/// `t = 0` is when the front tyre reaches the start of the road; the rear follows `τ = l / V` later.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RoadSignal {
+    shape: Shape,
+    delay_s: f64,
+    duration_s: f64,
+}
+
+impl RoadSignal {
+    /// The signal of `road` driven at `speed_m_s` by a vehicle of wheelbase `wheelbase_m`.
+    pub fn new(road: &Road, speed_m_s: f64, wheelbase_m: f64) -> Self {
+        let shape = match road {
+            Road::SineSquared(r) => Shape::SineSquared {
+                half_height: 0.5 * r.height_m,
+                // Ω = 2π N V / L_o (spec §6).
+                omega: 2.0 * std::f64::consts::PI * f64::from(r.count) * speed_m_s
+                    / r.obstacle_length_m,
+                t_end: r.obstacle_length_m / speed_m_s,
+            },
+            Road::Sine(r) => Shape::Sine {
+                amplitude: r.amplitude_m,
+                omega: 2.0 * std::f64::consts::PI * speed_m_s / r.wavelength_m,
+            },
+        };
+        Self {
+            shape,
+            delay_s: wheelbase_m / speed_m_s,
+            duration_s: road.length_m() / speed_m_s,
+        }
+    }
+
+    /// Simulated time `L / V`, s.
+    pub fn duration_s(&self) -> f64 {
+        self.duration_s
+    }
+
+    /// Rear-axle delay `τ = l / V`, s.
+    pub fn delay_s(&self) -> f64 {
+        self.delay_s
+    }
+
+    /// Height and rate of the road under a tyre that reached the road's start `t` seconds ago.
+    #[inline(always)]
+    fn profile(&self, t: f64) -> (f64, f64) {
+        match self.shape {
+            Shape::SineSquared {
+                half_height,
+                omega,
+                t_end,
+            } => {
+                if (0.0..t_end).contains(&t) {
+                    let (s, c) = (omega * t).sin_cos();
+                    // u = h sin²(Ωt/2), u̇ = (hΩ/2) sin Ωt (spec §6).
+                    (half_height * (1.0 - c), half_height * omega * s)
+                } else {
+                    (0.0, 0.0)
+                }
+            }
+            Shape::Sine { amplitude, omega } => {
+                let (s, c) = (omega * t).sin_cos();
+                (amplitude * s, amplitude * omega * c)
+            }
+        }
+    }
+
+    /// Both axles' inputs at time `t`.
+    #[inline(always)]
+    pub fn at(&self, t: f64) -> RoadInput {
+        let (front, front_rate) = self.profile(t);
+        let (rear, rear_rate) = self.profile(t - self.delay_s);
+        RoadInput {
+            front,
+            front_rate,
+            rear,
+            rear_rate,
+        }
+    }
+
+    /// Times in `(0, L/V)` where an input's derivative jumps, sorted: the integrators stop exactly there.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        let mut points = match self.shape {
+            // The rear reaches the obstacles at τ; each axle leaves them at t_end (+ τ).
+            Shape::SineSquared { t_end, .. } => vec![self.delay_s, t_end, t_end + self.delay_s],
+            Shape::Sine { .. } => Vec::new(),
+        };
+        points.retain(|&t| t > 0.0 && t < self.duration_s);
+        points.sort_by(f64::total_cmp);
+        points.dedup();
+        points
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sine_squared_rate_is_the_derivative_of_its_height() {
+        let signal = RoadSignal::new(&Road::default(), 30.0 / 3.6, 2.7);
+        for &t in &[0.01, 0.3, 0.77, 1.9, 5.0] {
+            let h = 1e-7;
+            let a = signal.at(t + h);
+            let b = signal.at(t - h);
+            let input = signal.at(t);
+            assert!(((a.front - b.front) / (2.0 * h) - input.front_rate).abs() < 1e-6);
+            assert!(((a.rear - b.rear) / (2.0 * h) - input.rear_rate).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn rear_follows_the_front_after_the_wheelbase() {
+        let v = 40.0 / 3.6;
+        let signal = RoadSignal::new(&Road::default(), v, 2.7);
+        let tau = 2.7 / v;
+        assert_eq!(signal.at(0.5 * tau).rear, 0.0);
+        let t = 1.234;
+        assert!((signal.at(t + tau).rear - signal.at(t).front).abs() < 1e-12);
+        // the obstacle's crest is h
+        let crest = (70.0 / 14.0 / 2.0) / v;
+        assert!((signal.at(crest).front - 0.12).abs() < 1e-12);
+    }
+
+    #[test]
+    fn breakpoints_are_the_obstacle_ends_and_the_rear_start() {
+        let v = 10.0;
+        let signal = RoadSignal::new(&Road::default(), v, 2.7);
+        assert_eq!(signal.breakpoints(), vec![0.27, 7.0, 7.27]);
+        let sine = RoadSignal::new(&Road::Sine(SineRoad::default()), v, 2.7);
+        assert!(sine.breakpoints().is_empty());
+    }
+}

@@ -1,0 +1,302 @@
+//! One case from parameters to metrics: equilibrium, integration, and the seat-acceleration RMS.
+
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+use crate::body::BodyProperties;
+use crate::dopri5::{self, Dopri5Options};
+use crate::equilibrium::{self, Equilibrium};
+use crate::metrics::{rms_from_integral, Metrics, SampledRms};
+use crate::model::{dof, HalfCar, ModelOptions, State};
+use crate::ode::{OdeSystem, Stats};
+use crate::params::Vehicle;
+use crate::rk4;
+use crate::road::{Road, RoadInput, RoadSignal};
+use crate::validate::{join, positive};
+use crate::Error;
+
+/// Index of the seat acceleration `ÿ_S` in the state derivative.
+pub const SEAT_ACCELERATION: usize = dof::VELOCITY + dof::SEAT;
+
+/// The integration method.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Classic RK4 at the fixed step `step_s` (the thesis' method).
+    #[default]
+    Rk4,
+    /// Dormand–Prince 5(4), adaptive, to `rtol` and `atol`.
+    Dopri5,
+}
+
+impl Method {
+    /// The name used in configuration files and outputs.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Method::Rk4 => "rk4",
+            Method::Dopri5 => "dopri5",
+        }
+    }
+}
+
+/// Solver settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Solver {
+    /// Integration method.
+    pub method: Method,
+    /// RK4 step, s; > 0 (the thesis: 1e-4).
+    pub step_s: f64,
+    /// Dormand–Prince relative tolerance; > 0.
+    pub rtol: f64,
+    /// Dormand–Prince absolute tolerance; > 0.
+    pub atol: f64,
+    /// Dormand–Prince step budget; ≥ 1.
+    pub max_steps: u64,
+}
+
+impl Default for Solver {
+    fn default() -> Self {
+        Self {
+            method: Method::Rk4,
+            step_s: 1e-4,
+            rtol: 1e-6,
+            atol: 1e-9,
+            max_steps: 2_000_000,
+        }
+    }
+}
+
+/// Everything that defines one simulation: the vehicle, the model options, the road, the speed and
+/// the solver. Deserialises from the configuration's top-level keys (`vehicle`, `model`, `road`,
+/// `speed_kmh`, `solver`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Case {
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// Modelling options.
+    pub model: ModelOptions,
+    /// The road profile.
+    pub road: Road,
+    /// Forward speed `V`, km/h; > 0.
+    pub speed_kmh: f64,
+    /// Solver settings.
+    pub solver: Solver,
+}
+
+impl Default for Case {
+    /// The thesis' vehicle at 60 km/h over the speed humps, RK4 at 0.1 ms (`shared/spec/interface.md`).
+    fn default() -> Self {
+        Self {
+            vehicle: Vehicle::default(),
+            model: ModelOptions::default(),
+            road: Road::default(),
+            speed_kmh: 60.0,
+            solver: Solver::default(),
+        }
+    }
+}
+
+impl Case {
+    /// Checks every parameter of the case; errors name the offending key by its dotted path.
+    pub fn validate(&self) -> Result<(), Error> {
+        self.vehicle.validate("vehicle")?;
+        self.road.validate("road")?;
+        positive("speed_kmh", self.speed_kmh)?;
+        positive(&join("solver", "step_s"), self.solver.step_s)?;
+        positive(&join("solver", "rtol"), self.solver.rtol)?;
+        positive(&join("solver", "atol"), self.solver.atol)?;
+        if self.solver.max_steps == 0 {
+            return Err(Error::InvalidParameter {
+                path: "solver.max_steps".into(),
+                value: 0.0,
+                expected: "a whole number >= 1",
+            });
+        }
+        Ok(())
+    }
+
+    /// Forward speed, m/s.
+    pub fn speed_m_s(&self) -> f64 {
+        self.speed_kmh / 3.6
+    }
+
+    /// The flattened model of this case.
+    pub fn model(&self) -> HalfCar {
+        HalfCar::new(&self.vehicle, &self.model, self.speed_m_s())
+    }
+
+    /// The road as a time signal at this case's speed.
+    pub fn road_signal(&self) -> RoadSignal {
+        RoadSignal::new(&self.road, self.speed_m_s(), self.vehicle.wheelbase_m)
+    }
+}
+
+/// The half-car driven over a road: the 14-state system both integrators solve.
+#[derive(Clone, Copy, Debug)]
+pub struct Ride<'a> {
+    /// The model.
+    pub car: &'a HalfCar,
+    /// The road input.
+    pub road: &'a RoadSignal,
+}
+
+impl OdeSystem<14> for Ride<'_> {
+    #[inline(always)]
+    fn rhs(&self, t: f64, y: &State) -> State {
+        self.car.derivative(t, y, &self.road.at(t))
+    }
+}
+
+/// [`Ride`] with a 15th state carrying `∫ ÿ_S² dt`, so that an adaptive method delivers the RMS to its
+/// own tolerance without resampling (spec §7).
+#[derive(Clone, Copy, Debug)]
+struct RideWithQuadrature<'a>(Ride<'a>);
+
+impl OdeSystem<15> for RideWithQuadrature<'_> {
+    #[inline(always)]
+    fn rhs(&self, t: f64, y: &SVector<f64, 15>) -> SVector<f64, 15> {
+        let x = y.fixed_rows::<14>(0).into_owned();
+        let dx = self.0.rhs(t, &x);
+        let a = dx[SEAT_ACCELERATION];
+        let mut out = SVector::<f64, 15>::zeros();
+        out.fixed_rows_mut::<14>(0).copy_from(&dx);
+        out[14] = a * a;
+        out
+    }
+}
+
+/// What one simulated case produced.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Outcome {
+    /// Ride-comfort metrics.
+    pub metrics: Metrics,
+    /// The lumped body of this case.
+    pub body: BodyProperties,
+    /// The static equilibrium it started from.
+    pub equilibrium: Equilibrium,
+    /// Integrator statistics.
+    pub stats: Stats,
+}
+
+/// One output point of a simulation: what a history records.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample<'a> {
+    /// Time, s.
+    pub t: f64,
+    /// The 14 states.
+    pub state: &'a State,
+    /// Their derivative; the accelerations are its last seven entries.
+    pub derivative: &'a State,
+    /// The road under both tyres.
+    pub road: RoadInput,
+}
+
+/// Simulates `case` from its static equilibrium over the whole road and returns its metrics.
+/// The case should have passed [`Case::validate`].
+pub fn simulate(case: &Case) -> Result<Outcome, Error> {
+    simulate_observed(case, |_| {})
+}
+
+/// As [`simulate`], calling `observe` at every output point (each RK4 grid point, or each accepted
+/// Dormand–Prince step), `t = 0` included.
+pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Result<Outcome, Error> {
+    let car = case.model();
+    let road = case.road_signal();
+    let equilibrium = equilibrium::solve(&car)?;
+    let ride = Ride {
+        car: &car,
+        road: &road,
+    };
+    let duration = road.duration_s();
+    let breakpoints = road.breakpoints();
+    let mut seat = SampledRms::default();
+    let (seat_rms, stats) = match case.solver.method {
+        Method::Rk4 => {
+            let (_, stats) = rk4::integrate(
+                &ride,
+                equilibrium.state(),
+                duration,
+                case.solver.step_s,
+                &breakpoints,
+                |t, x, dx| {
+                    seat.add(dx[SEAT_ACCELERATION]);
+                    observe(&Sample {
+                        t,
+                        state: x,
+                        derivative: dx,
+                        road: road.at(t),
+                    });
+                },
+            )?;
+            (seat.rms(), stats)
+        }
+        Method::Dopri5 => {
+            let mut y0 = SVector::<f64, 15>::zeros();
+            y0.fixed_rows_mut::<14>(0).copy_from(&equilibrium.state());
+            let options = Dopri5Options {
+                rtol: case.solver.rtol,
+                atol: case.solver.atol,
+                max_steps: case.solver.max_steps,
+                initial_step: None,
+            };
+            let (y, stats) = dopri5::integrate(
+                &RideWithQuadrature(ride),
+                0.0,
+                y0,
+                duration,
+                &breakpoints,
+                &options,
+                |t, y, dy| {
+                    let x = y.fixed_rows::<14>(0).into_owned();
+                    let dx = dy.fixed_rows::<14>(0).into_owned();
+                    seat.add(dx[SEAT_ACCELERATION]);
+                    observe(&Sample {
+                        t,
+                        state: &x,
+                        derivative: &dx,
+                        road: road.at(t),
+                    });
+                },
+            )?;
+            (rms_from_integral(y[14], duration), stats)
+        }
+    };
+    Ok(Outcome {
+        metrics: Metrics {
+            seat_acc_rms_m_s2: seat_rms,
+            seat_acc_peak_m_s2: seat.peak(),
+        },
+        body: *car.body(),
+        equilibrium,
+        stats,
+    })
+}
+
+/// The time history of a simulation, one row per output point.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct History {
+    /// Times, s.
+    pub t: Vec<f64>,
+    /// States at those times.
+    pub states: Vec<State>,
+    /// Accelerations of the seven coordinates (spec §1 order), m/s² and rad/s².
+    pub accelerations: Vec<SVector<f64, 7>>,
+    /// Road inputs.
+    pub road: Vec<RoadInput>,
+}
+
+/// As [`simulate`], also recording the whole time history.
+pub fn simulate_with_history(case: &Case) -> Result<(Outcome, History), Error> {
+    let mut history = History::default();
+    let outcome = simulate_observed(case, |s| {
+        history.t.push(s.t);
+        history.states.push(*s.state);
+        history
+            .accelerations
+            .push(s.derivative.fixed_rows::<7>(dof::VELOCITY).into_owned());
+        history.road.push(s.road);
+    })?;
+    Ok((outcome, history))
+}
