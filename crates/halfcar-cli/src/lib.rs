@@ -1,1 +1,13 @@
-//! x
+//! The halfcar command line's library: configuration loading and sweep expansion, the runner, and
+//! the writers of its output files. The Python package uses the same loader, so both read a
+//! configuration identically.
+
+pub mod config;
+pub mod error;
+pub mod expand;
+pub mod node;
+mod suggest;
+pub mod yaml;
+
+pub use config::{Output, Study};
+pub use error::ConfigError;

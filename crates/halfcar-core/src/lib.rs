@@ -30,6 +30,7 @@ pub mod dopri5;
 pub mod element;
 pub mod equilibrium;
 mod error;
+pub mod grid;
 pub mod metrics;
 pub mod model;
 pub mod ode;

@@ -41,6 +41,26 @@ pub mod dof {
         "y_body_m",
         "theta_rad",
     ];
+    /// Column names of the velocities, in order.
+    pub const VELOCITY_NAMES: [&str; 7] = [
+        "v_rear_motor_m_s",
+        "v_front_motor_m_s",
+        "v_rear_unsprung_m_s",
+        "v_front_unsprung_m_s",
+        "v_seat_m_s",
+        "v_body_m_s",
+        "pitch_rate_rad_s",
+    ];
+    /// Column names of the accelerations, in order.
+    pub const ACCELERATION_NAMES: [&str; 7] = [
+        "a_rear_motor_m_s2",
+        "a_front_motor_m_s2",
+        "a_rear_unsprung_m_s2",
+        "a_front_unsprung_m_s2",
+        "a_seat_m_s2",
+        "a_body_m_s2",
+        "pitch_acc_rad_s2",
+    ];
 }
 
 /// How the seat's lever arm about the body CG is taken (spec §9).

@@ -1,0 +1,469 @@
+//! From a configuration document to validated cases: the loader the command line and Python share.
+
+use std::path::{Path, PathBuf};
+
+use halfcar_core::grid::Grid;
+use halfcar_core::{Case, Error as CoreError};
+use serde::Deserialize;
+
+use crate::error::ConfigError;
+use crate::expand::{find_axes, substitute, Axis};
+use crate::node::{Key, Location, Node, Value};
+use crate::suggest::nearest;
+
+/// The top-level keys a configuration may have.
+pub const TOP_LEVEL_KEYS: [&str; 6] = ["vehicle", "model", "road", "speed_kmh", "solver", "output"];
+
+/// Where and what to write (`output:`); not sweepable.
+#[derive(Clone, Debug, PartialEq, Deserialize, serde::Serialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Output {
+    /// Output directory; the command line's `--out` overrides it.
+    pub dir: PathBuf,
+    /// For a single case, also write `history.csv`.
+    pub time_history: bool,
+}
+
+impl Default for Output {
+    fn default() -> Self {
+        Self {
+            dir: PathBuf::from("out"),
+            time_history: false,
+        }
+    }
+}
+
+/// A validated configuration: its sweep axes and every case, in sweep order.
+#[derive(Clone, Debug)]
+pub struct Study {
+    /// Where the configuration came from (a file name, `<string>` or `<dict>`).
+    pub source_name: String,
+    /// The swept keys, in file order.
+    pub axes: Vec<Axis>,
+    /// The shape of the sweep (one length per axis; a single case has none).
+    pub grid: Grid,
+    /// Every case, in sweep order (last axis fastest).
+    pub cases: Vec<Case>,
+    /// Output settings.
+    pub output: Output,
+}
+
+impl Study {
+    /// Reads and validates the configuration file at `path`.
+    pub fn from_file(path: &Path) -> Result<Study, ConfigError> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            ConfigError::new("", None, format!("cannot read the configuration: {e}"))
+                .in_source(&name)
+        })?;
+        Study::from_yaml(&text, &name)
+    }
+
+    /// Parses and validates YAML text; `source_name` labels its errors.
+    pub fn from_yaml(text: &str, source_name: &str) -> Result<Study, ConfigError> {
+        let root = crate::yaml::parse(text).map_err(|e| e.in_source(source_name))?;
+        Study::from_node(root, source_name)
+    }
+
+    /// Validates a parsed document.
+    pub fn from_node(root: Node, source_name: &str) -> Result<Study, ConfigError> {
+        resolve(root, source_name).map_err(|e| e.in_source(source_name))
+    }
+
+    /// The labels of case `flat`, one per axis.
+    pub fn labels(&self, flat: usize) -> Vec<&str> {
+        self.grid
+            .unravel(flat)
+            .iter()
+            .zip(&self.axes)
+            .map(|(&i, axis)| axis.labels[i].as_str())
+            .collect()
+    }
+
+    /// The index of the axis with column name `key`, if that key is swept.
+    pub fn axis(&self, key: &str) -> Option<usize> {
+        self.axes.iter().position(|a| a.key == key)
+    }
+
+    /// The resolved configuration: the first case with every default filled in, each swept key
+    /// replaced by the list of its resolved values.
+    pub fn resolved(&self) -> serde_json::Value {
+        let mut resolved = serde_json::to_value(&self.cases[0]).unwrap_or_default();
+        for (a, axis) in self.axes.iter().enumerate() {
+            let values: Vec<serde_json::Value> = (0..axis.values.len())
+                .map(|i| {
+                    let mut index = vec![0; self.axes.len()];
+                    index[a] = i;
+                    let case = serde_json::to_value(&self.cases[self.grid.ravel(&index)])
+                        .unwrap_or_default();
+                    json_at(&case, &axis.path).cloned().unwrap_or_default()
+                })
+                .collect();
+            if let Some(slot) = json_at_mut(&mut resolved, &axis.path) {
+                *slot = serde_json::Value::Array(values);
+            }
+        }
+        if let serde_json::Value::Object(map) = &mut resolved {
+            map.insert(
+                "output".into(),
+                serde_json::to_value(&self.output).unwrap_or_default(),
+            );
+        }
+        resolved
+    }
+}
+
+fn json_at<'a>(value: &'a serde_json::Value, path: &[String]) -> Option<&'a serde_json::Value> {
+    path.iter().try_fold(value, |v, k| v.get(k))
+}
+
+fn json_at_mut<'a>(
+    value: &'a mut serde_json::Value,
+    path: &[String],
+) -> Option<&'a mut serde_json::Value> {
+    path.iter().try_fold(value, |v, k| v.get_mut(k))
+}
+
+fn resolve(root: Node, _source_name: &str) -> Result<Study, ConfigError> {
+    let Value::Map(entries) = &root.value else {
+        return Err(ConfigError::new(
+            "",
+            root.location,
+            format!(
+                "a configuration is a mapping of keys ({}), not {}",
+                TOP_LEVEL_KEYS.join(", "),
+                root.kind()
+            ),
+        ));
+    };
+    for (key, _) in entries {
+        if !TOP_LEVEL_KEYS.contains(&key.name.as_str()) {
+            return Err(unknown_key(&key.name, key.location, "", &TOP_LEVEL_KEYS));
+        }
+    }
+    reject_non_finite(&root, &mut Vec::new())?;
+    let output = match root.get("output") {
+        None => Output::default(),
+        Some(node) => parse_output(node)?,
+    };
+    let axes = find_axes(&root, &["output"])?;
+    let grid = Grid::new(axes.iter().map(|a| a.values.len()).collect());
+    let mut cases = Vec::with_capacity(grid.len());
+    for flat in 0..grid.len() {
+        let index = grid.unravel(flat);
+        let mut document = substitute(&root, &axes, &index);
+        remove_key(&mut document, "output");
+        default_road_kind(&mut document);
+        let case = deserialize_case(&document).and_then(|case| {
+            case.validate().map_err(|e| core_error(&document, e))?;
+            Ok(case)
+        });
+        match case {
+            Ok(case) => cases.push(case),
+            Err(mut e) if !axes.is_empty() => {
+                let which: Vec<String> = axes
+                    .iter()
+                    .zip(&index)
+                    .map(|(a, &i)| format!("{} = {}", a.key, a.labels[i]))
+                    .collect();
+                e.message = format!(
+                    "{} (in case {} of {}: {})",
+                    e.message,
+                    flat + 1,
+                    grid.len(),
+                    which.join(", ")
+                );
+                return Err(e);
+            }
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(Study {
+        source_name: String::new(),
+        axes,
+        grid,
+        cases,
+        output,
+    })
+}
+
+fn reject_non_finite(node: &Node, path: &mut Vec<String>) -> Result<(), ConfigError> {
+    match &node.value {
+        Value::Float(f) if !f.is_finite() => Err(ConfigError::new(
+            path.join("."),
+            node.location,
+            format!("{f} is not a finite number; give a finite value"),
+        )),
+        Value::Seq(items) => items
+            .iter()
+            .try_for_each(|item| reject_non_finite(item, path)),
+        Value::Map(entries) => entries.iter().try_for_each(|(k, v)| {
+            path.push(k.name.clone());
+            let result = reject_non_finite(v, path);
+            path.pop();
+            result
+        }),
+        _ => Ok(()),
+    }
+}
+
+fn parse_output(node: &Node) -> Result<Output, ConfigError> {
+    if let Value::Map(entries) = &node.value {
+        for (k, v) in entries {
+            if matches!(v.value, Value::Seq(_)) {
+                return Err(ConfigError::new(
+                    format!("output.{}", k.name),
+                    v.location,
+                    "output settings cannot be swept; give a single value",
+                ));
+            }
+        }
+    }
+    deserialize_at(node, "output")
+}
+
+fn remove_key(node: &mut Node, key: &str) {
+    if let Value::Map(entries) = &mut node.value {
+        entries.retain(|(k, _)| k.name != key);
+    }
+}
+
+/// A road without `kind` is the default kind, sine-squared obstacles.
+fn default_road_kind(document: &mut Node) {
+    if let Value::Map(entries) = &mut document.value {
+        if let Some((_, road)) = entries.iter_mut().find(|(k, _)| k.name == "road") {
+            if let Value::Map(road_entries) = &mut road.value {
+                if !road_entries.iter().any(|(k, _)| k.name == "kind") {
+                    road_entries.insert(
+                        0,
+                        (
+                            Key {
+                                name: "kind".into(),
+                                location: None,
+                            },
+                            Node::new(Value::Str("sine_squared".into())),
+                        ),
+                    );
+                }
+            }
+        }
+    }
+}
+
+fn deserialize_case(document: &Node) -> Result<Case, ConfigError> {
+    deserialize_at(document, "")
+}
+
+/// Deserialises `node` (found at dotted `prefix`) into `T`, turning serde's message into one that
+/// names the key, its position, and what would be valid.
+fn deserialize_at<T: serde::de::DeserializeOwned>(
+    node: &Node,
+    prefix: &str,
+) -> Result<T, ConfigError> {
+    let json = node.to_json();
+    serde_path_to_error::deserialize::<_, T>(&json).map_err(|e| {
+        let inner = e.inner().to_string();
+        let relative = e.path().to_string();
+        let relative = if relative == "." {
+            String::new()
+        } else {
+            relative
+        };
+        let segments: Vec<&str> = relative.split('.').filter(|s| !s.is_empty()).collect();
+        let at = node.deepest(&segments);
+        let path = join(prefix, &relative);
+        if let Some(field) = between(&inner, "unknown field `", "`") {
+            // The path ends at the unknown key itself; the key is looked up in its parent.
+            let parent_segments = match segments.split_last() {
+                Some((last, rest)) if *last == field => rest,
+                _ => &segments[..],
+            };
+            let at = node.deepest(parent_segments);
+            let path = join(prefix, &parent_segments.join("."));
+            let expected = expected_names(&inner);
+            let location = at.key(field).and_then(|k| k.location).or(at.location);
+            let expected: Vec<&str> = expected.iter().map(String::as_str).collect();
+            return unknown_key(field, location, &path, &expected);
+        }
+        if let Some(variant) = between(&inner, "unknown variant `", "`") {
+            let valid = expected_names(&inner).join(", ");
+            let (path, location) = match at.get("kind") {
+                Some(kind) => (join(&path, "kind"), kind.location),
+                None => (path, at.location),
+            };
+            let hint = nearest(variant, expected_names(&inner).iter().map(String::as_str))
+                .map(|n| format!(" (did you mean `{n}`?)"))
+                .unwrap_or_default();
+            return ConfigError::new(
+                path,
+                location,
+                format!("unknown value `{variant}`{hint}; valid: {valid}"),
+            );
+        }
+        ConfigError::new(path, at.location, friendly_type_message(&inner))
+    })
+}
+
+fn join(prefix: &str, key: &str) -> String {
+    match (prefix.is_empty(), key.is_empty()) {
+        (true, _) => key.to_owned(),
+        (_, true) => prefix.to_owned(),
+        _ => format!("{prefix}.{key}"),
+    }
+}
+
+fn between<'a>(text: &'a str, start: &str, end: &str) -> Option<&'a str> {
+    let rest = &text[text.find(start)? + start.len()..];
+    Some(&rest[..rest.find(end)?])
+}
+
+/// The names serde lists after "expected one of" (or "expected").
+fn expected_names(message: &str) -> Vec<String> {
+    let Some(pos) = message.find("expected") else {
+        return Vec::new();
+    };
+    message[pos..]
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .map(str::to_owned)
+        .collect()
+}
+
+fn unknown_key(
+    field: &str,
+    location: Option<Location>,
+    parent: &str,
+    valid: &[&str],
+) -> ConfigError {
+    let hint = nearest(field, valid.iter().copied())
+        .map(|n| format!(" (did you mean `{n}`?)"))
+        .unwrap_or_default();
+    let valid = if valid.is_empty() {
+        "this key takes no sub-keys".to_owned()
+    } else {
+        format!("valid keys here: {}", valid.join(", "))
+    };
+    ConfigError::new(
+        join(parent, field),
+        location,
+        format!("unknown key `{field}`{hint}; {valid}"),
+    )
+}
+
+fn friendly_type_message(message: &str) -> String {
+    message
+        .replace("expected f64", "expected a number")
+        .replace("expected u32", "expected a whole number >= 0")
+        .replace("expected u64", "expected a whole number >= 0")
+        .replace("expected a boolean", "expected true or false")
+        .replace("invalid type: ", "wrong type: ")
+}
+
+fn core_error(document: &Node, error: CoreError) -> ConfigError {
+    match error {
+        CoreError::InvalidParameter {
+            path,
+            value,
+            expected,
+        } => {
+            let segments: Vec<&str> = path.split('.').collect();
+            let location = document.deepest(&segments).location.or(document.location);
+            ConfigError::new(
+                path,
+                location,
+                format!("{value} is invalid: it must be {expected}"),
+            )
+        }
+        other => ConfigError::new("", document.location, other.to_string()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_empty_file_runs_the_default_case() {
+        let study = Study::from_yaml("", "empty.yaml").unwrap();
+        assert_eq!(study.cases, vec![Case::default()]);
+        assert!(study.axes.is_empty());
+    }
+
+    #[test]
+    fn unknown_key_is_rejected_with_its_line_and_a_suggestion() {
+        let err = Study::from_yaml("vehicle:\n  seat:\n    mass_gk: 80\n", "c.yaml").unwrap_err();
+        assert_eq!(err.path, "vehicle.seat.mass_gk");
+        assert_eq!(err.location, Some(Location { line: 3, column: 5 }));
+        assert!(err.message.contains("did you mean `mass_kg`?"), "{err}");
+        assert!(
+            err.to_string()
+                .starts_with("c.yaml:3:5: `vehicle.seat.mass_gk`: unknown key"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn a_negative_mass_is_named_with_its_position() {
+        let err = Study::from_yaml("vehicle:\n  seat: {mass_kg: -85}\n", "c.yaml").unwrap_err();
+        assert_eq!(err.path, "vehicle.seat.mass_kg");
+        assert_eq!(err.location.map(|l| l.line), Some(2));
+        assert!(err.message.contains("must be a finite number > 0"), "{err}");
+    }
+
+    #[test]
+    fn a_wrong_type_names_the_key() {
+        let err = Study::from_yaml("speed_kmh: fast\n", "c.yaml").unwrap_err();
+        assert_eq!(err.path, "speed_kmh");
+        assert!(err.message.contains("expected a number"), "{err}");
+    }
+
+    #[test]
+    fn an_unknown_road_kind_points_at_kind() {
+        let err = Study::from_yaml("road:\n  kind: sinus\n", "c.yaml").unwrap_err();
+        assert_eq!(err.path, "road.kind");
+        assert_eq!(err.location.map(|l| l.line), Some(2));
+        assert!(err.message.contains("did you mean `sine`?"), "{err}");
+    }
+
+    #[test]
+    fn a_misspelt_road_key_is_found_inside_the_tagged_road() {
+        let err =
+            Study::from_yaml("road:\n  kind: sine\n  amplitud_m: 0.1\n", "c.yaml").unwrap_err();
+        assert_eq!(err.path, "road.amplitud_m");
+        assert_eq!(err.location.map(|l| l.line), Some(3));
+    }
+
+    #[test]
+    fn a_bad_value_in_a_sweep_names_its_case() {
+        let err = Study::from_yaml("speed_kmh: [30, -5, 60]\n", "c.yaml").unwrap_err();
+        assert_eq!(err.path, "speed_kmh");
+        assert_eq!(
+            err.location,
+            Some(Location {
+                line: 1,
+                column: 17
+            })
+        );
+        assert!(err.message.contains("case 2 of 3"), "{err}");
+    }
+
+    #[test]
+    fn a_list_of_roads_sweeps_the_road_by_name() {
+        let study = Study::from_yaml(
+            "road:\n  - {name: humps, height_m: 0.12}\n  - {name: waves, kind: sine, amplitude_m: 0.02}\nspeed_kmh: [30, 40]\n",
+            "c.yaml",
+        )
+        .unwrap();
+        assert_eq!(study.cases.len(), 4);
+        assert_eq!(study.labels(2), ["waves", "30"]);
+        assert_eq!(study.cases[2].road.name(), Some("waves"));
+    }
+
+    #[test]
+    fn nan_and_duplicate_keys_are_rejected() {
+        assert!(Study::from_yaml("speed_kmh: .nan\n", "c.yaml").is_err());
+        let err = Study::from_yaml("speed_kmh: 30\nspeed_kmh: 40\n", "c.yaml").unwrap_err();
+        assert_eq!(err.location.map(|l| l.line), Some(2));
+    }
+}

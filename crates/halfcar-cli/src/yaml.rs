@@ -1,0 +1,31 @@
+//! The one place that reads YAML text.
+
+use crate::error::ConfigError;
+use crate::node::{Location, Node, Value};
+
+/// Parses `text` into a positioned tree. Syntax errors, duplicate keys and non-finite numbers
+/// (`.nan`, `.inf`) are errors with their line and column. An empty document is an empty mapping.
+pub fn parse(text: &str) -> Result<Node, ConfigError> {
+    let node: Node = serde_saphyr::from_str(text).map_err(|e| {
+        let location = e.location().filter(|l| l.line() > 0).map(|l| Location {
+            line: l.line(),
+            column: l.column(),
+        });
+        let message = e.without_snippet().to_string();
+        // The library prefixes "line L column C: "; the position is reported separately.
+        let message = match message.split_once(": ") {
+            Some((head, rest)) if head.starts_with("line ") && head.contains(" column ") => {
+                rest.to_owned()
+            }
+            _ => message,
+        };
+        ConfigError::new("", location, message)
+    })?;
+    Ok(match node.value {
+        Value::Null => Node {
+            value: Value::Map(Vec::new()),
+            location: node.location,
+        },
+        _ => node,
+    })
+}
