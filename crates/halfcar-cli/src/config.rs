@@ -3,12 +3,12 @@
 use std::path::{Path, PathBuf};
 
 use halfcar_core::grid::Grid;
-use halfcar_core::{Case, Error as CoreError};
+use halfcar_core::{Case, Error as CoreError, Road};
 use serde::Deserialize;
 
 use crate::error::ConfigError;
 use crate::expand::{find_axes, substitute, Axis};
-use crate::node::{Key, Location, Node, Value};
+use crate::node::{Location, Node, Value};
 use crate::suggest::nearest;
 
 /// The top-level keys a configuration may have.
@@ -67,7 +67,9 @@ impl Study {
 
     /// Validates a parsed document.
     pub fn from_node(root: Node, source_name: &str) -> Result<Study, ConfigError> {
-        resolve(root, source_name).map_err(|e| e.in_source(source_name))
+        let mut study = resolve(root).map_err(|e| e.in_source(source_name))?;
+        study.source_name = source_name.to_owned();
+        Ok(study)
     }
 
     /// The labels of case `flat`, one per axis.
@@ -124,7 +126,7 @@ fn json_at_mut<'a>(
     path.iter().try_fold(value, |v, k| v.get_mut(k))
 }
 
-fn resolve(root: Node, _source_name: &str) -> Result<Study, ConfigError> {
+fn resolve(root: Node) -> Result<Study, ConfigError> {
     let Value::Map(entries) = &root.value else {
         return Err(ConfigError::new(
             "",
@@ -152,8 +154,7 @@ fn resolve(root: Node, _source_name: &str) -> Result<Study, ConfigError> {
     for flat in 0..grid.len() {
         let index = grid.unravel(flat);
         let mut document = substitute(&root, &axes, &index);
-        remove_key(&mut document, "output");
-        default_road_kind(&mut document);
+        take_key(&mut document, "output");
         let case = deserialize_case(&document).and_then(|case| {
             case.validate().map_err(|e| core_error(&document, e))?;
             Ok(case)
@@ -222,36 +223,77 @@ fn parse_output(node: &Node) -> Result<Output, ConfigError> {
     deserialize_at(node, "output")
 }
 
-fn remove_key(node: &mut Node, key: &str) {
-    if let Value::Map(entries) = &mut node.value {
-        entries.retain(|(k, _)| k.name != key);
-    }
+/// The road kinds a configuration may name (`road.kind`).
+pub const ROAD_KINDS: [&str; 2] = ["sine_squared", "sine"];
+
+/// Takes `key` out of a mapping, returning its value.
+fn take_key(node: &mut Node, key: &str) -> Option<Node> {
+    let Value::Map(entries) = &mut node.value else {
+        return None;
+    };
+    let at = entries.iter().position(|(k, _)| k.name == key)?;
+    Some(entries.remove(at).1)
 }
 
-/// A road without `kind` is the default kind, sine-squared obstacles.
-fn default_road_kind(document: &mut Node) {
-    if let Value::Map(entries) = &mut document.value {
-        if let Some((_, road)) = entries.iter_mut().find(|(k, _)| k.name == "road") {
-            if let Value::Map(road_entries) = &mut road.value {
-                if !road_entries.iter().any(|(k, _)| k.name == "kind") {
-                    road_entries.insert(
-                        0,
-                        (
-                            Key {
-                                name: "kind".into(),
-                                location: None,
-                            },
-                            Node::new(Value::Str("sine_squared".into())),
-                        ),
-                    );
-                }
-            }
+/// A road mapping: `kind` (default `sine_squared`) chooses the profile; the other keys are that
+/// profile's. Parsed here rather than by serde's tagged enum so that errors keep their key path.
+fn parse_road(node: &Node) -> Result<Road, ConfigError> {
+    let mut rest = node.clone();
+    if !matches!(rest.value, Value::Map(_)) {
+        return Err(ConfigError::new(
+            "road",
+            node.location,
+            format!(
+                "a road is a mapping with `kind` and its parameters, not {}",
+                node.kind()
+            ),
+        ));
+    }
+    let kind = match take_key(&mut rest, "kind") {
+        None => "sine_squared".to_owned(),
+        Some(Node {
+            value: Value::Str(s),
+            ..
+        }) => s,
+        Some(other) => {
+            return Err(ConfigError::new(
+                "road.kind",
+                other.location,
+                format!(
+                    "the road kind is a name ({}), not {}",
+                    ROAD_KINDS.join(", "),
+                    other.kind()
+                ),
+            ))
+        }
+    };
+    match kind.as_str() {
+        "sine_squared" => Ok(Road::SineSquared(deserialize_at(&rest, "road")?)),
+        "sine" => Ok(Road::Sine(deserialize_at(&rest, "road")?)),
+        other => {
+            let hint = nearest(other, ROAD_KINDS)
+                .map(|n| format!(" (did you mean `{n}`?)"))
+                .unwrap_or_default();
+            Err(ConfigError::new(
+                "road.kind",
+                node.get("kind").and_then(|k| k.location),
+                format!(
+                    "unknown road kind `{other}`{hint}; valid: {}",
+                    ROAD_KINDS.join(", ")
+                ),
+            ))
         }
     }
 }
 
 fn deserialize_case(document: &Node) -> Result<Case, ConfigError> {
-    deserialize_at(document, "")
+    let mut rest = document.clone();
+    let road = take_key(&mut rest, "road");
+    let mut case: Case = deserialize_at(&rest, "")?;
+    if let Some(road) = road {
+        case.road = parse_road(&road)?;
+    }
+    Ok(case)
 }
 
 /// Deserialises `node` (found at dotted `prefix`) into `T`, turning serde's message into one that

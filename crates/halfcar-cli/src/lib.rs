@@ -11,3 +11,8 @@ pub mod yaml;
 
 pub use config::{Output, Study};
 pub use error::ConfigError;
+pub mod equilibrium_report;
+pub mod run_json;
+pub mod runner;
+pub mod table;
+pub mod write;

@@ -6,7 +6,11 @@ use crate::node::{Location, Node, Value};
 /// Parses `text` into a positioned tree. Syntax errors, duplicate keys and non-finite numbers
 /// (`.nan`, `.inf`) are errors with their line and column. An empty document is an empty mapping.
 pub fn parse(text: &str) -> Result<Node, ConfigError> {
-    let node: Node = serde_saphyr::from_str(text).map_err(|e| {
+    // Non-finite numbers pass through to be rejected with their key path (config.rs).
+    let options = serde_saphyr::options! {
+        non_finite_float_policy: serde_saphyr::NonFiniteFloatPolicy::PassThrough,
+    };
+    let node: Node = serde_saphyr::from_str_with_options(text, options).map_err(|e| {
         let location = e.location().filter(|l| l.line() > 0).map(|l| Location {
             line: l.line(),
             column: l.column(),
@@ -17,6 +21,10 @@ pub fn parse(text: &str) -> Result<Node, ConfigError> {
             Some((head, rest)) if head.starts_with("line ") && head.contains(" column ") => {
                 rest.to_owned()
             }
+            _ => message,
+        };
+        let message = match message.rfind(" at line ") {
+            Some(cut) if message[cut..].contains(", column ") => message[..cut].to_owned(),
             _ => message,
         };
         ConfigError::new("", location, message)

@@ -110,6 +110,52 @@ impl Default for Dopri5Options {
     }
 }
 
+/// One Dormand–Prince trial step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Trial<const N: usize> {
+    /// The fifth-order solution at `t + h`.
+    pub y: SVector<f64, N>,
+    /// `f(t + h, y)`: the seventh stage, which is the next step's first (FSAL).
+    pub derivative: SVector<f64, N>,
+    /// The local error estimate `h Σ (b_i − b̂_i) k_i`.
+    pub error: SVector<f64, N>,
+}
+
+/// One Dormand–Prince 5(4) step of size `h` from `(t, y)` given `k1 = f(t, y)`: six new stages.
+/// `t_end` is `t + h`, passed so that a step landing on a breakpoint evaluates exactly there.
+#[inline(always)]
+pub fn step<const N: usize, S: OdeSystem<N>>(
+    system: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    k1: &SVector<f64, N>,
+    h: f64,
+    t_end: f64,
+) -> Trial<N> {
+    let k1 = *k1;
+    let k2 = system.rhs(t + C[1] * h, &(y + k1 * (h * A[1][0])));
+    let k3 = system.rhs(t + C[2] * h, &(y + (k1 * A[2][0] + k2 * A[2][1]) * h));
+    let k4 = system.rhs(
+        t + C[3] * h,
+        &(y + (k1 * A[3][0] + k2 * A[3][1] + k3 * A[3][2]) * h),
+    );
+    let k5 = system.rhs(
+        t + C[4] * h,
+        &(y + (k1 * A[4][0] + k2 * A[4][1] + k3 * A[4][2] + k4 * A[4][3]) * h),
+    );
+    let k6 = system.rhs(
+        t_end,
+        &(y + (k1 * A[5][0] + k2 * A[5][1] + k3 * A[5][2] + k4 * A[5][3] + k5 * A[5][4]) * h),
+    );
+    let y1 = y + (k1 * A[6][0] + k3 * A[6][2] + k4 * A[6][3] + k5 * A[6][4] + k6 * A[6][5]) * h;
+    let k7 = system.rhs(t_end, &y1);
+    Trial {
+        y: y1,
+        derivative: k7,
+        error: (k1 * E[0] + k3 * E[2] + k4 * E[3] + k5 * E[4] + k6 * E[5] + k7 * E[6]) * h,
+    }
+}
+
 #[inline(always)]
 fn scaled_rms<const N: usize>(
     err: &SVector<f64, N>,
@@ -219,29 +265,10 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
             }
             stats.steps += 1;
 
-            let k2 = system.rhs(t + C[1] * h, &(y + k1 * (h * A[1][0])));
-            let k3 = system.rhs(t + C[2] * h, &(y + (k1 * A[2][0] + k2 * A[2][1]) * h));
-            let k4 = system.rhs(
-                t + C[3] * h,
-                &(y + (k1 * A[3][0] + k2 * A[3][1] + k3 * A[3][2]) * h),
-            );
-            let k5 = system.rhs(
-                t + C[4] * h,
-                &(y + (k1 * A[4][0] + k2 * A[4][1] + k3 * A[4][2] + k4 * A[4][3]) * h),
-            );
-            let k6 = system.rhs(
-                t + h,
-                &(y + (k1 * A[5][0] + k2 * A[5][1] + k3 * A[5][2] + k4 * A[5][3] + k5 * A[5][4])
-                    * h),
-            );
-            let y1 =
-                y + (k1 * A[6][0] + k3 * A[6][2] + k4 * A[6][3] + k5 * A[6][4] + k6 * A[6][5]) * h;
             let t1 = if last { segment_end } else { t + h };
-            let k7 = system.rhs(t1, &y1);
+            let trial = step(system, t, &y, &k1, h, t1);
             stats.rhs_evals += 6;
-
-            let err_vec =
-                (k1 * E[0] + k3 * E[2] + k4 * E[3] + k5 * E[4] + k6 * E[5] + k7 * E[6]) * h;
+            let (y1, k7, err_vec) = (trial.y, trial.derivative, trial.error);
             let err = scaled_rms(&err_vec, &y, &y1, opts);
             if !err.is_finite() || !all_finite(&y1) {
                 // A non-finite trial step only tells that h is far too large while the state is finite.

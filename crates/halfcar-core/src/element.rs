@@ -68,7 +68,7 @@ impl Damper {
 }
 
 /// A spring and a damper acting in parallel across the same two points: one "pair" of spec §3.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SpringDamper {
     /// The Duffing spring.

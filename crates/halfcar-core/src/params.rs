@@ -206,15 +206,6 @@ impl Default for Damper {
     }
 }
 
-impl Default for SpringDamper {
-    fn default() -> Self {
-        SpringDamper {
-            spring: Spring::default(),
-            damper: Damper::default(),
-        }
-    }
-}
-
 fn validate_spring(path: &str, s: &Spring) -> Result<(), Error> {
     positive(&join(path, "linear"), s.linear)?;
     finite(&join(path, "cubic"), s.cubic)

@@ -174,6 +174,8 @@ pub struct Outcome {
     pub metrics: Metrics,
     /// The lumped body of this case.
     pub body: BodyProperties,
+    /// The seat's lever arm `d_S` about the body CG, as the seat-offset mode takes it, m (spec §9).
+    pub seat_arm_m: f64,
     /// The static equilibrium it started from.
     pub equilibrium: Equilibrium,
     /// Integrator statistics.
@@ -269,6 +271,7 @@ pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Resul
             seat_acc_peak_m_s2: seat.peak(),
         },
         body: *car.body(),
+        seat_arm_m: car.seat_arm_m(),
         equilibrium,
         stats,
     })

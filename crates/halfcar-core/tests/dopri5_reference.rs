@@ -2,6 +2,9 @@
 //! *Solving ODEs I*, §II.0), rtol = atol = 1e-7, first step 1e-4, as run by russell_ode's DoPri5
 //! (`russell_ode/tests/test_dopri5_arenstorf.rs`), which implements Hairer's DOPRI5 controller.
 
+// The orbit's constants are quoted to the digits the literature gives them.
+#![allow(clippy::excessive_precision)]
+
 use halfcar_core::dopri5::{integrate, Dopri5Options};
 use halfcar_core::OdeSystem;
 use nalgebra::SVector;

@@ -1,0 +1,61 @@
+//! Whole cases of each study, and sweep throughput.
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use halfcar_core::{simulate, sweep, Case, Method, Road, SineRoad};
+
+fn humps_case() -> Case {
+    let mut case = Case::default();
+    case.speed_kmh = 60.0;
+    case.vehicle.battery.position_m = 1.1;
+    case
+}
+
+fn sine_case(method: Method, amplitude_m: f64, wavelength_m: f64, speed_kmh: f64) -> Case {
+    let mut case = Case::default();
+    case.road = Road::Sine(SineRoad {
+        amplitude_m,
+        wavelength_m,
+        ..SineRoad::default()
+    });
+    case.speed_kmh = speed_kmh;
+    case.model.motor_unbalance = false;
+    case.solver.method = method;
+    case
+}
+
+fn bench_cases(c: &mut Criterion) {
+    let mut group = c.benchmark_group("case");
+    group.sample_size(10);
+    group.bench_function("humps_rk4_60kmh", |b| {
+        b.iter(|| simulate(&humps_case()).unwrap())
+    });
+    group.bench_function("sine_rk4_A0.02_l5_50kmh", |b| {
+        b.iter(|| simulate(&sine_case(Method::Rk4, 0.02, 5.0, 50.0)).unwrap())
+    });
+    group.bench_function("sine_dopri5_A0.02_l5_50kmh", |b| {
+        b.iter(|| simulate(&sine_case(Method::Dopri5, 0.02, 5.0, 50.0)).unwrap())
+    });
+    group.bench_function("sine_dopri5_harshest", |b| {
+        b.iter(|| simulate(&sine_case(Method::Dopri5, 0.1, 0.2, 96.0)).unwrap())
+    });
+    group.finish();
+
+    // One (A, λ, V) scenario of the sinusoid study: its 36 battery positions.
+    let cases: Vec<Case> = (0..36)
+        .map(|i| {
+            let mut case = sine_case(Method::Dopri5, 0.03, 1.0, 50.0);
+            case.vehicle.battery.position_m = -0.4 + 0.1 * i as f64;
+            case
+        })
+        .collect();
+    let mut group = c.benchmark_group("sweep");
+    group.sample_size(10);
+    group.throughput(Throughput::Elements(cases.len() as u64));
+    group.bench_function("sine_dopri5_36_positions", |b| {
+        b.iter(|| sweep::run_all(&cases))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_cases);
+criterion_main!(benches);

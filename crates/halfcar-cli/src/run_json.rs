@@ -1,0 +1,46 @@
+//! `run.json`: what was run, how, by which version, and what failed.
+
+use serde_json::{json, Value};
+
+use crate::config::Study;
+use crate::runner::Report;
+use crate::table::SEAT_OFFSET_KEY;
+
+/// The run's description: the fully resolved configuration, the seat-offset mode, the solver, the
+/// program version, the case count, the wall time, and one line per failed case.
+pub fn describe(study: &Study, report: &Report) -> Value {
+    let resolved = study.resolved();
+    let seat_offset = match study.axis(SEAT_OFFSET_KEY) {
+        Some(a) => json!(study.axes[a].labels),
+        None => json!(study.cases[0].model.seat_offset.as_str()),
+    };
+    let failures: Vec<Value> = report
+        .outcomes
+        .iter()
+        .enumerate()
+        .filter_map(|(i, o)| o.as_ref().err().map(|e| (i, e)))
+        .map(|(i, e)| {
+            let labels: serde_json::Map<String, Value> = study
+                .axes
+                .iter()
+                .zip(study.labels(i))
+                .map(|(a, l)| (a.key.clone(), json!(l)))
+                .collect();
+            json!({ "case": i, "values": labels, "status": e.status(), "reason": e.to_string() })
+        })
+        .collect();
+    json!({
+        "program": "halfcar",
+        "version": env!("CARGO_PKG_VERSION"),
+        "config": study.source_name,
+        "seat_offset": seat_offset,
+        "solver": resolved.get("solver").cloned().unwrap_or_default(),
+        "sweep": study.axes.iter().map(|a| json!({ "key": a.key, "values": a.labels })).collect::<Vec<_>>(),
+        "case_count": study.cases.len(),
+        "failed_count": report.failed(),
+        "threads": report.threads,
+        "wall_time_s": report.wall_time.as_secs_f64(),
+        "failures": failures,
+        "resolved": resolved,
+    })
+}
