@@ -129,7 +129,7 @@ fn run(
             dir.display()
         ))
     })?;
-    let report = runner::run(&study, threads, |_| {}).context("cannot start the worker threads")?;
+    let report = runner::run(&study, threads).context("cannot start the worker threads")?;
     runner::write_outputs(&dir, &study, &report)
         .with_context(|| format!("cannot write the results to {}", dir.display()))?;
     if !quiet {
@@ -174,7 +174,7 @@ fn summarise(study: &Study, report: &Report, dir: &std::path::Path) {
             None => eprintln!("halfcar: the failed cases and their reasons are listed in run.json"),
         }
     }
-    if let Some(optimum) = table::optimum(study, &report.outcomes) {
+    if let Some(optimum) = table::optimum(study, &table::rms_values(&report.outcomes)) {
         if optimum.rows.len() <= 40 {
             for row in &optimum.rows {
                 let n = row.len();

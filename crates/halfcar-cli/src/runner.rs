@@ -28,13 +28,8 @@ impl Report {
     }
 }
 
-/// Runs every case of `study` on `threads` workers (all cores when `None`). `progress(done)` is
-/// called from the workers after each case.
-pub fn run(
-    study: &Study,
-    threads: Option<usize>,
-    progress: impl Fn(usize) + Sync + Send,
-) -> Result<Report, rayon::ThreadPoolBuildError> {
+/// Runs every case of `study` on `threads` workers (all cores when `None`).
+pub fn run(study: &Study, threads: Option<usize>) -> Result<Report, rayon::ThreadPoolBuildError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads.unwrap_or(0))
         .build()?;
@@ -46,7 +41,7 @@ pub fn run(
         }
     } else {
         (
-            pool.install(|| sweep::run_all_with_progress(&study.cases, &progress)),
+            pool.install(|| sweep::run_all(&study.cases)),
             None,
         )
     };
@@ -67,11 +62,12 @@ pub fn write_outputs(dir: &Path, study: &Study, report: &Report) -> std::io::Res
         written.push(path);
         Ok(())
     };
-    csv("results.csv", &table::results(study, &report.outcomes))?;
-    if let Some(t) = table::optimum(study, &report.outcomes) {
+    csv("results.csv", &table::results(study, 0, &report.outcomes))?;
+    let rms = table::rms_values(&report.outcomes);
+    if let Some(t) = table::optimum(study, &rms) {
         csv("optimum.csv", &t)?;
     }
-    if let Some(t) = table::position_mean(study, &report.outcomes) {
+    if let Some(t) = table::position_mean(study, &rms) {
         csv("position_mean.csv", &t)?;
     }
     if let Some(h) = &report.history {

@@ -91,9 +91,15 @@ fn seat_offset_cell(study: &Study) -> Cell {
     Cell::Text(study.cases[0].model.seat_offset.as_str().to_owned())
 }
 
+/// The column names of `results.csv`.
+pub fn results_columns(study: &Study) -> Vec<String> {
+    results(study, 0, &[]).columns
+}
+
 /// `results.csv`: one row per case in sweep order — the swept keys, `status`, the metrics, and the
-/// seat-offset mode and method when those are not swept.
-pub fn results(study: &Study, outcomes: &[Result<Outcome, CoreError>]) -> Table {
+/// seat-offset mode and method when those are not swept. `outcomes` are those of the cases from
+/// flat index `first` on (a whole sweep, or one chunk of it).
+pub fn results(study: &Study, first: usize, outcomes: &[Result<Outcome, CoreError>]) -> Table {
     let mut columns: Vec<String> = study.axes.iter().map(|a| a.key.clone()).collect();
     columns.push("status".into());
     columns.extend(METRIC_COLUMNS.iter().map(|c| c.to_string()));
@@ -108,7 +114,8 @@ pub fn results(study: &Study, outcomes: &[Result<Outcome, CoreError>]) -> Table 
     let rows = outcomes
         .iter()
         .enumerate()
-        .map(|(flat, outcome)| {
+        .map(|(k, outcome)| {
+            let flat = first + k;
             let index = study.grid.unravel(flat);
             let mut row: Vec<Cell> = (0..study.axes.len())
                 .map(|a| axis_cell(study, a, index[a]))
@@ -143,7 +150,8 @@ pub fn results(study: &Study, outcomes: &[Result<Outcome, CoreError>]) -> Table 
     Table { columns, rows }
 }
 
-fn rms_values(outcomes: &[Result<Outcome, CoreError>]) -> Vec<Option<f64>> {
+/// The seat-acceleration RMS of each case; `None` for a failed one.
+pub fn rms_values(outcomes: &[Result<Outcome, CoreError>]) -> Vec<Option<f64>> {
     outcomes
         .iter()
         .map(|o| o.as_ref().ok().map(|o| o.metrics.seat_acc_rms_m_s2))
@@ -153,9 +161,9 @@ fn rms_values(outcomes: &[Result<Outcome, CoreError>]) -> Vec<Option<f64>> {
 /// `optimum.csv` when the battery position is swept: for every combination of the other swept keys
 /// (in sweep order), the position with the lowest seat-acceleration RMS. Failed cases never win;
 /// `failed_cases` counts them.
-pub fn optimum(study: &Study, outcomes: &[Result<Outcome, CoreError>]) -> Option<Table> {
+/// `rms` holds one value per case, `None` where the case failed.
+pub fn optimum(study: &Study, rms: &[Option<f64>]) -> Option<Table> {
     let position = study.axis(POSITION_KEY)?;
-    let rms = rms_values(outcomes);
     let others: Vec<usize> = (0..study.axes.len()).filter(|&a| a != position).collect();
     let mut columns: Vec<String> = others.iter().map(|&a| study.axes[a].key.clone()).collect();
     columns.extend(["battery_opt_m", "seat_acc_rms_min_m_s2", "failed_cases"].map(String::from));
@@ -199,10 +207,11 @@ pub fn optimum(study: &Study, outcomes: &[Result<Outcome, CoreError>]) -> Option
 /// of the remaining keys (a road, say) and every position, the RMS averaged over the swept speeds —
 /// the thesis' "Average" column — with the best position of each combination marked. A position with
 /// a failed case at any speed has no mean and is never best.
-pub fn position_mean(study: &Study, outcomes: &[Result<Outcome, CoreError>]) -> Option<Table> {
+/// `rms` holds one value per case, `None` where the case failed.
+pub fn position_mean(study: &Study, rms: &[Option<f64>]) -> Option<Table> {
     let position = study.axis(POSITION_KEY)?;
     let speed = study.axis(SPEED_KEY)?;
-    let means = mean_along(&study.grid, speed, &rms_values(outcomes));
+    let means = mean_along(&study.grid, speed, rms);
     let reduced: Grid = study.grid.without(speed);
     let reduced_axes: Vec<usize> = (0..study.axes.len()).filter(|&a| a != speed).collect();
     let reduced_position = reduced_axes.iter().position(|&a| a == position)?;

@@ -1,5 +1,7 @@
 //! Many cases at once: in parallel, results in input order whatever the thread count.
 
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
 use rayon::prelude::*;
 
 use crate::simulate::{simulate, Case, Outcome};
@@ -12,19 +14,62 @@ pub fn run_all(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
     cases.par_iter().map(simulate).collect()
 }
 
-/// As [`run_all`], calling `progress(done)` from the worker threads after each case.
-pub fn run_all_with_progress(
-    cases: &[Case],
-    progress: impl Fn(usize) + Sync,
-) -> Vec<Result<Outcome, Error>> {
-    let done = std::sync::atomic::AtomicUsize::new(0);
+/// Progress and cancellation shared between a running sweep and whoever watches it.
+#[derive(Debug, Default)]
+pub struct Control {
+    done: AtomicUsize,
+    cancelled: AtomicBool,
+}
+
+impl Control {
+    /// A fresh control: nothing done, not cancelled.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Cases finished so far.
+    pub fn done(&self) -> usize {
+        self.done.load(Ordering::Relaxed)
+    }
+
+    /// Asks the sweep to start no further case; cases already running finish.
+    pub fn cancel(&self) {
+        self.cancelled.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether [`Control::cancel`] was called.
+    pub fn is_cancelled(&self) -> bool {
+        self.cancelled.load(Ordering::Relaxed)
+    }
+}
+
+/// As [`run_all`], counting finished cases in `control` and starting no case once it is cancelled:
+/// entry `i` is `None` for a case that never ran.
+pub fn run_controlled(cases: &[Case], control: &Control) -> Vec<Option<Result<Outcome, Error>>> {
     cases
         .par_iter()
         .map(|case| {
+            if control.is_cancelled() {
+                return None;
+            }
             let outcome = simulate(case);
-            let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            progress(n);
-            outcome
+            control.done.fetch_add(1, Ordering::Relaxed);
+            Some(outcome)
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_cancelled_sweep_runs_no_case_and_counts_none() {
+        let cases = vec![Case::default(); 3];
+        let control = Control::new();
+        control.cancel();
+        let out = run_controlled(&cases, &control);
+        assert!(out.iter().all(Option::is_none));
+        assert_eq!(control.done(), 0);
+    }
 }
