@@ -40,10 +40,7 @@ pub fn run(study: &Study, threads: Option<usize>) -> Result<Report, rayon::Threa
             Err(e) => (vec![Err(e)], None),
         }
     } else {
-        (
-            pool.install(|| sweep::run_all(&study.cases)),
-            None,
-        )
+        (pool.install(|| sweep::run_all(&study.cases)), None)
     };
     Ok(Report {
         outcomes,

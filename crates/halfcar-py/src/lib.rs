@@ -1,1 +1,23 @@
+//! `halfcar._halfcar`: the native half of the Python package. It converts arguments, calls the
+//! command line's loader and `halfcar-core` with the GIL released, and converts the results; every
+//! number comes from the core.
 
+use pyo3::prelude::*;
+
+mod convert;
+mod errors;
+mod study;
+
+/// This module is private: use the `halfcar` package.
+#[pymodule]
+mod _halfcar {
+    #[pymodule_export]
+    use super::study::{load_dict, load_path, load_yaml, Study};
+
+    use pyo3::prelude::*;
+
+    #[pymodule_init]
+    fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
+        m.add("__version__", env!("CARGO_PKG_VERSION"))
+    }
+}

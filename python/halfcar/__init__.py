@@ -1,0 +1,30 @@
+"""halfcar: ride comfort of an electric vehicle with in-wheel motors.
+
+A 7-degree-of-freedom nonlinear half-car (Duffing springs, cubic dampers, motor unbalance) over
+speed humps, bumps and sinusoidal roads; the RMS of the seat's vertical acceleration, swept over
+the battery's position along the wheelbase, the speed and the road.
+
+    import halfcar
+    res = halfcar.run("configs/humps.yaml")
+    res.cases        # one row per case, the columns of results.csv
+    res.optimum      # best battery position per scenario
+
+Every number comes from the Rust core; configurations are read by the command line's own loader.
+"""
+
+from ._api import Failure, Results, Simulation, equilibrium, run, simulate
+from ._errors import ConfigError, HalfcarError, SimulationError
+from ._halfcar import __version__
+
+__all__ = [
+    "ConfigError",
+    "Failure",
+    "HalfcarError",
+    "Results",
+    "Simulation",
+    "SimulationError",
+    "__version__",
+    "equilibrium",
+    "run",
+    "simulate",
+]

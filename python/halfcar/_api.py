@@ -1,0 +1,161 @@
+"""The public calls: run a sweep, simulate one case, solve an equilibrium."""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Dict, List, Optional
+
+import numpy as np
+import pandas as pd
+
+from . import _halfcar
+from ._load import Config, load
+
+Progress = Callable[[int, int], object]
+
+
+@dataclass
+class Failure:
+    """A case that failed numerically: its index in sweep order, status and reason."""
+
+    case: int
+    status: str
+    reason: str
+
+
+@dataclass
+class Results:
+    """What :func:`run` returns.
+
+    ``cases`` has exactly the columns of ``results.csv``, one row per case in sweep order;
+    ``optimum`` those of ``optimum.csv`` (``None`` unless the battery position is swept);
+    ``position_mean`` those of ``position_mean.csv`` (``None`` unless position and speed are swept).
+    """
+
+    cases: pd.DataFrame
+    optimum: Optional[pd.DataFrame]
+    position_mean: Optional[pd.DataFrame]
+    config: Dict[str, Any]
+    failures: List[Failure] = field(default_factory=list)
+    wall_time_s: float = 0.0
+
+
+def _frame(columns: Dict[str, Any]) -> pd.DataFrame:
+    return pd.DataFrame({name: values for name, values in columns.items()})
+
+
+def _results(
+    study: _halfcar.Study,
+    columns: Dict[str, Any],
+    failures: List[Failure],
+    started: float,
+) -> Results:
+    cases = _frame(columns)
+    rms = np.asarray(cases["seat_acc_rms_m_s2"], dtype=float).tolist()
+    reduced = study.reductions(rms)
+    return Results(
+        cases=cases,
+        optimum=None if reduced["optimum"] is None else _frame(reduced["optimum"]),
+        position_mean=None if reduced["position_mean"] is None else _frame(reduced["position_mean"]),
+        config=json.loads(study.resolved_json()),
+        failures=failures,
+        wall_time_s=time.perf_counter() - started,
+    )
+
+
+def run(
+    config: Config,
+    *,
+    threads: Optional[int] = None,
+    progress: Optional[Progress] = None,
+    client: Any = None,
+) -> Results:
+    """Runs every case of ``config`` (a path, a YAML string or a dict; the command line's semantics).
+
+    ``threads`` sizes the worker pool (all cores by default; results do not depend on it).
+    ``progress(done, total)`` is called as cases finish. With ``client`` (a
+    ``dask.distributed.Client``) the sweep is split into chunks run on the cluster's workers; the
+    result is identical to a local run. The GIL is released while cases run, and Ctrl-C stops the
+    sweep with ``KeyboardInterrupt``.
+    """
+    started = time.perf_counter()
+    study = load(config)
+    if client is not None:
+        from ._dask import run_on_cluster
+
+        columns, raw_failures = run_on_cluster(client, config, study, progress)
+    else:
+        columns, raw_failures = study.run(threads=threads, progress=progress)
+    failures = [Failure(case, status, reason) for case, status, reason in raw_failures]
+    return _results(study, columns, failures, started)
+
+
+@dataclass
+class Simulation:
+    """One simulated case with its time history, at every output point of the integrator (each
+    RK4 step, or each accepted Dormand–Prince step).
+
+    ``states`` columns are the 7 coordinates (m, rad) then their 7 velocities, in the order
+    ``state_names`` gives; ``accelerations`` the 7 accelerations (m/s², rad/s²).
+    """
+
+    t: np.ndarray
+    states: np.ndarray
+    accelerations: np.ndarray
+    road_front: np.ndarray
+    road_rear: np.ndarray
+    road_front_rate: np.ndarray
+    road_rear_rate: np.ndarray
+    state_names: List[str]
+    acceleration_names: List[str]
+    metrics: Dict[str, float]
+
+    @property
+    def seat_acceleration(self) -> np.ndarray:
+        """The seat's vertical acceleration ``ÿ_S``, m/s²."""
+        return self.accelerations[:, self.acceleration_names.index("a_seat_m_s2")]
+
+    @property
+    def seat_acc_rms_m_s2(self) -> float:
+        """The ride-comfort figure: RMS of the seat acceleration, m/s²."""
+        return self.metrics["seat_acc_rms_m_s2"]
+
+    def to_pandas(self) -> pd.DataFrame:
+        """The history with the columns of ``history.csv``."""
+        data: Dict[str, Any] = {"t_s": self.t}
+        for j, name in enumerate(self.state_names):
+            data[name] = self.states[:, j]
+        for j, name in enumerate(self.acceleration_names):
+            data[name] = self.accelerations[:, j]
+        data["u_front_m"] = self.road_front
+        data["u_rear_m"] = self.road_rear
+        data["u_front_rate_m_s"] = self.road_front_rate
+        data["u_rear_rate_m_s"] = self.road_rear_rate
+        return pd.DataFrame(data)
+
+
+def simulate(config: Config) -> Simulation:
+    """Simulates the single case of ``config`` and returns its whole time history."""
+    raw = load(config).simulate()
+    road = raw["road"]
+    return Simulation(
+        t=raw["t"],
+        states=raw["states"],
+        accelerations=raw["accelerations"],
+        road_front=road[:, 0],
+        road_rear=road[:, 1],
+        road_front_rate=road[:, 2],
+        road_rear_rate=road[:, 3],
+        state_names=list(raw["state_names"]),
+        acceleration_names=list(raw["acceleration_names"]),
+        metrics=dict(raw["metrics"]),
+    )
+
+
+def equilibrium(config: Config) -> Dict[str, Any]:
+    """The static equilibrium of the single case of ``config``, with the keys of
+    ``halfcar equilibrium --json``."""
+    result: Dict[str, Any] = json.loads(load(config).equilibrium_json())
+    return result

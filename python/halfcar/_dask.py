@@ -1,0 +1,61 @@
+"""Sweeps that outgrow one machine: chunks of cases on a ``dask.distributed`` cluster."""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Dict, List, Mapping, Optional, Tuple, Union
+
+import numpy as np
+
+from . import _halfcar
+from ._load import Config, load, portable
+
+Chunk = Tuple[Dict[str, Any], List[Tuple[int, str, str]]]
+
+
+def _run_chunk(config: Union[str, Mapping[str, Any]], start: int, stop: int) -> Chunk:
+    """On a worker: load the configuration and run cases ``start..stop`` on the worker's threads."""
+    from distributed import get_worker
+
+    try:
+        threads = get_worker().state.nthreads
+    except (ValueError, AttributeError):
+        threads = None
+    return load(config).run(start=start, stop=stop, threads=threads)
+
+
+def _concat(chunks: List[Chunk]) -> Chunk:
+    columns: Dict[str, Any] = {}
+    for name in chunks[0][0]:
+        parts = [chunk[0][name] for chunk in chunks]
+        if all(isinstance(p, np.ndarray) for p in parts):
+            if len({p.dtype for p in parts}) > 1:
+                parts = [np.asarray(p, dtype=float) for p in parts]
+            columns[name] = np.concatenate(parts)
+        else:
+            columns[name] = [v for p in parts for v in list(p)]
+    failures = [f for chunk in chunks for f in chunk[1]]
+    return columns, failures
+
+
+def run_on_cluster(client: Any, config: Config, study: _halfcar.Study, progress: Optional[Any]) -> Chunk:
+    """Splits the sweep into a few chunks per worker thread, runs them on ``client``'s cluster and
+    gathers the rows back in sweep order."""
+    from distributed import as_completed
+
+    total = study.case_count
+    slots = max(1, sum(client.nthreads().values()))
+    size = max(1, math.ceil(total / (4 * slots)))
+    payload = portable(config)
+    bounds = [(start, min(start + size, total)) for start in range(0, total, size)]
+    futures = [client.submit(_run_chunk, payload, a, b, pure=False) for a, b in bounds]
+    done = 0
+    if progress is not None:
+        for future in as_completed(futures):
+            index = futures.index(future)
+            done += bounds[index][1] - bounds[index][0]
+            progress(done, total)
+    chunks = client.gather(futures)
+    if not chunks:
+        return study.run(start=0, stop=0)
+    return _concat(chunks)

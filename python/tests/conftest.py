@@ -1,0 +1,41 @@
+"""Shared fixtures: the command-line binary, built from this checkout, to compare against."""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import subprocess
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+SMALL_SWEEP = """\
+vehicle:
+  battery:
+    position_m: [0.5, 1.1, 1.9]
+road: { kind: sine_squared, height_m: 0.12, count: 2, obstacle_length_m: 10, length_m: 20 }
+speed_kmh: [30, 60]
+"""
+
+
+@pytest.fixture(scope="session")
+def halfcar_bin() -> pathlib.Path:
+    """The `halfcar` binary (built once with cargo if need be)."""
+    subprocess.run(
+        ["cargo", "build", "--release", "--quiet", "-p", "halfcar-cli"], cwd=ROOT, check=True
+    )
+    path = ROOT / "target" / "release" / "halfcar"
+    assert path.exists()
+    return path
+
+
+@pytest.fixture
+def small_sweep(tmp_path: pathlib.Path) -> pathlib.Path:
+    path = tmp_path / "small.yaml"
+    path.write_text(SMALL_SWEEP)
+    return path
+
+
+def run_cli(binary: pathlib.Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([os.fspath(binary), *args], capture_output=True, text=True)

@@ -1,0 +1,31 @@
+"""A sweep on a Dask cluster gives exactly the local result."""
+
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+
+import halfcar
+
+distributed = pytest.importorskip("distributed")
+
+SWEEP = {
+    "road": {"kind": "sine", "amplitude_m": [0.01, 0.1], "wavelength_m": [0.2, 5], "length_m": 10},
+    "speed_kmh": [30, 96],
+    "vehicle": {"battery": {"position_m": {"from": -0.4, "to": 3.1, "step": 0.5}}},
+    "model": {"motor_unbalance": False},
+}
+
+
+def test_a_local_cluster_of_two_worker_processes_gives_the_local_dataframe():
+    local = halfcar.run(SWEEP)
+    # some rows fail (RK4 diverges on the harshest case): they must travel identically too
+    assert (local.cases["status"] != "ok").any()
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            seen = []
+            remote = halfcar.run(SWEEP, client=client, progress=lambda d, t: seen.append((d, t)))
+    pd.testing.assert_frame_equal(remote.cases, local.cases, check_exact=True)
+    pd.testing.assert_frame_equal(remote.optimum, local.optimum, check_exact=True)
+    assert [(f.case, f.status) for f in remote.failures] == [(f.case, f.status) for f in local.failures]
+    assert seen[-1] == (len(local.cases), len(local.cases))

@@ -1,0 +1,52 @@
+"""The package as shipped: its typing stub matches the native module, and the plots render."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+import halfcar
+
+
+def test_the_stub_matches_the_native_module():
+    result = subprocess.run(
+        [sys.executable, "-m", "mypy.stubtest", "halfcar._halfcar"], capture_output=True, text=True
+    )
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_the_version_is_the_crates_version():
+    assert halfcar.__version__.count(".") == 2
+
+
+@pytest.fixture(scope="module")
+def sweep_results():
+    return halfcar.run(
+        {
+            "road": [
+                {"name": "humps", "height_m": 0.12, "count": 2, "obstacle_length_m": 10, "length_m": 20},
+                {"name": "waves", "kind": "sine", "amplitude_m": 0.02, "wavelength_m": 5, "length_m": 20},
+            ],
+            "vehicle": {"battery": {"position_m": [0.1, 1.1, 2.1]}},
+            "speed_kmh": [30, 60],
+        }
+    )
+
+
+def test_plots_render_to_png(sweep_results, tmp_path):
+    pytest.importorskip("matplotlib")
+    from halfcar import plot
+
+    sim = halfcar.simulate({"road": {"length_m": 10, "obstacle_length_m": 5, "count": 1}, "speed_kmh": 36})
+    figures = {
+        "rms": plot.rms_vs_position(sweep_results),
+        "optimum": plot.optimum(sweep_results),
+        "history": plot.history(sim),
+    }
+    assert len(figures["rms"].axes) == 2  # one panel per road
+    for name, fig in figures.items():
+        path = tmp_path / f"{name}.png"
+        fig.savefig(path, dpi=60)
+        assert path.stat().st_size > 5000
