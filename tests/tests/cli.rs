@@ -395,3 +395,106 @@ fn a_single_case_with_time_history_writes_history_csv() {
     assert_eq!(rows.len(), 1 + 2001);
     assert_eq!(&rows[2001][0], "0.2");
 }
+
+#[test]
+fn an_interrupted_sweep_keeps_its_rows_exits_130_and_resumes_to_the_uninterrupted_result() {
+    let tmp = tempfile::tempdir().unwrap();
+    // About ten seconds of work on two cores: long enough to interrupt midway.
+    let config = write_config(
+        tmp.path(),
+        "long.yaml",
+        "vehicle: {battery: {position_m: {from: -0.4, to: 3.1, step: 0.05}}}\nspeed_kmh: [30, 45, 60, 75, 90, 105, 120]\n",
+    );
+    let whole = tmp.path().join("whole");
+    halfcar()
+        .args(["run", "-q", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&whole)
+        .assert()
+        .code(0);
+
+    let cut = tmp.path().join("cut");
+    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("halfcar"))
+        .args(["run", "-q", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&cut)
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let sent = std::time::Instant::now();
+    std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    let status = child.wait().unwrap();
+    assert!(
+        sent.elapsed() < std::time::Duration::from_secs(1),
+        "took {:?} to stop",
+        sent.elapsed()
+    );
+    assert_eq!(status.code(), Some(130));
+    assert!(!cut.join("results.csv").exists());
+    let kept = read_csv(&cut.join("results.partial.csv"));
+    assert!(
+        kept.len() > 1 && kept.len() < 71 * 7 + 1,
+        "{} rows kept",
+        kept.len() - 1
+    );
+    assert_eq!(&kept[0][0], "case");
+
+    halfcar()
+        .args(["run", "-q", "--resume", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&cut)
+        .assert()
+        .code(0);
+    assert_eq!(
+        fs::read(cut.join("results.csv")).unwrap(),
+        fs::read(whole.join("results.csv")).unwrap()
+    );
+    assert_eq!(
+        fs::read(cut.join("optimum.csv")).unwrap(),
+        fs::read(whole.join("optimum.csv")).unwrap()
+    );
+    assert!(!cut.join("results.partial.csv").exists());
+}
+
+#[test]
+fn resume_refuses_another_configurations_rows_and_an_empty_directory() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(tmp.path(), "a.yaml", SMALL_SWEEP);
+    let out = tmp.path().join("out");
+    halfcar()
+        .args(["run", "--resume", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("nothing to resume"));
+    fs::create_dir_all(&out).unwrap();
+    fs::write(out.join("results.partial.csv"), "case\n").unwrap();
+    fs::write(out.join("run.partial.json"), "{\"fingerprint\": \"other\"}").unwrap();
+    halfcar()
+        .args(["run", "--resume", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("another configuration"));
+}
+
+#[test]
+fn completions_are_printed_for_bash_zsh_and_fish() {
+    for shell in ["bash", "zsh", "fish"] {
+        halfcar()
+            .args(["completions", shell])
+            .assert()
+            .code(0)
+            .stdout(predicates::str::contains("halfcar"));
+    }
+}

@@ -1,15 +1,21 @@
 //! `halfcar`: sweeps of the nonlinear half-car from a YAML file to CSV.
 
-use std::path::PathBuf;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::Arc;
+use std::time::Duration;
 
 use anyhow::Context;
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use halfcar_cli::equilibrium_report::{equilibrium_report, REPORT_ROWS};
-use halfcar_cli::runner::{self, Report};
+use halfcar_cli::partial::{self, Partial};
+use halfcar_cli::runner::{self, Report, Watch};
 use halfcar_cli::table;
 use halfcar_cli::{write, ConfigError, Study};
-use halfcar_core::{Error as CoreError, Method};
+use halfcar_core::sweep::Control;
+use halfcar_core::Method;
+use indicatif::{ProgressBar, ProgressStyle};
 
 /// Ride comfort of an electric vehicle with in-wheel motors, and where its battery should sit.
 #[derive(Debug, Parser)]
@@ -32,9 +38,12 @@ enum Command {
         /// Worker threads (default: all cores). Results do not depend on it.
         #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
         threads: Option<u16>,
-        /// Print nothing but errors.
+        /// Print nothing but errors (no progress bar, no summary).
         #[arg(long, short)]
         quiet: bool,
+        /// Continue an interrupted run from the output directory's results.partial.csv.
+        #[arg(long)]
+        resume: bool,
     },
     /// Print the static equilibrium of a single-case configuration.
     Equilibrium {
@@ -51,10 +60,17 @@ enum Command {
         #[arg(long, short, value_name = "FILE")]
         config: PathBuf,
     },
+    /// Print a shell completion script (e.g. `halfcar completions bash > ~/.local/share/bash-completion/completions/halfcar`).
+    Completions {
+        /// The shell to complete for.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
 }
 
 /// Exit statuses of the interface contract.
 mod status {
+    pub const INTERRUPTED: u8 = 130;
     pub const FAILED_CASES: u8 = 3;
     pub const BAD_INPUT: u8 = 2;
     pub const OTHER: u8 = 1;
@@ -105,22 +121,38 @@ fn dispatch(command: Command) -> Result<u8, Failure> {
             out,
             threads,
             quiet,
-        } => run(&config, out, threads.map(usize::from), quiet),
+            resume,
+        } => run(&config, out, threads.map(usize::from), quiet, resume),
         Command::Equilibrium { config, json } => equilibrium(&config, json),
         Command::Check { config } => check(&config),
+        Command::Completions { shell } => {
+            clap_complete::generate(
+                shell,
+                &mut Cli::command(),
+                "halfcar",
+                &mut std::io::stdout(),
+            );
+            Ok(0)
+        }
     }
 }
 
 fn run(
-    config: &std::path::Path,
+    config: &Path,
     out: Option<PathBuf>,
     threads: Option<usize>,
     quiet: bool,
+    resume: bool,
 ) -> Result<u8, Failure> {
     let study = Study::from_file(config)?;
     let (dir, key) = match out {
         Some(dir) => (dir, "--out"),
         None => (study.output.dir.clone(), "output.dir"),
+    };
+    let previous = if resume {
+        partial::load(&dir, &study).map_err(|e| Failure::BadInput(e.to_string()))?
+    } else {
+        Partial::default()
     };
     write::prepare_dir(&dir).map_err(|e| {
         Failure::BadInput(format!(
@@ -129,9 +161,55 @@ fn run(
             dir.display()
         ))
     })?;
-    let report = runner::run(&study, threads).context("cannot start the worker threads")?;
+
+    // Ctrl-C (or SIGTERM) starts no further case; a second one stops at once.
+    let control = Arc::new(Control::new());
+    let handler = Arc::clone(&control);
+    let _ = ctrlc::set_handler(move || {
+        if handler.is_cancelled() {
+            std::process::exit(i32::from(status::INTERRUPTED));
+        }
+        handler.cancel();
+    });
+    let bar = (!quiet && std::io::stderr().is_terminal() && study.cases.len() > 1).then(|| {
+        let bar = ProgressBar::new(study.cases.len() as u64);
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} cases  {per_sec}  ETA {eta}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        bar
+    });
+    let mut progress = |done: usize, _total: usize| {
+        if let Some(bar) = &bar {
+            bar.set_position(done as u64);
+        }
+    };
+    let watch = Watch {
+        progress: &mut progress,
+        checkpoint_dir: Some(dir.clone()),
+        checkpoint_every: Duration::from_secs(10),
+    };
+    let report = runner::run(&study, threads, &control, previous, watch)
+        .context("cannot start the worker threads")?;
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
+    }
+    if !report.is_complete(&study) {
+        partial::save(&dir, &study, &report.rows, &report.failures)
+            .with_context(|| format!("cannot keep the finished cases in {}", dir.display()))?;
+        eprintln!(
+            "halfcar: interrupted after {} of {} cases; they are kept in {}. Continue with: halfcar run --config {}{} --resume",
+            report.rows.len(),
+            study.cases.len(),
+            dir.join(partial::RESULTS).display(),
+            config.display(),
+            if key == "--out" { format!(" --out {}", dir.display()) } else { String::new() }
+        );
+        return Ok(status::INTERRUPTED);
+    }
     runner::write_outputs(&dir, &study, &report)
         .with_context(|| format!("cannot write the results to {}", dir.display()))?;
+    partial::discard(&dir);
     if !quiet {
         summarise(&study, &report, &dir);
     }
@@ -144,50 +222,40 @@ fn run(
 
 /// The closing lines: cases, failures (with a fix), wall time, where the files are, and the best
 /// battery position of each scenario when the position was swept.
-fn summarise(study: &Study, report: &Report, dir: &std::path::Path) {
+fn summarise(study: &Study, report: &Report, dir: &Path) {
     let failed = report.failed();
     eprintln!(
-        "halfcar: {} case{} ({} failed) in {:.2} s on {} thread{}; results in {}",
+        "halfcar: {} case{} ({} failed{}) in {:.2} s on {} thread{}; results in {}",
         study.cases.len(),
         if study.cases.len() == 1 { "" } else { "s" },
         failed,
+        if report.resumed > 0 {
+            format!(", {} resumed", report.resumed)
+        } else {
+            String::new()
+        },
         report.wall_time.as_secs_f64(),
         report.threads,
         if report.threads == 1 { "" } else { "s" },
         dir.display()
     );
     if failed > 0 {
-        let diverged_rk4 = report
-            .outcomes
-            .iter()
-            .zip(&study.cases)
-            .filter(|(o, c)| {
-                matches!(o, Err(CoreError::Diverged { .. })) && c.solver.method == Method::Rk4
-            })
-            .map(|(_, c)| c.solver.step_s)
-            .fold(None, |m: Option<f64>, h| Some(m.map_or(h, |m| m.max(h))));
-        match diverged_rk4 {
-            Some(h) => eprintln!(
-                "halfcar: RK4 at step {h:e} s is unstable for some cases; use `solver.method: dopri5` or `solver.step_s` <= {:e} (see run.json)",
-                h / 10.0
-            ),
-            None => eprintln!("halfcar: the failed cases and their reasons are listed in run.json"),
-        }
+        eprintln!("halfcar: {}", failure_advice(study, report));
     }
-    if let Some(optimum) = table::optimum(study, &table::rms_values(&report.outcomes)) {
+    if let Some(optimum) = table::optimum(study, &report.rms(study)) {
         if optimum.rows.len() <= 40 {
+            let at = optimum
+                .columns
+                .iter()
+                .position(|c| c == "battery_opt_m")
+                .unwrap_or(0);
             for row in &optimum.rows {
-                let n = row.len();
-                let offset =
-                    usize::from(optimum.columns.last().is_some_and(|c| c == "seat_offset"));
-                let scenario: Vec<String> = optimum.columns[..n - 3 - offset]
+                let scenario: Vec<String> = optimum.columns[..at]
                     .iter()
                     .zip(row)
                     .map(|(c, v)| format!("{c} = {}", v.to_text()))
                     .collect();
-                let best = &row[n - 3 - offset];
-                let rms = &row[n - 2 - offset];
-                if let (Some(best), Some(rms)) = (best.as_f64(), rms.as_f64()) {
+                if let (Some(best), Some(rms)) = (row[at].as_f64(), row[at + 1].as_f64()) {
                     eprintln!(
                         "  best battery position {best} m (RMS {rms:.4} m/s^2){}{}",
                         if scenario.is_empty() { "" } else { " for " },
@@ -197,6 +265,59 @@ fn summarise(study: &Study, report: &Report, dir: &std::path::Path) {
             }
         }
     }
+}
+
+/// What to do about the failed cases, in a vehicle engineer's words.
+fn failure_advice(study: &Study, report: &Report) -> String {
+    let count = |status: &str| {
+        report
+            .failures
+            .iter()
+            .filter(|f| f.status == status)
+            .count()
+    };
+    let mut advice = Vec::new();
+    let diverged_rk4: Vec<f64> = report
+        .failures
+        .iter()
+        .filter(|f| f.status == "diverged" && study.cases[f.case].solver.method == Method::Rk4)
+        .map(|f| study.cases[f.case].solver.step_s)
+        .collect();
+    if let Some(h) = diverged_rk4.iter().copied().reduce(f64::max) {
+        advice.push(format!(
+            "{} case(s) diverged: RK4 step {h:e} s is unstable here; use `solver.method: dopri5` or `solver.step_s` <= {:e}",
+            diverged_rk4.len(),
+            h / 10.0
+        ));
+    }
+    let other_diverged = count("diverged") - diverged_rk4.len();
+    if other_diverged > 0 {
+        advice.push(format!(
+            "{other_diverged} case(s) diverged with Dormand-Prince: the motion grows without bound; check the parameters"
+        ));
+    }
+    if count("max_steps") > 0 {
+        advice.push(format!(
+            "{} case(s) ran out of steps: raise `solver.max_steps` or loosen `solver.rtol`",
+            count("max_steps")
+        ));
+    }
+    if count("step_underflow") > 0 {
+        advice.push(format!(
+            "{} case(s) needed a vanishing step: loosen `solver.rtol` and `solver.atol`",
+            count("step_underflow")
+        ));
+    }
+    if count("no_equilibrium") > 0 {
+        advice.push(format!(
+            "{} case(s) have no static equilibrium: is a spring too soft for its load?",
+            count("no_equilibrium")
+        ));
+    }
+    format!(
+        "{}; every failure and its reason is in run.json",
+        advice.join("; ")
+    )
 }
 
 fn single_case(study: &Study, command: &str) -> Result<halfcar_core::Case, Failure> {
@@ -212,7 +333,7 @@ fn single_case(study: &Study, command: &str) -> Result<halfcar_core::Case, Failu
     Ok(study.cases[0].clone())
 }
 
-fn equilibrium(config: &std::path::Path, as_json: bool) -> Result<u8, Failure> {
+fn equilibrium(config: &Path, as_json: bool) -> Result<u8, Failure> {
     let study = Study::from_file(config)?;
     let case = single_case(&study, "halfcar equilibrium")?;
     let report = equilibrium_report(&case).map_err(|e| Failure::Other(anyhow::anyhow!("{e}")))?;
@@ -234,7 +355,7 @@ fn equilibrium(config: &std::path::Path, as_json: bool) -> Result<u8, Failure> {
     Ok(0)
 }
 
-fn check(config: &std::path::Path) -> Result<u8, Failure> {
+fn check(config: &Path) -> Result<u8, Failure> {
     let study = Study::from_file(config)?;
     let shape: Vec<String> = study
         .axes
@@ -258,7 +379,6 @@ fn check(config: &std::path::Path) -> Result<u8, Failure> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::CommandFactory;
 
     #[test]
     fn the_command_line_definition_is_consistent() {

@@ -15,18 +15,16 @@ pub fn describe(study: &Study, report: &Report) -> Value {
         None => json!(study.cases[0].model.seat_offset.as_str()),
     };
     let failures: Vec<Value> = report
-        .outcomes
+        .failures
         .iter()
-        .enumerate()
-        .filter_map(|(i, o)| o.as_ref().err().map(|e| (i, e)))
-        .map(|(i, e)| {
+        .map(|f| {
             let labels: serde_json::Map<String, Value> = study
                 .axes
                 .iter()
-                .zip(study.labels(i))
+                .zip(study.labels(f.case))
                 .map(|(a, l)| (a.key.clone(), json!(l)))
                 .collect();
-            json!({ "case": i, "values": labels, "status": e.status(), "reason": e.to_string() })
+            json!({ "case": f.case, "values": labels, "status": f.status, "reason": f.reason })
         })
         .collect();
     json!({
@@ -39,6 +37,7 @@ pub fn describe(study: &Study, report: &Report) -> Value {
         "case_count": study.cases.len(),
         "failed_count": report.failed(),
         "threads": report.threads,
+        "resumed_cases": report.resumed,
         "wall_time_s": report.wall_time.as_secs_f64(),
         "failures": failures,
         "resolved": resolved,

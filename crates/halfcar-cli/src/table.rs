@@ -114,40 +114,42 @@ pub fn results(study: &Study, first: usize, outcomes: &[Result<Outcome, CoreErro
     let rows = outcomes
         .iter()
         .enumerate()
-        .map(|(k, outcome)| {
-            let flat = first + k;
-            let index = study.grid.unravel(flat);
-            let mut row: Vec<Cell> = (0..study.axes.len())
-                .map(|a| axis_cell(study, a, index[a]))
-                .collect();
-            match outcome {
-                Ok(o) => {
-                    row.push(Cell::Text("ok".into()));
-                    row.extend([
-                        Cell::Number(o.metrics.seat_acc_rms_m_s2),
-                        Cell::Number(o.metrics.seat_acc_peak_m_s2),
-                        Cell::Number(o.body.cg_m),
-                        Cell::Number(o.body.pitch_inertia_kg_m2),
-                        Cell::Number(o.seat_arm_m),
-                        Cell::Integer(o.stats.steps as i64),
-                        Cell::Integer(o.stats.rhs_evals as i64),
-                    ]);
-                }
-                Err(e) => {
-                    row.push(Cell::Text(e.status().into()));
-                    row.extend(METRIC_COLUMNS.iter().map(|_| Cell::Empty));
-                }
-            }
-            if with_seat {
-                row.push(seat_offset_cell(study));
-            }
-            if with_method {
-                row.push(Cell::Text(study.cases[flat].solver.method.as_str().into()));
-            }
-            row
-        })
+        .map(|(k, outcome)| result_row(study, first + k, outcome))
         .collect();
     Table { columns, rows }
+}
+
+/// The `results.csv` row of case `flat`.
+pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreError>) -> Vec<Cell> {
+    let index = study.grid.unravel(flat);
+    let mut row: Vec<Cell> = (0..study.axes.len())
+        .map(|a| axis_cell(study, a, index[a]))
+        .collect();
+    match outcome {
+        Ok(o) => {
+            row.push(Cell::Text("ok".into()));
+            row.extend([
+                Cell::Number(o.metrics.seat_acc_rms_m_s2),
+                Cell::Number(o.metrics.seat_acc_peak_m_s2),
+                Cell::Number(o.body.cg_m),
+                Cell::Number(o.body.pitch_inertia_kg_m2),
+                Cell::Number(o.seat_arm_m),
+                Cell::Integer(o.stats.steps as i64),
+                Cell::Integer(o.stats.rhs_evals as i64),
+            ]);
+        }
+        Err(e) => {
+            row.push(Cell::Text(e.status().into()));
+            row.extend(METRIC_COLUMNS.iter().map(|_| Cell::Empty));
+        }
+    }
+    if seat_offset_column(study) {
+        row.push(seat_offset_cell(study));
+    }
+    if study.axis("solver.method").is_none() {
+        row.push(Cell::Text(study.cases[flat].solver.method.as_str().into()));
+    }
+    row
 }
 
 /// The seat-acceleration RMS of each case; `None` for a failed one.

@@ -44,15 +44,22 @@ impl Control {
 }
 
 /// As [`run_all`], counting finished cases in `control` and starting no case once it is cancelled:
-/// entry `i` is `None` for a case that never ran.
-pub fn run_controlled(cases: &[Case], control: &Control) -> Vec<Option<Result<Outcome, Error>>> {
+/// entry `i` is `None` for a case that never ran. `on_done(i, &result)` is called from the worker
+/// as soon as case `i` finishes (to checkpoint it, say).
+pub fn run_controlled(
+    cases: &[Case],
+    control: &Control,
+    on_done: impl Fn(usize, &Result<Outcome, Error>) + Sync,
+) -> Vec<Option<Result<Outcome, Error>>> {
     cases
         .par_iter()
-        .map(|case| {
+        .enumerate()
+        .map(|(i, case)| {
             if control.is_cancelled() {
                 return None;
             }
             let outcome = simulate(case);
+            on_done(i, &outcome);
             control.done.fetch_add(1, Ordering::Relaxed);
             Some(outcome)
         })
@@ -68,7 +75,7 @@ mod tests {
         let cases = vec![Case::default(); 3];
         let control = Control::new();
         control.cancel();
-        let out = run_controlled(&cases, &control);
+        let out = run_controlled(&cases, &control, |_, _| {});
         assert!(out.iter().all(Option::is_none));
         assert_eq!(control.done(), 0);
     }

@@ -129,7 +129,8 @@ impl Study {
         let control = Control::new();
         let outcomes = std::thread::scope(
             |scope| -> PyResult<Vec<Option<Result<Outcome, CoreError>>>> {
-                let worker = scope.spawn(|| pool.install(|| run_controlled(cases, &control)));
+                let worker =
+                    scope.spawn(|| pool.install(|| run_controlled(cases, &control, |_, _| {})));
                 let mut reported = None;
                 loop {
                     let finished = worker.is_finished()
