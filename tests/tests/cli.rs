@@ -498,3 +498,86 @@ fn completions_are_printed_for_bash_zsh_and_fish() {
             .stdout(predicates::str::contains("halfcar"));
     }
 }
+
+fn assert_svg(path: &Path) {
+    let text = fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert!(
+        text.starts_with("<svg") && text.trim_end().ends_with("</svg>"),
+        "{}",
+        path.display()
+    );
+    assert!(
+        text.contains("<text"),
+        "{} has no axis labels",
+        path.display()
+    );
+}
+
+#[test]
+fn a_position_sweep_draws_its_figures_and_figures_false_turns_them_off() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(tmp.path(), "small.yaml", SMALL_SWEEP);
+    let out = tmp.path().join("out");
+    halfcar()
+        .args(["run", "-q", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(0);
+    assert_svg(&out.join("rms_vs_position.svg"));
+    assert_svg(&out.join("optimum.svg"));
+    assert!(fs::read_to_string(out.join("rms_vs_position.svg"))
+        .unwrap()
+        .contains("battery position"));
+
+    let off = write_config(
+        tmp.path(),
+        "off.yaml",
+        &format!("{SMALL_SWEEP}output: {{figures: false}}\n"),
+    );
+    let out = tmp.path().join("off");
+    halfcar()
+        .args(["run", "-q", "--config"])
+        .arg(&off)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(0);
+    assert!(!out.join("rms_vs_position.svg").exists());
+    assert!(out.join("results.csv").exists());
+}
+
+#[test]
+fn a_wavelength_sweep_draws_the_optimum_histogram_and_a_history_draws_history_svg() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "waves.yaml",
+        "road: {kind: sine, amplitude_m: 0.02, wavelength_m: [1, 5], length_m: 10}\n\
+         vehicle: {battery: {position_m: [0.5, 1.5]}}\nmodel: {motor_unbalance: false}\nsolver: {method: dopri5}\n",
+    );
+    let out = tmp.path().join("out");
+    halfcar()
+        .args(["run", "-q", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(0);
+    assert_svg(&out.join("optimum_histogram.svg"));
+    let single = write_config(
+        tmp.path(),
+        "one.yaml",
+        "road: {length_m: 2, obstacle_length_m: 2, count: 1}\noutput: {time_history: true}\n",
+    );
+    let out = tmp.path().join("one");
+    halfcar()
+        .args(["run", "-q", "--config"])
+        .arg(&single)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(0);
+    assert_svg(&out.join("history.svg"));
+}

@@ -20,8 +20,10 @@ pub const TOP_LEVEL_KEYS: [&str; 6] = ["vehicle", "model", "road", "speed_kmh", 
 pub struct Output {
     /// Output directory; the command line's `--out` overrides it.
     pub dir: PathBuf,
-    /// For a single case, also write `history.csv`.
+    /// For a single case, also write `history.csv` (and `history.svg`).
     pub time_history: bool,
+    /// Draw the study's figures as SVG next to the CSV files.
+    pub figures: bool,
 }
 
 impl Default for Output {
@@ -29,6 +31,7 @@ impl Default for Output {
         Self {
             dir: PathBuf::from("out"),
             time_history: false,
+            figures: true,
         }
     }
 }

@@ -12,6 +12,7 @@ pub mod yaml;
 pub use config::{Output, Study};
 pub use error::ConfigError;
 pub mod equilibrium_report;
+pub mod figures;
 pub mod partial;
 pub mod run_json;
 pub mod runner;

@@ -215,6 +215,9 @@ pub fn write_outputs(dir: &Path, study: &Study, report: &Report) -> std::io::Res
     if let Some(h) = &report.history {
         csv("history.csv", &table::history(h))?;
     }
+    if study.output.figures {
+        written.extend(crate::figures::draw(dir, study, report)?);
+    }
     let path = dir.join("run.json");
     write::json(&path, &crate::run_json::describe(study, report))?;
     written.push(path);
