@@ -289,10 +289,32 @@ fn parse_road(node: &Node) -> Result<Road, ConfigError> {
     }
 }
 
+/// Lays `over` onto `base` key by key, so that a partly given group keeps the defaults of the keys
+/// it does not give.
+fn merge(base: &mut serde_json::Value, over: serde_json::Value) {
+    match (base, over) {
+        (serde_json::Value::Object(base), serde_json::Value::Object(over)) => {
+            for (key, value) in over {
+                match base.get_mut(&key) {
+                    Some(slot) => merge(slot, value),
+                    None => {
+                        base.insert(key, value);
+                    }
+                }
+            }
+        }
+        (slot, value) => *slot = value,
+    }
+}
+
 fn deserialize_case(document: &Node) -> Result<Case, ConfigError> {
     let mut rest = document.clone();
     let road = take_key(&mut rest, "road");
-    let mut case: Case = deserialize_at(&rest, "")?;
+    let mut defaults = serde_json::to_value(Case::default()).unwrap_or_default();
+    if let serde_json::Value::Object(map) = &mut defaults {
+        map.remove("road");
+    }
+    let mut case: Case = deserialize_over(&rest, "", Some(defaults))?;
     if let Some(road) = road {
         case.road = parse_road(&road)?;
     }
@@ -305,7 +327,22 @@ fn deserialize_at<T: serde::de::DeserializeOwned>(
     node: &Node,
     prefix: &str,
 ) -> Result<T, ConfigError> {
-    let json = node.to_json();
+    deserialize_over(node, prefix, None)
+}
+
+/// As [`deserialize_at`], with `node` laid over the `defaults` document first.
+fn deserialize_over<T: serde::de::DeserializeOwned>(
+    node: &Node,
+    prefix: &str,
+    defaults: Option<serde_json::Value>,
+) -> Result<T, ConfigError> {
+    let json = match defaults {
+        Some(mut base) => {
+            merge(&mut base, node.to_json());
+            base
+        }
+        None => node.to_json(),
+    };
     serde_path_to_error::deserialize::<_, T>(&json).map_err(|e| {
         let inner = e.inner().to_string();
         let relative = e.path().to_string();
@@ -420,7 +457,18 @@ fn core_error(document: &Node, error: CoreError) -> ConfigError {
                 format!("{value} is invalid: it must be {expected}"),
             )
         }
-        other => ConfigError::new("", document.location, other.to_string()),
+        other => {
+            let path = other.path().unwrap_or_default().to_owned();
+            let segments: Vec<&str> = path.split('.').collect();
+            let location = document.deepest(&segments).location.or(document.location);
+            let message = other.to_string();
+            let message = message
+                .strip_prefix(&format!("{path} = "))
+                .or_else(|| message.strip_prefix(&format!("{path} ")))
+                .unwrap_or(&message)
+                .to_owned();
+            ConfigError::new(path, location, message)
+        }
     }
 }
 
@@ -503,6 +551,55 @@ mod tests {
         assert_eq!(study.cases.len(), 4);
         assert_eq!(study.labels(2), ["waves", "30"]);
         assert_eq!(study.cases[2].road.name(), Some("waves"));
+    }
+
+    #[test]
+    fn a_partly_given_group_keeps_the_defaults_of_the_rest() {
+        let study = Study::from_yaml(
+            "vehicle:\n  front:\n    suspension:\n      spring: {linear: 50000}\n",
+            "c.yaml",
+        )
+        .unwrap();
+        let front = &study.cases[0].vehicle.front.suspension;
+        assert_eq!(front.spring.linear, 50000.0);
+        assert_eq!(front.spring.cubic, 12000.0);
+        assert_eq!(
+            front.damper,
+            Case::default().vehicle.front.suspension.damper
+        );
+        assert_eq!(study.cases[0].vehicle.rear, Case::default().vehicle.rear);
+    }
+
+    #[test]
+    fn a_softening_spring_is_rejected_unless_allowed() {
+        let text = "vehicle:\n  seat:\n    spring: {linear: 19000, cubic: -90000}\n";
+        let err = Study::from_yaml(text, "c.yaml").unwrap_err();
+        assert_eq!(err.path, "vehicle.seat.spring.cubic");
+        assert!(err.message.contains("allow_softening"), "{err}");
+        let allowed = format!("{text}model: {{allow_softening: true}}\n");
+        assert!(Study::from_yaml(&allowed, "c.yaml").is_ok());
+        // A mild softening term that stays stiff over the reachable deflections is fine.
+        assert!(Study::from_yaml(
+            "vehicle:\n  seat:\n    spring: {linear: 19000, cubic: -3800}\n",
+            "c.yaml"
+        )
+        .is_ok());
+    }
+
+    #[test]
+    fn an_rk4_step_too_coarse_for_the_road_is_rejected_with_the_limit() {
+        let err = Study::from_yaml(
+            "road: {kind: sine, wavelength_m: 0.01}\nspeed_kmh: 120\n",
+            "c.yaml",
+        )
+        .unwrap_err();
+        assert_eq!(err.path, "solver.step_s");
+        assert!(err.message.contains("step_s <= 3.0000e-5"), "{err}");
+        assert!(Study::from_yaml(
+            "road: {kind: sine, wavelength_m: 0.01}\nspeed_kmh: 120\nsolver: {method: dopri5}\n",
+            "c.yaml"
+        )
+        .is_ok());
     }
 
     #[test]

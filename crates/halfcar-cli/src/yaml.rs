@@ -27,7 +27,17 @@ pub fn parse(text: &str) -> Result<Node, ConfigError> {
             Some(cut) if message[cut..].contains(", column ") => message[..cut].to_owned(),
             _ => message,
         };
-        ConfigError::new("", location, message)
+        // A duplicate is the user's slip, not a library setting to change.
+        let (path, message) = match message.strip_prefix("duplicate mapping key: ") {
+            Some(rest) => {
+                let key = rest.split(',').next().unwrap_or(rest).trim().to_owned();
+                let message =
+                    "this key is given twice in the same mapping; give each key once".to_owned();
+                (key, message)
+            }
+            None => (String::new(), message),
+        };
+        ConfigError::new(path, location, message)
     })?;
     Ok(match node.value {
         Value::Null => Node {

@@ -14,6 +14,31 @@ pub enum Error {
         /// What a valid value is, in words (`a finite number > 0`).
         expected: &'static str,
     },
+    /// A spring with a negative cubic term loses all stiffness within the deflections the study can
+    /// reach (its force stops growing with deflection).
+    #[error("{path} = {cubic} softens the spring to zero stiffness at |δ| = {zero_stiffness_at_m:.3} m, within the {reach_m:.3} m this study can reach (static load plus three road heights); use a cubic term >= {minimum:.6e}, or set model.allow_softening: true")]
+    SofteningSpring {
+        /// Dotted key of the cubic term.
+        path: String,
+        /// The cubic stiffness, N/m³.
+        cubic: f64,
+        /// Deflection at which the tangent stiffness reaches zero, m.
+        zero_stiffness_at_m: f64,
+        /// Deflection the study may reach, m.
+        reach_m: f64,
+        /// The most negative cubic term that stays stiff over that reach, N/m³.
+        minimum: f64,
+    },
+    /// The RK4 step is too coarse to resolve the road's shortest feature.
+    #[error("solver.step_s = {step_s} is too coarse for this road: its shortest feature passes in {feature_s:.4e} s; use solver.step_s <= {limit_s:.4e} (ten steps per feature) or solver.method: dopri5")]
+    StepTooCoarse {
+        /// The step, s.
+        step_s: f64,
+        /// Time the shortest road feature takes to pass, s.
+        feature_s: f64,
+        /// The largest step that resolves it, s.
+        limit_s: f64,
+    },
     /// Newton's method for the static equilibrium (spec §5) did not converge.
     #[error("static equilibrium did not converge: residual {residual:.3e} N after {iterations} Newton iterations")]
     EquilibriumNotConverged {
@@ -51,10 +76,23 @@ pub enum Error {
 }
 
 impl Error {
+    /// The dotted key of the parameter an input error is about; `None` for a numerical failure.
+    pub fn path(&self) -> Option<&str> {
+        match self {
+            Error::InvalidParameter { path, .. } | Error::SofteningSpring { path, .. } => {
+                Some(path)
+            }
+            Error::StepTooCoarse { .. } => Some("solver.step_s"),
+            _ => None,
+        }
+    }
+
     /// Short machine-readable name of a failure, as written to the `status` column.
     pub fn status(&self) -> &'static str {
         match self {
-            Error::InvalidParameter { .. } => "invalid",
+            Error::InvalidParameter { .. }
+            | Error::SofteningSpring { .. }
+            | Error::StepTooCoarse { .. } => "invalid",
             Error::EquilibriumNotConverged { .. } => "no_equilibrium",
             Error::Diverged { .. } => "diverged",
             Error::MaxSteps { .. } => "max_steps",

@@ -93,6 +93,9 @@ pub struct ModelOptions {
     pub seat_offset: SeatOffset,
     /// Whether the in-wheel motors' rotating unbalance excites the motors (spec §4).
     pub motor_unbalance: bool,
+    /// Accept springs whose negative cubic term softens them to zero stiffness within the study's
+    /// reach (off by default: such a spring snaps through, which is rarely what was meant).
+    pub allow_softening: bool,
 }
 
 impl Default for ModelOptions {
@@ -100,6 +103,7 @@ impl Default for ModelOptions {
         Self {
             seat_offset: SeatOffset::Signed,
             motor_unbalance: true,
+            allow_softening: false,
         }
     }
 }

@@ -111,6 +111,22 @@ impl Road {
         }
     }
 
+    /// The largest height the road lifts a tyre by, m (`h` or `|A|`).
+    pub fn height_scale_m(&self) -> f64 {
+        match self {
+            Road::SineSquared(r) => r.height_m.abs(),
+            Road::Sine(r) => r.amplitude_m.abs(),
+        }
+    }
+
+    /// The length of the road's shortest feature, m: one obstacle (`L_o / N`) or one wavelength.
+    pub fn shortest_feature_m(&self) -> f64 {
+        match self {
+            Road::SineSquared(r) => r.obstacle_length_m / f64::from(r.count.max(1)),
+            Road::Sine(r) => r.wavelength_m,
+        }
+    }
+
     /// Total road length `L`, m.
     pub fn length_m(&self) -> f64 {
         match self {

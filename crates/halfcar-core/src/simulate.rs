@@ -107,12 +107,85 @@ impl Case {
         positive(&join("solver", "step_s"), self.solver.step_s)?;
         positive(&join("solver", "rtol"), self.solver.rtol)?;
         positive(&join("solver", "atol"), self.solver.atol)?;
+        if !self.model.allow_softening {
+            self.check_softening()?;
+        }
+        if self.solver.method == Method::Rk4 {
+            // Ten steps per passing feature: fewer cannot follow the input, let alone its effect.
+            let feature_s = self.road.shortest_feature_m() / self.speed_m_s();
+            let limit_s = feature_s / 10.0;
+            if self.solver.step_s > limit_s {
+                return Err(Error::StepTooCoarse {
+                    step_s: self.solver.step_s,
+                    feature_s,
+                    limit_s,
+                });
+            }
+        }
         if self.solver.max_steps == 0 {
             return Err(Error::InvalidParameter {
                 path: "solver.max_steps".into(),
                 value: 0.0,
                 expected: "a whole number >= 1",
             });
+        }
+        Ok(())
+    }
+
+    /// Every spring with a negative cubic term must keep a positive tangent stiffness
+    /// `k + 3 k₃ δ² > 0` over the deflections this case can reach, taken as the static deflection
+    /// under the whole weight the spring can carry plus three road heights.
+    fn check_softening(&self) -> Result<(), Error> {
+        let v = &self.vehicle;
+        let g = v.gravity_m_s2;
+        let sprung = (v.chassis.mass_kg + v.battery.mass_kg + v.seat.mass_kg) * g;
+        let road = 3.0 * self.road.height_scale_m();
+        let mut springs = vec![("vehicle.seat.spring", &v.seat.spring, v.seat.mass_kg * g)];
+        for (name, axle) in [("front", &v.front), ("rear", &v.rear)] {
+            let unsprung = (axle.unsprung_mass_kg + axle.motor.mass_kg) * g;
+            springs.push((
+                if name == "front" {
+                    "vehicle.front.suspension.spring"
+                } else {
+                    "vehicle.rear.suspension.spring"
+                },
+                &axle.suspension.spring,
+                sprung,
+            ));
+            springs.push((
+                if name == "front" {
+                    "vehicle.front.tire.spring"
+                } else {
+                    "vehicle.rear.tire.spring"
+                },
+                &axle.tire.spring,
+                sprung + unsprung,
+            ));
+            springs.push((
+                if name == "front" {
+                    "vehicle.front.motor.isolator.spring"
+                } else {
+                    "vehicle.rear.motor.isolator.spring"
+                },
+                &axle.motor.isolator.spring,
+                axle.motor.mass_kg * g,
+            ));
+        }
+        for (path, spring, load) in springs {
+            if spring.cubic >= 0.0 {
+                continue;
+            }
+            let reach = load / spring.linear + road;
+            let zero_at = (spring.linear / (-3.0 * spring.cubic)).sqrt();
+            if zero_at <= reach {
+                return Err(Error::SofteningSpring {
+                    path: format!("{path}.cubic"),
+                    cubic: spring.cubic,
+                    zero_stiffness_at_m: zero_at,
+                    reach_m: reach,
+                    minimum: -spring.linear / (3.0 * reach * reach),
+                });
+            }
         }
         Ok(())
     }

@@ -1,0 +1,3 @@
+vehicle:
+  battery:
+    position_m: .inf

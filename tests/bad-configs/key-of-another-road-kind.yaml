@@ -1,0 +1,3 @@
+road:
+  kind: sine
+  height_m: 0.1

@@ -1,0 +1,2 @@
+vehicel:
+  wheelbase_m: 2.7

@@ -1,0 +1,3 @@
+vehicle:
+  seat:
+    mass_kg: .nan

@@ -1,0 +1,4 @@
+vehicle:
+  front:
+    motor:
+      isolator: {damper: {cubic: -1}}

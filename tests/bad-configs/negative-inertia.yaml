@@ -1,0 +1,2 @@
+vehicle:
+  chassis: {pitch_inertia_kg_m2: -10}

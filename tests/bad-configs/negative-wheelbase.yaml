@@ -1,0 +1,2 @@
+vehicle:
+  wheelbase_m: -2.7

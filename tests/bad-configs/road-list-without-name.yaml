@@ -1,0 +1,3 @@
+road:
+  - {kind: sine, amplitude_m: 0.01}
+  - {name: b, kind: sine}

@@ -1,0 +1,2 @@
+road: {kind: sine, wavelength_m: 0.01}
+speed_kmh: 120

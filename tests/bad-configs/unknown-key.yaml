@@ -1,0 +1,2 @@
+vehicle:
+  wheelbase: 2.7

@@ -1,0 +1,2 @@
+road:
+  kind: sinus

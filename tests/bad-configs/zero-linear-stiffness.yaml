@@ -1,0 +1,3 @@
+vehicle:
+  rear:
+    tire: {spring: {linear: 0}}

@@ -1,0 +1,2 @@
+vehicle:
+  chassis: {mass_kg: 0}

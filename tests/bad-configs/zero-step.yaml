@@ -1,0 +1,1 @@
+solver: {step_s: 0}

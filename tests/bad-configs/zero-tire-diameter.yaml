@@ -1,0 +1,3 @@
+vehicle:
+  front:
+    tire: {diameter_m: 0}
