@@ -237,7 +237,8 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
         Some(h) => h.min(span),
         None => initial_step(system, t, &y, &k1, span, opts, &mut stats),
     };
-    let mut err_old = 1e-4_f64;
+    // err_old^β of the PI controller, updated on acceptance only (powf is not cheap).
+    let mut err_old_beta = 1e-4_f64.powf(BETA);
     let ends = breakpoints
         .iter()
         .copied()
@@ -282,10 +283,10 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
             }
             // PI controller with Lund stabilisation: fac = err^α / err_old^β, bounded, with safety.
             let fac11 = err.powf(ALPHA);
-            let fac = (fac11 / err_old.powf(BETA) / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+            let fac = (fac11 / err_old_beta / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
             let mut h_new = h / fac;
             if err <= 1.0 {
-                err_old = err.max(1e-4);
+                err_old_beta = err.max(1e-4).powf(BETA);
                 stats.accepted += 1;
                 k1 = k7;
                 y = y1;

@@ -137,7 +137,7 @@ impl Unbalance {
         }
     }
 
-    #[inline(always)]
+    #[inline]
     fn force(&self, t: f64) -> f64 {
         if self.amplitude_n == 0.0 {
             0.0
@@ -145,6 +145,28 @@ impl Unbalance {
             self.amplitude_n * (self.omega_rad_s * t).sin()
         }
     }
+}
+
+/// `(sin θ, cos θ)`, by their Taylor polynomials for the small pitch angles a car body sees
+/// (|θ| ≤ 0.2 rad: the truncation, below 10⁻¹⁸, is far under an ulp) and by the library beyond.
+#[inline(always)]
+pub fn small_angle_sin_cos(theta: f64) -> (f64, f64) {
+    if theta.abs() > 0.2 {
+        return theta.sin_cos();
+    }
+    let x2 = theta * theta;
+    // sin θ = θ (1 − θ²/3! + θ⁴/5! − … − θ¹⁰/11!), cos θ = 1 − θ²/2! + … + θ¹²/12!
+    let sin = theta
+        * (1.0
+            + x2 * (-1.0 / 6.0
+                + x2 * (1.0 / 120.0
+                    + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362_880.0 + x2 * (-1.0 / 39_916_800.0))))));
+    let cos = 1.0
+        + x2 * (-0.5
+            + x2 * (1.0 / 24.0
+                + x2 * (-1.0 / 720.0
+                    + x2 * (1.0 / 40_320.0 + x2 * (-1.0 / 3_628_800.0 + x2 * (1.0 / 479_001_600.0))))));
+    (sin, cos)
 }
 
 /// Deflections of the seven pairs (spec §3), m.
@@ -257,6 +279,21 @@ impl HalfCar {
         }
     }
 
+    /// The rear and front unbalance forces at `t`: one sine for both when the wheels turn alike.
+    #[inline(always)]
+    fn unbalance_forces(&self, t: f64) -> (f64, f64) {
+        let (r, f) = (&self.rear_unbalance, &self.front_unbalance);
+        if r.omega_rad_s == f.omega_rad_s {
+            if r.amplitude_n == 0.0 && f.amplitude_n == 0.0 {
+                return (0.0, 0.0);
+            }
+            let s = (r.omega_rad_s * t).sin();
+            (r.amplitude_n * s, f.amplitude_n * s)
+        } else {
+            (r.force(t), f.force(t))
+        }
+    }
+
     /// The lumped body (spec §2).
     pub fn body(&self) -> &BodyProperties {
         &self.body
@@ -305,7 +342,7 @@ impl HalfCar {
     pub fn derivative(&self, t: f64, x: &State, road: &RoadInput) -> State {
         let q = &x.as_slice()[..7];
         let v = &x.as_slice()[7..];
-        let (sin_theta, cos_theta) = x[dof::PITCH].sin_cos();
+        let (sin_theta, cos_theta) = small_angle_sin_cos(x[dof::PITCH]);
         let d = self.deflections(q, sin_theta, road);
 
         // Rates: the time derivatives of the deflections (spec §3).
@@ -328,9 +365,10 @@ impl HalfCar {
         let f_st = self.seat.force(d.seat, r_st);
 
         let g = self.g;
+        let (unbalance_rear, unbalance_front) = self.unbalance_forces(t);
         // Equations of motion, spec §4.
-        let a_mr = (-f_mr + self.rear_unbalance.force(t)) * self.inv_m_rear_motor - g;
-        let a_mf = (-f_mf + self.front_unbalance.force(t)) * self.inv_m_front_motor - g;
+        let a_mr = (-f_mr + unbalance_rear) * self.inv_m_rear_motor - g;
+        let a_mf = (-f_mf + unbalance_front) * self.inv_m_front_motor - g;
         let a_ur = (f_sr + f_mr - f_tr) * self.inv_m_rear_unsprung - g;
         let a_uf = (f_sf + f_mf - f_tf) * self.inv_m_front_unsprung - g;
         let a_s = -f_st * self.inv_m_seat - g;
@@ -350,7 +388,7 @@ impl HalfCar {
         let masses = self.masses();
         let q = &x.as_slice()[..7];
         let kinetic: f64 = (0..7).map(|i| 0.5 * masses[i] * x[7 + i] * x[7 + i]).sum();
-        let d = self.deflections(q, x[dof::PITCH].sin(), &RoadInput::default());
+        let d = self.deflections(q, small_angle_sin_cos(x[dof::PITCH]).0, &RoadInput::default());
         let springs: [(&Spring, f64); 7] = [
             (&self.rear_suspension.spring, d.rear_suspension),
             (&self.front_suspension.spring, d.front_suspension),
@@ -363,5 +401,22 @@ impl HalfCar {
         let elastic: f64 = springs.iter().map(|(s, delta)| s.energy(*delta)).sum();
         let gravity: f64 = (0..6).map(|i| masses[i] * q[i]).sum::<f64>() * self.g;
         kinetic + elastic + gravity
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn small_angle_sin_cos_agrees_with_the_library_to_an_ulp() {
+        for k in -2000..=2000 {
+            let theta = k as f64 * 1e-4 + 1.234e-7;
+            let (s, c) = small_angle_sin_cos(theta);
+            let (s_ref, c_ref) = theta.sin_cos();
+            assert!((s - s_ref).abs() <= 2.0 * f64::EPSILON * s_ref.abs(), "sin {theta}");
+            assert!((c - c_ref).abs() <= 2.0 * f64::EPSILON, "cos {theta}");
+        }
+        assert_eq!(small_angle_sin_cos(0.7), 0.7f64.sin_cos());
     }
 }

@@ -169,6 +169,8 @@ pub struct RoadSignal {
     shape: Shape,
     delay_s: f64,
     duration_s: f64,
+    /// `(cos Ωτ, sin Ωτ)`: the rear axle's phase lag.
+    lag: (f64, f64),
 }
 
 impl RoadSignal {
@@ -187,10 +189,16 @@ impl RoadSignal {
                 omega: 2.0 * std::f64::consts::PI * speed_m_s / r.wavelength_m,
             },
         };
+        let delay_s = wheelbase_m / speed_m_s;
+        let omega = match shape {
+            Shape::SineSquared { omega, .. } | Shape::Sine { omega, .. } => omega,
+        };
+        let (sin_lag, cos_lag) = (omega * delay_s).sin_cos();
         Self {
             shape,
-            delay_s: wheelbase_m / speed_m_s,
+            delay_s,
             duration_s: road.length_m() / speed_m_s,
+            lag: (cos_lag, sin_lag),
         }
     }
 
@@ -204,40 +212,54 @@ impl RoadSignal {
         self.delay_s
     }
 
-    /// Height and rate of the road under a tyre that reached the road's start `t` seconds ago.
+    /// Both axles' inputs at time `t`.
+    ///
+    /// Both profiles share one frequency, so one `sin_cos` serves both axles: the rear's phase is the
+    /// front's rotated back by `Ω τ` (precomputed), `sin(a − b) = sin a cos b − cos a sin b`.
     #[inline(always)]
-    fn profile(&self, t: f64) -> (f64, f64) {
+    pub fn at(&self, t: f64) -> RoadInput {
+        let (cos_lag, sin_lag) = self.lag;
         match self.shape {
             Shape::SineSquared {
                 half_height,
                 omega,
                 t_end,
             } => {
-                if (0.0..t_end).contains(&t) {
-                    let (s, c) = (omega * t).sin_cos();
-                    // u = h sin²(Ωt/2), u̇ = (hΩ/2) sin Ωt (spec §6).
-                    (half_height * (1.0 - c), half_height * omega * s)
-                } else {
-                    (0.0, 0.0)
+                let t_rear = t - self.delay_s;
+                let front_on = (0.0..t_end).contains(&t);
+                let rear_on = (0.0..t_end).contains(&t_rear);
+                if !front_on && !rear_on {
+                    return RoadInput::default();
+                }
+                let (s, c) = (omega * t).sin_cos();
+                let (s_rear, c_rear) = (s * cos_lag - c * sin_lag, c * cos_lag + s * sin_lag);
+                // u = h sin²(Ωt/2) = (h/2)(1 − cos Ωt), u̇ = (hΩ/2) sin Ωt (spec §6).
+                let on = |on: bool, s: f64, c: f64| {
+                    if on {
+                        (half_height * (1.0 - c), half_height * omega * s)
+                    } else {
+                        (0.0, 0.0)
+                    }
+                };
+                let (front, front_rate) = on(front_on, s, c);
+                let (rear, rear_rate) = on(rear_on, s_rear, c_rear);
+                RoadInput {
+                    front,
+                    front_rate,
+                    rear,
+                    rear_rate,
                 }
             }
             Shape::Sine { amplitude, omega } => {
                 let (s, c) = (omega * t).sin_cos();
-                (amplitude * s, amplitude * omega * c)
+                let (s_rear, c_rear) = (s * cos_lag - c * sin_lag, c * cos_lag + s * sin_lag);
+                RoadInput {
+                    front: amplitude * s,
+                    front_rate: amplitude * omega * c,
+                    rear: amplitude * s_rear,
+                    rear_rate: amplitude * omega * c_rear,
+                }
             }
-        }
-    }
-
-    /// Both axles' inputs at time `t`.
-    #[inline(always)]
-    pub fn at(&self, t: f64) -> RoadInput {
-        let (front, front_rate) = self.profile(t);
-        let (rear, rear_rate) = self.profile(t - self.delay_s);
-        RoadInput {
-            front,
-            front_rate,
-            rear,
-            rear_rate,
         }
     }
 

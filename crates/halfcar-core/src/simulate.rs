@@ -230,14 +230,22 @@ struct RideWithQuadrature<'a>(Ride<'a>);
 impl OdeSystem<15> for RideWithQuadrature<'_> {
     #[inline(always)]
     fn rhs(&self, t: f64, y: &SVector<f64, 15>) -> SVector<f64, 15> {
-        let x = y.fixed_rows::<14>(0).into_owned();
-        let dx = self.0.rhs(t, &x);
+        let dx = self.0.rhs(t, &head(y));
         let a = dx[SEAT_ACCELERATION];
         let mut out = SVector::<f64, 15>::zeros();
-        out.fixed_rows_mut::<14>(0).copy_from(&dx);
+        out.as_mut_slice()[..14].copy_from_slice(dx.as_slice());
         out[14] = a * a;
         out
     }
+}
+
+/// The 14 vehicle states of the quadrature-augmented vector (a plain copy: nalgebra's view
+/// conversion goes through an iterator, which costs more than the derivative's arithmetic).
+#[inline(always)]
+fn head(y: &SVector<f64, 15>) -> State {
+    let mut x = State::zeros();
+    x.as_mut_slice().copy_from_slice(&y.as_slice()[..14]);
+    x
 }
 
 /// What one simulated case produced.
@@ -264,8 +272,15 @@ pub struct Sample<'a> {
     pub state: &'a State,
     /// Their derivative; the accelerations are its last seven entries.
     pub derivative: &'a State,
-    /// The road under both tyres.
-    pub road: RoadInput,
+    /// The road signal, for [`Sample::road`].
+    pub signal: &'a RoadSignal,
+}
+
+impl Sample<'_> {
+    /// The road under both tyres at this sample (computed on request: most observers never ask).
+    pub fn road(&self) -> RoadInput {
+        self.signal.at(self.t)
+    }
 }
 
 /// Simulates `case` from its static equilibrium over the whole road and returns its metrics.
@@ -301,7 +316,7 @@ pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Resul
                         t,
                         state: x,
                         derivative: dx,
-                        road: road.at(t),
+                        signal: &road,
                     });
                 },
             )?;
@@ -324,14 +339,13 @@ pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Resul
                 &breakpoints,
                 &options,
                 |t, y, dy| {
-                    let x = y.fixed_rows::<14>(0).into_owned();
-                    let dx = dy.fixed_rows::<14>(0).into_owned();
+                    let (x, dx) = (head(y), head(dy));
                     seat.add(dx[SEAT_ACCELERATION]);
                     observe(&Sample {
                         t,
                         state: &x,
                         derivative: &dx,
-                        road: road.at(t),
+                        signal: &road,
                     });
                 },
             )?;
@@ -372,7 +386,7 @@ pub fn simulate_with_history(case: &Case) -> Result<(Outcome, History), Error> {
         history
             .accelerations
             .push(s.derivative.fixed_rows::<7>(dof::VELOCITY).into_owned());
-        history.road.push(s.road);
+        history.road.push(s.road());
     })?;
     Ok((outcome, history))
 }

@@ -231,12 +231,8 @@ impl Study {
                     t.push(s.t);
                     states.extend(s.state.iter());
                     accelerations.extend(s.derivative.iter().skip(dof::VELOCITY));
-                    road.extend([
-                        s.road.front,
-                        s.road.rear,
-                        s.road.front_rate,
-                        s.road.rear_rate,
-                    ]);
+                    let r = s.road();
+                    road.extend([r.front, r.rear, r.front_rate, r.rear_rate]);
                 })
             })
             .map_err(|e| simulation_error(py, &e))?;
