@@ -165,7 +165,8 @@ pub fn small_angle_sin_cos(theta: f64) -> (f64, f64) {
         + x2 * (-0.5
             + x2 * (1.0 / 24.0
                 + x2 * (-1.0 / 720.0
-                    + x2 * (1.0 / 40_320.0 + x2 * (-1.0 / 3_628_800.0 + x2 * (1.0 / 479_001_600.0))))));
+                    + x2 * (1.0 / 40_320.0
+                        + x2 * (-1.0 / 3_628_800.0 + x2 * (1.0 / 479_001_600.0))))));
     (sin, cos)
 }
 
@@ -388,7 +389,11 @@ impl HalfCar {
         let masses = self.masses();
         let q = &x.as_slice()[..7];
         let kinetic: f64 = (0..7).map(|i| 0.5 * masses[i] * x[7 + i] * x[7 + i]).sum();
-        let d = self.deflections(q, small_angle_sin_cos(x[dof::PITCH]).0, &RoadInput::default());
+        let d = self.deflections(
+            q,
+            small_angle_sin_cos(x[dof::PITCH]).0,
+            &RoadInput::default(),
+        );
         let springs: [(&Spring, f64); 7] = [
             (&self.rear_suspension.spring, d.rear_suspension),
             (&self.front_suspension.spring, d.front_suspension),
@@ -414,7 +419,10 @@ mod tests {
             let theta = k as f64 * 1e-4 + 1.234e-7;
             let (s, c) = small_angle_sin_cos(theta);
             let (s_ref, c_ref) = theta.sin_cos();
-            assert!((s - s_ref).abs() <= 2.0 * f64::EPSILON * s_ref.abs(), "sin {theta}");
+            assert!(
+                (s - s_ref).abs() <= 2.0 * f64::EPSILON * s_ref.abs(),
+                "sin {theta}"
+            );
             assert!((c - c_ref).abs() <= 2.0 * f64::EPSILON, "cos {theta}");
         }
         assert_eq!(small_angle_sin_cos(0.7), 0.7f64.sin_cos());

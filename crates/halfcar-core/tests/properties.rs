@@ -2,7 +2,9 @@
 
 use halfcar_core::model::dof;
 use halfcar_core::simulate::Ride;
-use halfcar_core::{equilibrium, rk4, sweep, Case, Damper, Road, RoadInput, SeatOffset, SineRoad, Spring, State};
+use halfcar_core::{
+    equilibrium, rk4, sweep, Case, Damper, Road, RoadInput, SeatOffset, SineRoad, Spring, State,
+};
 use proptest::prelude::*;
 
 /// A valid vehicle: every mass, inertia and stiffness within a factor of about two of the
@@ -13,26 +15,43 @@ fn vehicle_case() -> impl Strategy<Value = Case> {
         (0.5..2.0f64, 0.5..2.0f64, 0.0..2.0f64, 0.0..2.0f64),
         (-0.4..3.1f64, 0.5..2.0f64, any::<bool>()),
     )
-        .prop_map(|((mass, inertia, suspension, tire), (seat, isolator, cubic, damping), (battery, unsprung, thesis))| {
-            let mut case = Case::default();
-            let v = &mut case.vehicle;
-            v.chassis.mass_kg *= mass;
-            v.chassis.pitch_inertia_kg_m2 *= inertia;
-            v.battery.position_m = battery;
-            v.seat.spring = Spring::new(v.seat.spring.linear * seat, v.seat.spring.cubic * cubic);
-            v.seat.damper = Damper::new(v.seat.damper.linear * damping, v.seat.damper.cubic * damping);
-            for axle in [&mut v.front, &mut v.rear] {
-                axle.unsprung_mass_kg *= unsprung;
-                let s = &mut axle.suspension;
-                s.spring = Spring::new(s.spring.linear * suspension, s.spring.cubic * cubic);
-                s.damper = Damper::new(s.damper.linear * damping, s.damper.cubic * damping);
-                axle.tire.spring = Spring::new(axle.tire.spring.linear * tire, axle.tire.spring.cubic * cubic);
-                let i = &mut axle.motor.isolator;
-                i.spring = Spring::new(i.spring.linear * isolator, i.spring.cubic * cubic);
-            }
-            case.model.seat_offset = if thesis { SeatOffset::Thesis } else { SeatOffset::Signed };
-            case
-        })
+        .prop_map(
+            |(
+                (mass, inertia, suspension, tire),
+                (seat, isolator, cubic, damping),
+                (battery, unsprung, thesis),
+            )| {
+                let mut case = Case::default();
+                let v = &mut case.vehicle;
+                v.chassis.mass_kg *= mass;
+                v.chassis.pitch_inertia_kg_m2 *= inertia;
+                v.battery.position_m = battery;
+                v.seat.spring =
+                    Spring::new(v.seat.spring.linear * seat, v.seat.spring.cubic * cubic);
+                v.seat.damper = Damper::new(
+                    v.seat.damper.linear * damping,
+                    v.seat.damper.cubic * damping,
+                );
+                for axle in [&mut v.front, &mut v.rear] {
+                    axle.unsprung_mass_kg *= unsprung;
+                    let s = &mut axle.suspension;
+                    s.spring = Spring::new(s.spring.linear * suspension, s.spring.cubic * cubic);
+                    s.damper = Damper::new(s.damper.linear * damping, s.damper.cubic * damping);
+                    axle.tire.spring = Spring::new(
+                        axle.tire.spring.linear * tire,
+                        axle.tire.spring.cubic * cubic,
+                    );
+                    let i = &mut axle.motor.isolator;
+                    i.spring = Spring::new(i.spring.linear * isolator, i.spring.cubic * cubic);
+                }
+                case.model.seat_offset = if thesis {
+                    SeatOffset::Thesis
+                } else {
+                    SeatOffset::Signed
+                };
+                case
+            },
+        )
 }
 
 fn flat(case: &mut Case) {
