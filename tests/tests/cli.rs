@@ -581,3 +581,21 @@ fn a_wavelength_sweep_draws_the_optimum_histogram_and_a_history_draws_history_sv
         .code(0);
     assert_svg(&out.join("history.svg"));
 }
+
+#[test]
+fn an_output_directory_that_cannot_be_created_is_bad_input_and_nothing_runs() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(tmp.path(), "small.yaml", SMALL_SWEEP);
+    let blocker = tmp.path().join("a-file");
+    fs::write(&blocker, "not a directory").unwrap();
+    halfcar()
+        .args(["run", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(blocker.join("out"))
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains(
+            "`--out`: cannot write to the output directory",
+        ));
+}
