@@ -12,6 +12,7 @@ the battery's position along the wheelbase, the speed and the road.
 Every number comes from the Rust core; configurations are read by the command line's own loader.
 """
 
+from . import comfort
 from ._api import Failure, Results, Simulation, equilibrium, run, simulate
 from ._errors import ConfigError, HalfcarError, SimulationError
 from ._halfcar import __version__
@@ -23,6 +24,7 @@ __all__ = [
     "Results",
     "Simulation",
     "SimulationError",
+    "comfort",
     "__version__",
     "equilibrium",
     "run",

@@ -1,10 +1,13 @@
 """The native half of halfcar (private: use the ``halfcar`` package)."""
 
-from typing import Any, Callable, Dict, List, Optional, Tuple
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+import numpy.typing as npt
 
 from typing_extensions import final
 
-__all__ = ["Study", "__version__", "load_dict", "load_path", "load_yaml"]
+__all__ = ["Study", "__version__", "comfort_metrics", "load_dict", "load_path", "load_yaml", "weighting_wk"]
 __version__: str
 
 @final
@@ -32,3 +35,5 @@ class Study:
 def load_path(path: str) -> Study: ...
 def load_yaml(text: str, source_name: str = "<string>") -> Study: ...
 def load_dict(config: Dict[str, Any]) -> Study: ...
+def weighting_wk(signal: Sequence[float], fs: float) -> npt.NDArray[np.float64]: ...
+def comfort_metrics(signal: Sequence[float], fs: float) -> Dict[str, Any]: ...

@@ -12,7 +12,15 @@ use crate::node::{Location, Node, Value};
 use crate::suggest::nearest;
 
 /// The top-level keys a configuration may have.
-pub const TOP_LEVEL_KEYS: [&str; 6] = ["vehicle", "model", "road", "speed_kmh", "solver", "output"];
+pub const TOP_LEVEL_KEYS: [&str; 7] = [
+    "vehicle",
+    "model",
+    "road",
+    "speed_kmh",
+    "solver",
+    "metrics",
+    "output",
+];
 
 /// Where and what to write (`output:`); not sweepable.
 #[derive(Clone, Debug, PartialEq, Deserialize, serde::Serialize)]

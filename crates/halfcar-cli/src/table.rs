@@ -72,6 +72,19 @@ pub const METRIC_COLUMNS: [&str; 7] = [
     "rhs_evals",
 ];
 
+/// The ISO 2631-1 columns, present when any case asks for them (`metrics.iso2631`).
+pub const COMFORT_COLUMNS: [&str; 5] = [
+    "seat_acc_wk_rms_m_s2",
+    "seat_vdv_m_s1_75",
+    "seat_mtvv_m_s2",
+    "seat_crest_factor",
+    "comfort",
+];
+
+fn with_comfort(study: &Study) -> bool {
+    study.cases.iter().any(|c| c.metrics.iso2631)
+}
+
 fn axis_cell(study: &Study, axis: usize, index: usize) -> Cell {
     let node = &study.axes[axis].values[index];
     match &node.value {
@@ -103,6 +116,9 @@ pub fn results(study: &Study, first: usize, outcomes: &[Result<Outcome, CoreErro
     let mut columns: Vec<String> = study.axes.iter().map(|a| a.key.clone()).collect();
     columns.push("status".into());
     columns.extend(METRIC_COLUMNS.iter().map(|c| c.to_string()));
+    if with_comfort(study) {
+        columns.extend(COMFORT_COLUMNS.iter().map(|c| c.to_string()));
+    }
     let with_seat = seat_offset_column(study);
     let with_method = study.axis("solver.method").is_none();
     if with_seat {
@@ -141,6 +157,18 @@ pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreErro
         Err(e) => {
             row.push(Cell::Text(e.status().into()));
             row.extend(METRIC_COLUMNS.iter().map(|_| Cell::Empty));
+        }
+    }
+    if with_comfort(study) {
+        match outcome.as_ref().ok().and_then(|o| o.metrics.comfort) {
+            Some(c) => row.extend([
+                Cell::Number(c.wk_rms_m_s2),
+                Cell::Number(c.vdv_m_s1_75),
+                Cell::Number(c.mtvv_m_s2),
+                Cell::Number(c.crest_factor),
+                Cell::Text(c.comfort().into()),
+            ]),
+            None => row.extend(COMFORT_COLUMNS.iter().map(|_| Cell::Empty)),
         }
     }
     if seat_offset_column(study) {

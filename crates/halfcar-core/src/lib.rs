@@ -26,6 +26,7 @@
 //! ```
 
 pub mod body;
+pub mod comfort;
 pub mod dopri5;
 pub mod element;
 pub mod equilibrium;
@@ -50,4 +51,6 @@ pub use model::{HalfCar, ModelOptions, SeatOffset, State};
 pub use ode::{OdeSystem, Stats};
 pub use params::Vehicle;
 pub use road::{Road, RoadInput, RoadSignal, SineRoad, SineSquaredRoad};
-pub use simulate::{simulate, simulate_with_history, Case, History, Method, Outcome, Solver};
+pub use simulate::{
+    simulate, simulate_with_history, Case, History, Method, MetricOptions, Outcome, Solver,
+};

@@ -1,14 +1,16 @@
 //! Ride-comfort figures (spec §7).
 
-use serde::Serialize;
+use crate::comfort::ComfortMetrics;
 
 /// The metrics of one case.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Metrics {
     /// RMS of the seat's vertical acceleration `ÿ_S` over the simulated time, m/s² (spec §7).
     pub seat_acc_rms_m_s2: f64,
     /// Largest `|ÿ_S|` at the integrator's output points, m/s².
     pub seat_acc_peak_m_s2: f64,
+    /// ISO 2631-1 metrics of the seat, when asked for (`metrics.iso2631`).
+    pub comfort: Option<ComfortMetrics>,
 }
 
 /// Running RMS and peak of a signal sampled on a uniform grid, as the thesis takes it: every sample

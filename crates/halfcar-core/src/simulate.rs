@@ -4,6 +4,7 @@ use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use crate::body::BodyProperties;
+use crate::comfort::{self, ComfortMetrics, RunningRms, WkFilter};
 use crate::dopri5::{self, Dopri5Options};
 use crate::equilibrium::{self, Equilibrium};
 use crate::metrics::{rms_from_integral, Metrics, SampledRms};
@@ -83,6 +84,17 @@ pub struct Case {
     pub speed_kmh: f64,
     /// Solver settings.
     pub solver: Solver,
+    /// Which metrics to compute beyond the seat-acceleration RMS.
+    pub metrics: MetricOptions,
+}
+
+/// Optional metrics (each adds states to the integration).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MetricOptions {
+    /// ISO 2631-1 comfort of the seat: Wk-weighted RMS, VDV, MTVV, crest factor and the Annex C
+    /// label, from the Wk filter integrated alongside the vehicle.
+    pub iso2631: bool,
 }
 
 impl Default for Case {
@@ -94,6 +106,7 @@ impl Default for Case {
             road: Road::default(),
             speed_kmh: 60.0,
             solver: Solver::default(),
+            metrics: MetricOptions::default(),
         }
     }
 }
@@ -239,13 +252,87 @@ impl OdeSystem<15> for RideWithQuadrature<'_> {
     }
 }
 
-/// The 14 vehicle states of the quadrature-augmented vector (a plain copy: nalgebra's view
+/// The 14 vehicle states at the head of an augmented vector (a plain copy: nalgebra's view
 /// conversion goes through an iterator, which costs more than the derivative's arithmetic).
 #[inline(always)]
-fn head(y: &SVector<f64, 15>) -> State {
+fn head<const N: usize>(y: &SVector<f64, N>) -> State {
     let mut x = State::zeros();
     x.as_mut_slice().copy_from_slice(&y.as_slice()[..14]);
     x
+}
+
+/// An augmented initial state: `x` followed by zeros.
+fn augmented<const N: usize>(x: &State) -> SVector<f64, N> {
+    let mut y = SVector::<f64, N>::zeros();
+    y.as_mut_slice()[..14].copy_from_slice(x.as_slice());
+    y
+}
+
+/// Layout of [`RideWithComfort`]'s 25 states after the vehicle's 14.
+mod comfort_state {
+    /// First of the eight Wk filter states.
+    pub const FILTER: usize = 14;
+    /// `∫ ÿ_S² dt`.
+    pub const SQUARE: usize = 22;
+    /// `∫ a_w² dt`.
+    pub const WEIGHTED_SQUARE: usize = 23;
+    /// `∫ a_w⁴ dt`.
+    pub const WEIGHTED_FOURTH: usize = 24;
+}
+
+/// [`Ride`] with the ISO 2631-1 Wk filter driven by the seat acceleration, and the quadratures of
+/// `ÿ_S²`, `a_w²` and `a_w⁴`: 25 states.
+#[derive(Clone, Copy, Debug)]
+struct RideWithComfort<'a> {
+    ride: Ride<'a>,
+    filter: WkFilter,
+}
+
+impl RideWithComfort<'_> {
+    fn filter_states(y: &SVector<f64, 25>) -> [f64; comfort::STATES] {
+        let mut z = [0.0; comfort::STATES];
+        z.copy_from_slice(&y.as_slice()[comfort_state::FILTER..comfort_state::SQUARE]);
+        z
+    }
+}
+
+impl OdeSystem<25> for RideWithComfort<'_> {
+    #[inline(always)]
+    fn rhs(&self, t: f64, y: &SVector<f64, 25>) -> SVector<f64, 25> {
+        let dx = self.ride.rhs(t, &head(y));
+        let a = dx[SEAT_ACCELERATION];
+        let (dz, a_w) = self.filter.derivative(&Self::filter_states(y), a);
+        let mut out = SVector::<f64, 25>::zeros();
+        out.as_mut_slice()[..14].copy_from_slice(dx.as_slice());
+        out.as_mut_slice()[comfort_state::FILTER..comfort_state::SQUARE].copy_from_slice(&dz);
+        out[comfort_state::SQUARE] = a * a;
+        out[comfort_state::WEIGHTED_SQUARE] = a_w * a_w;
+        out[comfort_state::WEIGHTED_FOURTH] = a_w * a_w * a_w * a_w;
+        out
+    }
+}
+
+/// Integrates `system` from `y0` over `[0, t_end]` with the case's solver.
+fn integrate<const N: usize, S: OdeSystem<N>>(
+    solver: &Solver,
+    system: &S,
+    y0: SVector<f64, N>,
+    t_end: f64,
+    breakpoints: &[f64],
+    observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
+) -> Result<(SVector<f64, N>, Stats), Error> {
+    match solver.method {
+        Method::Rk4 => rk4::integrate(system, y0, t_end, solver.step_s, breakpoints, observe),
+        Method::Dopri5 => {
+            let options = Dopri5Options {
+                rtol: solver.rtol,
+                atol: solver.atol,
+                max_steps: solver.max_steps,
+                initial_step: None,
+            };
+            dopri5::integrate(system, 0.0, y0, t_end, breakpoints, &options, observe)
+        }
+    }
 }
 
 /// What one simulated case produced.
@@ -302,60 +389,80 @@ pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Resul
     let duration = road.duration_s();
     let breakpoints = road.breakpoints();
     let mut seat = SampledRms::default();
-    let (seat_rms, stats) = match case.solver.method {
-        Method::Rk4 => {
-            let (_, stats) = rk4::integrate(
-                &ride,
-                equilibrium.state(),
-                duration,
-                case.solver.step_s,
-                &breakpoints,
-                |t, x, dx| {
-                    seat.add(dx[SEAT_ACCELERATION]);
-                    observe(&Sample {
-                        t,
-                        state: x,
-                        derivative: dx,
-                        signal: &road,
-                    });
-                },
-            )?;
-            (seat.rms(), stats)
-        }
-        Method::Dopri5 => {
-            let mut y0 = SVector::<f64, 15>::zeros();
-            y0.fixed_rows_mut::<14>(0).copy_from(&equilibrium.state());
-            let options = Dopri5Options {
-                rtol: case.solver.rtol,
-                atol: case.solver.atol,
-                max_steps: case.solver.max_steps,
-                initial_step: None,
-            };
-            let (y, stats) = dopri5::integrate(
-                &RideWithQuadrature(ride),
-                0.0,
-                y0,
-                duration,
-                &breakpoints,
-                &options,
-                |t, y, dy| {
-                    let (x, dx) = (head(y), head(dy));
-                    seat.add(dx[SEAT_ACCELERATION]);
-                    observe(&Sample {
-                        t,
-                        state: &x,
-                        derivative: &dx,
-                        signal: &road,
-                    });
-                },
-            )?;
-            (rms_from_integral(y[14], duration), stats)
+    let mut on_point = |t: f64, x: &State, dx: &State| {
+        seat.add(dx[SEAT_ACCELERATION]);
+        observe(&Sample {
+            t,
+            state: x,
+            derivative: dx,
+            signal: &road,
+        });
+    };
+    let mut comfort_metrics = None;
+    let (seat_rms, stats) = if case.metrics.iso2631 {
+        let filter = WkFilter::new();
+        let system = RideWithComfort { ride, filter };
+        let mut running = RunningRms::default();
+        let mut peak = 0.0_f64;
+        let (y, stats) = integrate(
+            &case.solver,
+            &system,
+            augmented::<25>(&equilibrium.state()),
+            duration,
+            &breakpoints,
+            |t, y, dy| {
+                let dx = head(dy);
+                let a_w = filter.output(&RideWithComfort::filter_states(y), dx[SEAT_ACCELERATION]);
+                peak = peak.max(a_w.abs());
+                running.push(t, y[comfort_state::WEIGHTED_SQUARE]);
+                on_point(t, &head(y), &dx);
+            },
+        )?;
+        let wk_rms = rms_from_integral(y[comfort_state::WEIGHTED_SQUARE], duration);
+        comfort_metrics = Some(ComfortMetrics {
+            wk_rms_m_s2: wk_rms,
+            vdv_m_s1_75: y[comfort_state::WEIGHTED_FOURTH].max(0.0).powf(0.25),
+            mtvv_m_s2: running.mtvv(),
+            crest_factor: if wk_rms > 0.0 { peak / wk_rms } else { 0.0 },
+        });
+        let seat_rms = match case.solver.method {
+            Method::Rk4 => None,
+            Method::Dopri5 => Some(rms_from_integral(y[comfort_state::SQUARE], duration)),
+        };
+        (seat_rms, stats)
+    } else {
+        match case.solver.method {
+            // The thesis' RMS: every RK4 sample counts once (spec §7).
+            Method::Rk4 => {
+                let (_, stats) = integrate(
+                    &case.solver,
+                    &ride,
+                    equilibrium.state(),
+                    duration,
+                    &breakpoints,
+                    |t, x, dx| on_point(t, x, dx),
+                )?;
+                (None, stats)
+            }
+            Method::Dopri5 => {
+                let (y, stats) = integrate(
+                    &case.solver,
+                    &RideWithQuadrature(ride),
+                    augmented::<15>(&equilibrium.state()),
+                    duration,
+                    &breakpoints,
+                    |t, y, dy| on_point(t, &head(y), &head(dy)),
+                )?;
+                (Some(rms_from_integral(y[14], duration)), stats)
+            }
         }
     };
+    let seat_rms = seat_rms.unwrap_or_else(|| seat.rms());
     Ok(Outcome {
         metrics: Metrics {
             seat_acc_rms_m_s2: seat_rms,
             seat_acc_peak_m_s2: seat.peak(),
+            comfort: comfort_metrics,
         },
         body: *car.body(),
         seat_arm_m: car.seat_arm_m(),

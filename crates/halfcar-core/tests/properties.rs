@@ -84,8 +84,14 @@ proptest! {
         let eq = equilibrium::solve(&car).unwrap().state();
         let ride = Ride { car: &car, road: &road };
         let mut worst = 0.0_f64;
-        rk4::integrate(&ride, eq, 0.5, 1e-4, &[], |_, x, _| worst = worst.max((x - eq).amax())).unwrap();
-        prop_assert!(worst < 1e-12, "drift {worst:e}");
+        let t_end = 0.5;
+        rk4::integrate(&ride, eq, t_end, 1e-4, &[], |_, x, _| worst = worst.max((x - eq).amax())).unwrap();
+        // What Newton's tolerance leaves of the static forces accelerates the car by at most
+        // `a_eq`; over `t_end` no state may move by more than `a_eq t_end` (velocities; positions
+        // move less), twice that for margin, above the rounding of the states themselves.
+        let a_eq = car.derivative(0.0, &eq, &RoadInput::default()).amax();
+        let allowed = 2.0 * a_eq * t_end + 1e-12;
+        prop_assert!(worst <= allowed, "drift {worst:e} > {allowed:e} (a_eq = {a_eq:e})");
     }
 
     #[test]

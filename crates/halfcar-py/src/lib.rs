@@ -4,6 +4,7 @@
 
 use pyo3::prelude::*;
 
+mod comfort;
 mod convert;
 mod errors;
 mod study;
@@ -13,6 +14,9 @@ mod study;
 mod _halfcar {
     #[pymodule_export]
     use super::study::{load_dict, load_path, load_yaml, Study};
+
+    #[pymodule_export]
+    use super::comfort::{comfort_metrics, weighting_wk};
 
     use pyo3::prelude::*;
 

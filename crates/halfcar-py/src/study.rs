@@ -259,6 +259,13 @@ impl Study {
         metrics.set_item("seat_arm_m", outcome.seat_arm_m)?;
         metrics.set_item("solver_steps", outcome.stats.steps)?;
         metrics.set_item("rhs_evals", outcome.stats.rhs_evals)?;
+        if let Some(c) = outcome.metrics.comfort {
+            metrics.set_item("seat_acc_wk_rms_m_s2", c.wk_rms_m_s2)?;
+            metrics.set_item("seat_vdv_m_s1_75", c.vdv_m_s1_75)?;
+            metrics.set_item("seat_mtvv_m_s2", c.mtvv_m_s2)?;
+            metrics.set_item("seat_crest_factor", c.crest_factor)?;
+            metrics.set_item("comfort", c.comfort())?;
+        }
         out.set_item("metrics", metrics)?;
         Ok(out)
     }
