@@ -159,3 +159,10 @@ def equilibrium(config: Config) -> Dict[str, Any]:
     ``halfcar equilibrium --json``."""
     result: Dict[str, Any] = json.loads(load(config).equilibrium_json())
     return result
+
+
+def road_profile(config: Config) -> "tuple[np.ndarray, np.ndarray]":
+    """The road of the single case of ``config`` under the front tyre: distance ``x`` (m) and
+    height ``u`` (m), sampled every centimetre (finer for finer roads)."""
+    x, u = load(config).road_profile()
+    return x, u

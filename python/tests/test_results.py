@@ -115,3 +115,20 @@ def test_the_published_humps_column_through_python():
     for position, expected in [(-0.4, 3.0937), (0.5, 1.9533), (1.1, 1.1189), (1.5, 1.5450), (3.1, 4.6877)]:
         assert abs(table[position] - expected) / expected < 1e-3
     assert res.optimum["battery_opt_m"].iloc[0] == 1.1
+
+
+def test_road_profile_is_the_configured_road():
+    x, u = halfcar.road_profile({"road": {"kind": "sine", "amplitude_m": 0.02, "wavelength_m": 5, "length_m": 20}})
+    assert x[0] == 0.0 and x[-1] == pytest.approx(20.0)
+    assert np.allclose(u, 0.02 * np.sin(2 * np.pi * x / 5), atol=1e-12)
+
+
+def test_an_iso8608_road_is_the_same_for_the_same_seed_and_has_its_class_variance():
+    config = {"road": {"kind": "iso8608", "class": "D", "seed": 3, "length_m": 2000, "fade_in_m": 0}}
+    x, u = halfcar.road_profile(config)
+    x2, u2 = halfcar.road_profile(config)
+    assert np.array_equal(u, u2)
+    _, other = halfcar.road_profile({"road": dict(config["road"], seed=4)})
+    assert not np.array_equal(u, other)
+    expected = 1024e-6 * 0.1**2 * (1 / 0.011 - 1 / 2.83)
+    assert np.var(u) == pytest.approx(expected, rel=0.1)

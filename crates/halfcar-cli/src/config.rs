@@ -235,7 +235,7 @@ fn parse_output(node: &Node) -> Result<Output, ConfigError> {
 }
 
 /// The road kinds a configuration may name (`road.kind`).
-pub const ROAD_KINDS: [&str; 2] = ["sine_squared", "sine"];
+pub const ROAD_KINDS: [&str; 3] = ["sine_squared", "sine", "iso8608"];
 
 /// Takes `key` out of a mapping, returning its value.
 fn take_key(node: &mut Node, key: &str) -> Option<Node> {
@@ -281,6 +281,7 @@ fn parse_road(node: &Node) -> Result<Road, ConfigError> {
     match kind.as_str() {
         "sine_squared" => Ok(Road::SineSquared(deserialize_at(&rest, "road")?)),
         "sine" => Ok(Road::Sine(deserialize_at(&rest, "road")?)),
+        "iso8608" => Ok(Road::Iso8608(deserialize_at(&rest, "road")?)),
         other => {
             let hint = nearest(other, ROAD_KINDS)
                 .map(|n| format!(" (did you mean `{n}`?)"))

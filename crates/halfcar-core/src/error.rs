@@ -14,6 +14,16 @@ pub enum Error {
         /// What a valid value is, in words (`a finite number > 0`).
         expected: &'static str,
     },
+    /// A parameter that names one of a fixed set of choices names none of them.
+    #[error("{path} = `{value}` is not one of {valid}")]
+    InvalidChoice {
+        /// Dotted key of the parameter.
+        path: String,
+        /// What was given.
+        value: String,
+        /// The valid choices, in words.
+        valid: &'static str,
+    },
     /// A spring with a negative cubic term loses all stiffness within the deflections the study can
     /// reach (its force stops growing with deflection).
     #[error("{path} = {cubic} softens the spring to zero stiffness at |δ| = {zero_stiffness_at_m:.3} m, within the {reach_m:.3} m this study can reach (static load plus three road heights); use a cubic term >= {minimum:.6e}, or set model.allow_softening: true")]
@@ -79,9 +89,9 @@ impl Error {
     /// The dotted key of the parameter an input error is about; `None` for a numerical failure.
     pub fn path(&self) -> Option<&str> {
         match self {
-            Error::InvalidParameter { path, .. } | Error::SofteningSpring { path, .. } => {
-                Some(path)
-            }
+            Error::InvalidParameter { path, .. }
+            | Error::InvalidChoice { path, .. }
+            | Error::SofteningSpring { path, .. } => Some(path),
             Error::StepTooCoarse { .. } => Some("solver.step_s"),
             _ => None,
         }
@@ -91,6 +101,7 @@ impl Error {
     pub fn status(&self) -> &'static str {
         match self {
             Error::InvalidParameter { .. }
+            | Error::InvalidChoice { .. }
             | Error::SofteningSpring { .. }
             | Error::StepTooCoarse { .. } => "invalid",
             Error::EquilibriumNotConverged { .. } => "no_equilibrium",

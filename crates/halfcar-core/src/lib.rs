@@ -36,6 +36,7 @@ pub mod metrics;
 pub mod model;
 pub mod ode;
 pub mod params;
+pub mod random_road;
 pub mod rk4;
 pub mod road;
 pub mod simulate;
@@ -50,7 +51,7 @@ pub use metrics::Metrics;
 pub use model::{HalfCar, ModelOptions, SeatOffset, State};
 pub use ode::{OdeSystem, Stats};
 pub use params::Vehicle;
-pub use road::{Road, RoadInput, RoadSignal, SineRoad, SineSquaredRoad};
+pub use road::{Iso8608Road, Road, RoadInput, RoadSignal, SineRoad, SineSquaredRoad};
 pub use simulate::{
     simulate, simulate_with_history, Case, History, Method, MetricOptions, Outcome, Solver,
 };

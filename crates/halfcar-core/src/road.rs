@@ -2,8 +2,15 @@
 
 use serde::{Deserialize, Serialize};
 
+use std::sync::Arc;
+
+pub use crate::random_road::Iso8608Road;
+use crate::random_road::Table;
 use crate::validate::{finite, join, positive};
 use crate::Error;
+
+/// Spacing of the table a random road is evaluated from, m (35 nodes per shortest ISO 8608 wave).
+const TABLE_SPACING_M: f64 = 0.01;
 
 /// A road profile, as the configuration describes it (`road.kind` selects the variant).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -13,6 +20,8 @@ pub enum Road {
     SineSquared(SineSquaredRoad),
     /// A sinusoid that continues for the whole road, behind the car too.
     Sine(SineRoad),
+    /// A random road of an ISO 8608 class.
+    Iso8608(Iso8608Road),
 }
 
 /// `u(x) = h sin²(N π x / L_o)` on `0 ≤ x < L_o`, flat after it up to `L` (spec §6).
@@ -100,6 +109,7 @@ impl Road {
                 positive(&join(path, "wavelength_m"), r.wavelength_m)?;
                 positive(&join(path, "length_m"), r.length_m)
             }
+            Road::Iso8608(r) => r.validate(path),
         }
     }
 
@@ -108,6 +118,7 @@ impl Road {
         match self {
             Road::SineSquared(r) => r.name.as_deref(),
             Road::Sine(r) => r.name.as_deref(),
+            Road::Iso8608(r) => r.name.as_deref(),
         }
     }
 
@@ -116,6 +127,8 @@ impl Road {
         match self {
             Road::SineSquared(r) => r.height_m.abs(),
             Road::Sine(r) => r.amplitude_m.abs(),
+            // three standard deviations of the random profile
+            Road::Iso8608(r) => 3.0 * r.variance_m2().sqrt(),
         }
     }
 
@@ -124,6 +137,7 @@ impl Road {
         match self {
             Road::SineSquared(r) => r.obstacle_length_m / f64::from(r.count.max(1)),
             Road::Sine(r) => r.wavelength_m,
+            Road::Iso8608(r) => 1.0 / r.band_max_cycles_per_m,
         }
     }
 
@@ -132,6 +146,7 @@ impl Road {
         match self {
             Road::SineSquared(r) => r.length_m,
             Road::Sine(r) => r.length_m,
+            Road::Iso8608(r) => r.length_m,
         }
     }
 }
@@ -149,7 +164,7 @@ pub struct RoadInput {
     pub rear_rate: f64,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 enum Shape {
     /// `u = h sin²(Ω t / 2) = (h/2)(1 − cos Ω t)` for `0 ≤ t < t_end`.
     SineSquared {
@@ -159,12 +174,18 @@ enum Shape {
     },
     /// `u = A sin(Ω t)` for every `t`.
     Sine { amplitude: f64, omega: f64 },
+    /// `u = table(V t)`, zero before the road's start.
+    Table {
+        table: Arc<Table>,
+        speed: f64,
+        fade_end_s: f64,
+    },
 }
 
 /// A road driven at a fixed speed: the input of each axle as a function of time (spec §6).
 ///
 /// `t = 0` is when the front tyre reaches the start of the road; the rear follows `τ = l / V` later.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct RoadSignal {
     shape: Shape,
     delay_s: f64,
@@ -188,10 +209,16 @@ impl RoadSignal {
                 amplitude: r.amplitude_m,
                 omega: 2.0 * std::f64::consts::PI * speed_m_s / r.wavelength_m,
             },
+            Road::Iso8608(r) => Shape::Table {
+                table: Arc::new(r.tabulate(TABLE_SPACING_M)),
+                speed: speed_m_s,
+                fade_end_s: r.fade_in_m / speed_m_s,
+            },
         };
         let delay_s = wheelbase_m / speed_m_s;
         let omega = match shape {
             Shape::SineSquared { omega, .. } | Shape::Sine { omega, .. } => omega,
+            Shape::Table { .. } => 0.0,
         };
         let (sin_lag, cos_lag) = (omega * delay_s).sin_cos();
         Self {
@@ -219,8 +246,8 @@ impl RoadSignal {
     #[inline(always)]
     pub fn at(&self, t: f64) -> RoadInput {
         let (cos_lag, sin_lag) = self.lag;
-        match self.shape {
-            Shape::SineSquared {
+        match &self.shape {
+            &Shape::SineSquared {
                 half_height,
                 omega,
                 t_end,
@@ -250,7 +277,17 @@ impl RoadSignal {
                     rear_rate,
                 }
             }
-            Shape::Sine { amplitude, omega } => {
+            Shape::Table { table, speed, .. } => {
+                let (front, front_slope) = table.at(speed * t);
+                let (rear, rear_slope) = table.at(speed * (t - self.delay_s));
+                RoadInput {
+                    front,
+                    front_rate: speed * front_slope,
+                    rear,
+                    rear_rate: speed * rear_slope,
+                }
+            }
+            &Shape::Sine { amplitude, omega } => {
                 let (s, c) = (omega * t).sin_cos();
                 let (s_rear, c_rear) = (s * cos_lag - c * sin_lag, c * cos_lag + s * sin_lag);
                 RoadInput {
@@ -265,10 +302,14 @@ impl RoadSignal {
 
     /// Times in `(0, L/V)` where an input's derivative jumps, sorted: the integrators stop exactly there.
     pub fn breakpoints(&self) -> Vec<f64> {
-        let mut points = match self.shape {
+        let mut points = match &self.shape {
             // The rear reaches the obstacles at τ; each axle leaves them at t_end (+ τ).
-            Shape::SineSquared { t_end, .. } => vec![self.delay_s, t_end, t_end + self.delay_s],
+            &Shape::SineSquared { t_end, .. } => vec![self.delay_s, t_end, t_end + self.delay_s],
             Shape::Sine { .. } => Vec::new(),
+            // The rear reaches the road at τ; each axle ends its fade-in at F/V (+ τ).
+            &Shape::Table { fade_end_s, .. } => {
+                vec![self.delay_s, fade_end_s, fade_end_s + self.delay_s]
+            }
         };
         points.retain(|&t| t > 0.0 && t < self.duration_s);
         points.sort_by(f64::total_cmp);

@@ -270,6 +270,26 @@ impl Study {
         Ok(out)
     }
 
+    /// The road under the front tyre of the single case: distance from the road's start `x` (m)
+    /// and height `u` (m), sampled every centimetre (finer for finer roads) over the whole road.
+    fn road_profile<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+        let case = self.single_case(py, "road_profile")?;
+        let (x, u) = py.detach(|| {
+            let signal = case.road_signal();
+            let speed = case.speed_m_s();
+            let length = case.road.length_m();
+            let dx = (case.road.shortest_feature_m() / 50.0).min(0.01);
+            let n = (length / dx).round() as usize + 1;
+            let x: Vec<f64> = (0..n).map(|k| (k as f64 * dx).min(length)).collect();
+            let u: Vec<f64> = x.iter().map(|&x| signal.at(x / speed).front).collect();
+            (x, u)
+        });
+        Ok((PyArray1::from_vec(py, x), PyArray1::from_vec(py, u)))
+    }
+
     /// The static equilibrium of the single case, as JSON text with the keys of
     /// `halfcar equilibrium --json`.
     fn equilibrium_json(&self, py: Python<'_>) -> PyResult<String> {
