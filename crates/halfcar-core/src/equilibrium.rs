@@ -33,7 +33,7 @@ fn deflection_gradient(car: &HalfCar, cos_theta: f64) -> SMatrix<f64, 7, 7> {
 /// The static residual `r(q) = −(∂δ/∂q)ᵀ f(δ(q)) − m g` (spec §4 with velocities, road and unbalance
 /// zero) and its Jacobian `∂r/∂q`.
 fn residual_and_jacobian(car: &HalfCar, q: &Coordinates) -> (Coordinates, SMatrix<f64, 7, 7>) {
-    let (sin_theta, cos_theta) = crate::model::small_angle_sin_cos(q[dof::PITCH]);
+    let (sin_theta, cos_theta) = car.pitch_sin_cos(q[dof::PITCH]);
     let d = car.deflections(q.as_slice(), sin_theta, &RoadInput::default());
     let pairs = [
         (&car.rear_suspension.spring, d.rear_suspension),

@@ -93,6 +93,10 @@ pub struct ModelOptions {
     pub seat_offset: SeatOffset,
     /// Whether the in-wheel motors' rotating unbalance excites the motors (spec §4).
     pub motor_unbalance: bool,
+    /// `false` drops every cubic spring and damper term and takes `sin θ ≈ θ`, `cos θ ≈ 1`: the
+    /// linear half-car of the earlier literature. Sweeping `[true, false]` shows what the
+    /// nonlinearity changes.
+    pub nonlinear: bool,
     /// Accept springs whose negative cubic term softens them to zero stiffness within the study's
     /// reach (off by default: such a spring snaps through, which is rarely what was meant).
     pub allow_softening: bool,
@@ -103,6 +107,7 @@ impl Default for ModelOptions {
         Self {
             seat_offset: SeatOffset::Signed,
             motor_unbalance: true,
+            nonlinear: true,
             allow_softening: false,
         }
     }
@@ -222,6 +227,8 @@ pub struct HalfCar {
     pub(crate) seat: SpringDamper,
     rear_unbalance: Unbalance,
     front_unbalance: Unbalance,
+    /// Small-angle pitch kinematics (the linear model).
+    pub(crate) linear_pitch: bool,
 }
 
 impl HalfCar {
@@ -247,6 +254,17 @@ impl HalfCar {
                 options.motor_unbalance,
             )
         };
+        // The linear model: every element without its cubic term (spec §3 with k₃ = c₃ = 0).
+        let pair = |p: SpringDamper| {
+            if options.nonlinear {
+                p
+            } else {
+                SpringDamper {
+                    spring: Spring::new(p.spring.linear, 0.0),
+                    damper: crate::element::Damper::new(p.damper.linear, 0.0),
+                }
+            }
+        };
         Self {
             m_rear_motor: vehicle.rear.motor.mass_kg,
             m_front_motor: vehicle.front.motor.mass_kg,
@@ -265,18 +283,19 @@ impl HalfCar {
             arm_front: vehicle.wheelbase_m - body.cg_m,
             arm_seat,
             g: vehicle.gravity_m_s2,
-            rear_suspension: vehicle.rear.suspension,
-            front_suspension: vehicle.front.suspension,
-            rear_isolator: vehicle.rear.motor.isolator,
-            front_isolator: vehicle.front.motor.isolator,
-            rear_tire: tire(&vehicle.rear.tire),
-            front_tire: tire(&vehicle.front.tire),
-            seat: SpringDamper {
+            rear_suspension: pair(vehicle.rear.suspension),
+            front_suspension: pair(vehicle.front.suspension),
+            rear_isolator: pair(vehicle.rear.motor.isolator),
+            front_isolator: pair(vehicle.front.motor.isolator),
+            rear_tire: pair(tire(&vehicle.rear.tire)),
+            front_tire: pair(tire(&vehicle.front.tire)),
+            seat: pair(SpringDamper {
                 spring: vehicle.seat.spring,
                 damper: vehicle.seat.damper,
-            },
+            }),
             rear_unbalance: unbalance(&vehicle.rear),
             front_unbalance: unbalance(&vehicle.front),
+            linear_pitch: !options.nonlinear,
         }
     }
 
@@ -292,6 +311,16 @@ impl HalfCar {
             (r.amplitude_n * s, f.amplitude_n * s)
         } else {
             (r.force(t), f.force(t))
+        }
+    }
+
+    /// `(sin θ, cos θ)` as the model takes them: exact, or `(θ, 1)` in the linear model.
+    #[inline(always)]
+    pub fn pitch_sin_cos(&self, theta: f64) -> (f64, f64) {
+        if self.linear_pitch {
+            (theta, 1.0)
+        } else {
+            small_angle_sin_cos(theta)
         }
     }
 
@@ -343,7 +372,7 @@ impl HalfCar {
     pub fn derivative(&self, t: f64, x: &State, road: &RoadInput) -> State {
         let q = &x.as_slice()[..7];
         let v = &x.as_slice()[7..];
-        let (sin_theta, cos_theta) = small_angle_sin_cos(x[dof::PITCH]);
+        let (sin_theta, cos_theta) = self.pitch_sin_cos(x[dof::PITCH]);
         let d = self.deflections(q, sin_theta, road);
 
         // Rates: the time derivatives of the deflections (spec §3).
@@ -391,7 +420,7 @@ impl HalfCar {
         let kinetic: f64 = (0..7).map(|i| 0.5 * masses[i] * x[7 + i] * x[7 + i]).sum();
         let d = self.deflections(
             q,
-            small_angle_sin_cos(x[dof::PITCH]).0,
+            self.pitch_sin_cos(x[dof::PITCH]).0,
             &RoadInput::default(),
         );
         let springs: [(&Spring, f64); 7] = [

@@ -188,3 +188,79 @@ fn dopri5_solves_the_harshest_sinusoid_and_agrees_with_rk4_at_a_hundredth_of_a_m
     assert!(a.is_finite() && a > 0.0);
     assert!((a - b).abs() / b < 1e-3, "{a} vs {b}");
 }
+
+fn sine_case(amplitude_m: f64, nonlinear: bool) -> Case {
+    let mut case = Case::default();
+    case.road = Road::Sine(SineRoad {
+        amplitude_m,
+        wavelength_m: 5.0,
+        length_m: 30.0,
+        ..SineRoad::default()
+    });
+    case.speed_kmh = 50.0;
+    case.model.motor_unbalance = false;
+    case.model.nonlinear = nonlinear;
+    case.vehicle.battery.position_m = 2.5;
+    case
+}
+
+#[test]
+fn the_linear_model_responds_in_proportion_to_the_road() {
+    let one = simulate(&sine_case(0.01, false))
+        .unwrap()
+        .metrics
+        .seat_acc_rms_m_s2;
+    let three = simulate(&sine_case(0.03, false))
+        .unwrap()
+        .metrics
+        .seat_acc_rms_m_s2;
+    assert!((three / one - 3.0).abs() < 1e-9, "{}", three / one);
+    // the nonlinear model does not
+    let one = simulate(&sine_case(0.01, true))
+        .unwrap()
+        .metrics
+        .seat_acc_rms_m_s2;
+    let three = simulate(&sine_case(0.03, true))
+        .unwrap()
+        .metrics
+        .seat_acc_rms_m_s2;
+    assert!((three / one - 3.0).abs() > 1e-4, "{}", three / one);
+}
+
+#[test]
+fn without_cubic_terms_the_two_models_differ_only_by_the_small_angle_approximation() {
+    let strip = |mut case: Case| {
+        let v = &mut case.vehicle;
+        v.seat.spring.cubic = 0.0;
+        v.seat.damper.cubic = 0.0;
+        for axle in [&mut v.front, &mut v.rear] {
+            axle.suspension.spring.cubic = 0.0;
+            axle.suspension.damper.cubic = 0.0;
+            axle.tire.spring.cubic = 0.0;
+            axle.tire.damper.cubic = 0.0;
+            axle.motor.isolator.spring.cubic = 0.0;
+            axle.motor.isolator.damper.cubic = 0.0;
+        }
+        case
+    };
+    let (outcome, history) =
+        halfcar_core::simulate_with_history(&strip(sine_case(0.01, true))).unwrap();
+    let exact = outcome.metrics.seat_acc_rms_m_s2;
+    let linear = simulate(&sine_case(0.01, false))
+        .unwrap()
+        .metrics
+        .seat_acc_rms_m_s2;
+    // The kinematics differ by 1 − cos θ ≈ θ²/2 (and sin θ − θ ≈ θ³/6): relative differences of
+    // order θ², no more, for the largest pitch θ the ride reaches.
+    let theta = history
+        .states
+        .iter()
+        .map(|x| x[dof::PITCH].abs())
+        .fold(0.0, f64::max);
+    let rel = (exact - linear).abs() / exact;
+    assert!(
+        rel < theta * theta,
+        "{exact} vs {linear}: {rel:e} for θ = {theta}"
+    );
+    assert!(exact != linear);
+}
