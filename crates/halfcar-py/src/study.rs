@@ -19,6 +19,9 @@ use crate::errors::{config_error, config_message, simulation_error};
 /// A failed case: its index in sweep order, its status and the reason.
 type Failure = (usize, String, String);
 
+/// Two float64 arrays of equal length.
+type ArrayPair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
+
 /// How often a running sweep looks for Ctrl-C and reports progress.
 const POLL: Duration = Duration::from_millis(10);
 
@@ -272,10 +275,7 @@ impl Study {
 
     /// The road under the front tyre of the single case: distance from the road's start `x` (m)
     /// and height `u` (m), sampled every centimetre (finer for finer roads) over the whole road.
-    fn road_profile<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+    fn road_profile<'py>(&self, py: Python<'py>) -> PyResult<ArrayPair<'py>> {
         let case = self.single_case(py, "road_profile")?;
         let (x, u) = py.detach(|| {
             let signal = case.road_signal();
