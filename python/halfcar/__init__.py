@@ -13,7 +13,7 @@ Every number comes from the Rust core; configurations are read by the command li
 """
 
 from . import comfort
-from ._api import Failure, Results, Simulation, equilibrium, road_profile, run, simulate
+from ._api import Failure, Results, Simulation, equilibrium, modes, road_profile, run, simulate
 from ._errors import ConfigError, HalfcarError, SimulationError
 from ._halfcar import __version__
 
@@ -27,6 +27,7 @@ __all__ = [
     "comfort",
     "__version__",
     "equilibrium",
+    "modes",
     "road_profile",
     "run",
     "simulate",

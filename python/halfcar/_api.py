@@ -166,3 +166,9 @@ def road_profile(config: Config) -> "tuple[np.ndarray, np.ndarray]":
     height ``u`` (m), sampled every centimetre (finer for finer roads)."""
     x, u = load(config).road_profile()
     return x, u
+
+
+def modes(config: Config) -> pd.DataFrame:
+    """Natural frequency (Hz), damping ratio and dominant coordinate of every mode of every case of
+    ``config``, linearised at its static equilibrium: the columns of ``modes.csv``."""
+    return _frame(load(config).modes())

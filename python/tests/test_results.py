@@ -132,3 +132,13 @@ def test_an_iso8608_road_is_the_same_for_the_same_seed_and_has_its_class_varianc
     assert not np.array_equal(u, other)
     expected = 1024e-6 * 0.1**2 * (1 / 0.011 - 1 / 2.83)
     assert np.var(u) == pytest.approx(expected, rel=0.1)
+
+
+def test_modes_are_a_dataframe_with_the_cli_columns(halfcar_bin, tmp_path):
+    config = tmp_path / "m.yaml"
+    config.write_text("vehicle: {battery: {position_m: [0.5, 2.5]}}\n")
+    out = tmp_path / "out"
+    assert run_cli(halfcar_bin, "modes", "--config", str(config), "--out", str(out)).returncode == 0
+    frame = halfcar.modes(config)
+    pd.testing.assert_frame_equal(frame, pd.read_csv(out / "modes.csv"), check_dtype=False, rtol=0, atol=0)
+    assert len(frame) == 14 and frame["frequency_hz"].between(1.0, 13.5).all()

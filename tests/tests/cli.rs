@@ -599,3 +599,51 @@ fn an_output_directory_that_cannot_be_created_is_bad_input_and_nothing_runs() {
             "`--out`: cannot write to the output directory",
         ));
 }
+
+#[test]
+fn modes_json_lists_seven_underdamped_modes_sorted_by_frequency() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(tmp.path(), "one.yaml", "");
+    let assert = halfcar()
+        .args(["modes", "--json", "--config"])
+        .arg(&config)
+        .assert()
+        .code(0);
+    let json: serde_json::Value = serde_json::from_slice(&assert.get_output().stdout).unwrap();
+    let modes = json["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 7);
+    let f: Vec<f64> = modes
+        .iter()
+        .map(|m| m["frequency_hz"].as_f64().unwrap())
+        .collect();
+    assert!(f.windows(2).all(|w| w[0] <= w[1]));
+    assert!(
+        (f[0] - 1.4).abs() < 0.15 && (f[6] - 12.8).abs() < 0.3,
+        "{f:?}"
+    );
+    assert!(modes
+        .iter()
+        .all(|m| m["damping_ratio"].as_f64().unwrap() < 1.0));
+    assert!(modes.iter().any(|m| m["dominant"] == "body_heave"));
+}
+
+#[test]
+fn modes_of_a_position_sweep_are_written_to_modes_csv() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "sweep.yaml",
+        "vehicle: {battery: {position_m: [0, 1.5, 3]}}\n",
+    );
+    let out = tmp.path().join("out");
+    halfcar()
+        .args(["modes", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(0);
+    let rows = read_csv(&out.join("modes.csv"));
+    assert_eq!(&rows[0][0], "vehicle.battery.position_m");
+    assert_eq!(rows.len(), 1 + 3 * 7);
+}

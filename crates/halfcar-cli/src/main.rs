@@ -54,6 +54,19 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Natural frequencies, damping ratios and dominant coordinates of the model linearised at its
+    /// static equilibrium; a swept configuration writes modes.csv (one row per case and mode).
+    Modes {
+        /// The YAML configuration.
+        #[arg(long, short, value_name = "FILE")]
+        config: PathBuf,
+        /// Print JSON instead of a table (single case).
+        #[arg(long)]
+        json: bool,
+        /// Output directory for modes.csv (overrides the configuration's output.dir).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
     /// Validate a configuration and print how many cases it expands to; run nothing.
     Check {
         /// The YAML configuration to check.
@@ -125,6 +138,7 @@ fn dispatch(command: Command) -> Result<u8, Failure> {
         } => run(&config, out, threads.map(usize::from), quiet, resume),
         Command::Equilibrium { config, json } => equilibrium(&config, json),
         Command::Check { config } => check(&config),
+        Command::Modes { config, json, out } => modes(&config, json, out),
         Command::Completions { shell } => {
             clap_complete::generate(
                 shell,
@@ -352,6 +366,52 @@ fn equilibrium(config: &Path, as_json: bool) -> Result<u8, Failure> {
             println!("  {key:<22} {value:>12.6} {unit}");
         }
     }
+    Ok(0)
+}
+
+fn modes(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result<u8, Failure> {
+    let study = Study::from_file(config)?;
+    if study.cases.len() == 1 {
+        let modes = halfcar_core::modes::modes(&study.cases[0].model())
+            .map_err(|e| Failure::Other(anyhow::anyhow!("{e}")))?;
+        if as_json {
+            let json = serde_json::json!({ "modes": modes });
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&json).map_err(anyhow::Error::from)?
+            );
+        } else {
+            println!(
+                "{:>4} {:>14} {:>14}  dominant",
+                "mode", "frequency (Hz)", "damping ratio"
+            );
+            for (i, m) in modes.iter().enumerate() {
+                println!(
+                    "{:>4} {:>14.4} {:>14.4}  {}",
+                    i + 1,
+                    m.frequency_hz,
+                    m.damping_ratio,
+                    m.dominant
+                );
+            }
+        }
+        return Ok(0);
+    }
+    let dir = out.unwrap_or_else(|| study.output.dir.clone());
+    write::prepare_dir(&dir).map_err(|e| {
+        Failure::BadInput(format!(
+            "cannot write to the output directory {}: {e}; choose a writable directory",
+            dir.display()
+        ))
+    })?;
+    let table = halfcar_cli::table::modes(&study);
+    let path = dir.join("modes.csv");
+    write::csv(&path, &table).with_context(|| format!("cannot write {}", path.display()))?;
+    eprintln!(
+        "halfcar: modes of {} cases in {}",
+        study.cases.len(),
+        path.display()
+    );
     Ok(0)
 }
 

@@ -306,3 +306,53 @@ pub fn history(history: &History) -> Table {
         .collect();
     Table { columns, rows }
 }
+
+/// `modes.csv`: for every case (swept keys first), each mode's number, natural frequency, damping
+/// ratio and dominant coordinate; a case without an equilibrium has one row with `status`.
+pub fn modes(study: &Study) -> Table {
+    let mut columns: Vec<String> = study.axes.iter().map(|a| a.key.clone()).collect();
+    columns.extend(
+        [
+            "status",
+            "mode",
+            "frequency_hz",
+            "damping_ratio",
+            "dominant",
+        ]
+        .map(String::from),
+    );
+    let mut rows = Vec::new();
+    for (flat, case) in study.cases.iter().enumerate() {
+        let index = study.grid.unravel(flat);
+        let keys: Vec<Cell> = (0..study.axes.len())
+            .map(|a| axis_cell(study, a, index[a]))
+            .collect();
+        match halfcar_core::modes::modes(&case.model()) {
+            Ok(modes) => {
+                for (i, m) in modes.iter().enumerate() {
+                    let mut row = keys.clone();
+                    row.extend([
+                        Cell::Text("ok".into()),
+                        Cell::Integer(i as i64 + 1),
+                        Cell::Number(m.frequency_hz),
+                        Cell::Number(m.damping_ratio),
+                        Cell::Text(m.dominant.into()),
+                    ]);
+                    rows.push(row);
+                }
+            }
+            Err(e) => {
+                let mut row = keys;
+                row.extend([
+                    Cell::Text(e.status().into()),
+                    Cell::Empty,
+                    Cell::Empty,
+                    Cell::Empty,
+                    Cell::Empty,
+                ]);
+                rows.push(row);
+            }
+        }
+    }
+    Table { columns, rows }
+}

@@ -9,7 +9,7 @@ use crate::Error;
 /// The seven pairs' deflection gradients `∂δ/∂q` at pitch `θ`: rows are the pairs in the order
 /// rear suspension, front suspension, rear isolator, front isolator, rear tyre, front tyre, seat
 /// (spec §3); columns the coordinates of spec §1.
-fn deflection_gradient(car: &HalfCar, cos_theta: f64) -> SMatrix<f64, 7, 7> {
+pub(crate) fn deflection_gradient(car: &HalfCar, cos_theta: f64) -> SMatrix<f64, 7, 7> {
     use dof::*;
     let mut d = SMatrix::<f64, 7, 7>::zeros();
     d[(0, BODY)] = 1.0;
@@ -32,7 +32,10 @@ fn deflection_gradient(car: &HalfCar, cos_theta: f64) -> SMatrix<f64, 7, 7> {
 
 /// The static residual `r(q) = −(∂δ/∂q)ᵀ f(δ(q)) − m g` (spec §4 with velocities, road and unbalance
 /// zero) and its Jacobian `∂r/∂q`.
-fn residual_and_jacobian(car: &HalfCar, q: &Coordinates) -> (Coordinates, SMatrix<f64, 7, 7>) {
+pub(crate) fn residual_and_jacobian(
+    car: &HalfCar,
+    q: &Coordinates,
+) -> (Coordinates, SMatrix<f64, 7, 7>) {
     let (sin_theta, cos_theta) = car.pitch_sin_cos(q[dof::PITCH]);
     let d = car.deflections(q.as_slice(), sin_theta, &RoadInput::default());
     let pairs = [

@@ -34,6 +34,7 @@ mod error;
 pub mod grid;
 pub mod metrics;
 pub mod model;
+pub mod modes;
 pub mod ode;
 pub mod params;
 pub mod random_road;

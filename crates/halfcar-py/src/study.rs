@@ -290,6 +290,12 @@ impl Study {
         Ok((PyArray1::from_vec(py, x), PyArray1::from_vec(py, u)))
     }
 
+    /// `modes.csv` of every case as `{column: values}`.
+    fn modes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let table = py.detach(|| table::modes(&self.inner));
+        columns(py, &table)
+    }
+
     /// The static equilibrium of the single case, as JSON text with the keys of
     /// `halfcar equilibrium --json`.
     fn equilibrium_json(&self, py: Python<'_>) -> PyResult<String> {
