@@ -647,3 +647,41 @@ fn modes_of_a_position_sweep_are_written_to_modes_csv() {
     assert_eq!(&rows[0][0], "vehicle.battery.position_m");
     assert_eq!(rows.len(), 1 + 3 * 7);
 }
+
+#[test]
+fn the_refined_optimum_lies_between_the_grid_neighbours_and_is_no_worse() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "humps30.yaml",
+        "vehicle: {battery: {position_m: [0.7, 0.9, 1.1, 1.3, 1.5, 1.7]}}\nspeed_kmh: 30\n",
+    );
+    let out = tmp.path().join("out");
+    halfcar()
+        .args(["run", "-q", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(0);
+    let rows = read_csv(&out.join("optimum.csv"));
+    let column = |name: &str| rows[0].iter().position(|c| c == name).unwrap();
+    let grid: f64 = rows[1][column("battery_opt_m")].parse().unwrap();
+    let grid_rms: f64 = rows[1][column("seat_acc_rms_min_m_s2")].parse().unwrap();
+    let refined: f64 = rows[1][column("battery_opt_refined_m")].parse().unwrap();
+    let refined_rms: f64 = rows[1][column("seat_acc_rms_refined_m_s2")]
+        .parse()
+        .unwrap();
+    assert_eq!(grid, 1.3);
+    assert!((1.1..=1.5).contains(&refined), "{refined}");
+    assert!(refined_rms <= grid_rms, "{refined_rms} > {grid_rms}");
+    // the reported RMS is that of a real simulation at the refined position
+    let mut case = halfcar_core::Case::default();
+    case.speed_kmh = 30.0;
+    case.vehicle.battery.position_m = refined;
+    let direct = halfcar_core::simulate(&case)
+        .unwrap()
+        .metrics
+        .seat_acc_rms_m_s2;
+    assert_eq!(direct, refined_rms);
+}

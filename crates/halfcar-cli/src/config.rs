@@ -32,6 +32,9 @@ pub struct Output {
     pub time_history: bool,
     /// Draw the study's figures as SVG next to the CSV files.
     pub figures: bool,
+    /// Refine each optimum between the grid's neighbours by Brent's method (a few more
+    /// simulations per scenario) and report it in `optimum.csv`.
+    pub refine_optimum: bool,
 }
 
 impl Default for Output {
@@ -40,6 +43,7 @@ impl Default for Output {
             dir: PathBuf::from("out"),
             time_history: false,
             figures: true,
+            refine_optimum: true,
         }
     }
 }

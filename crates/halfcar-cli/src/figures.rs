@@ -451,7 +451,7 @@ pub fn draw(dir: &Path, study: &Study, report: &Report) -> io::Result<Vec<PathBu
     if rms_vs_position(&path, study, &rms)? {
         written.push(path);
     }
-    if let Some(optimum) = table::optimum(study, &rms) {
+    if let Some(optimum) = table::optimum(study, &rms, None) {
         let path = dir.join("optimum.svg");
         if optimum_figure(&path, &optimum)? {
             written.push(path);

@@ -256,7 +256,7 @@ fn summarise(study: &Study, report: &Report, dir: &Path) {
     if failed > 0 {
         eprintln!("halfcar: {}", failure_advice(study, report));
     }
-    if let Some(optimum) = table::optimum(study, &report.rms(study)) {
+    if let Some(optimum) = table::optimum(study, &report.rms(study), None) {
         if optimum.rows.len() <= 40 {
             let at = optimum
                 .columns

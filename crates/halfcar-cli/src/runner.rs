@@ -206,7 +206,11 @@ pub fn write_outputs(dir: &Path, study: &Study, report: &Report) -> std::io::Res
     };
     csv("results.csv", &report.results(study))?;
     let rms = report.rms(study);
-    if let Some(t) = table::optimum(study, &rms) {
+    let refined = study
+        .output
+        .refine_optimum
+        .then(|| crate::refine::refine(study, &rms));
+    if let Some(t) = table::optimum(study, &rms, refined.as_deref()) {
         csv("optimum.csv", &t)?;
     }
     if let Some(t) = table::position_mean(study, &rms) {

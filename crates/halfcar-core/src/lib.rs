@@ -26,6 +26,7 @@
 //! ```
 
 pub mod body;
+pub mod brent;
 pub mod comfort;
 pub mod dopri5;
 pub mod element;

@@ -201,7 +201,12 @@ impl Study {
             .map(|v| (!v.is_nan()).then_some(v))
             .collect();
         let out = PyDict::new(py);
-        let optimum = table::optimum(&self.inner, &rms)
+        let refined = self
+            .inner
+            .output
+            .refine_optimum
+            .then(|| py.detach(|| halfcar_cli::refine::refine(&self.inner, &rms)));
+        let optimum = table::optimum(&self.inner, &rms, refined.as_deref())
             .map(|t| columns(py, &t))
             .transpose()?;
         let mean = table::position_mean(&self.inner, &rms)

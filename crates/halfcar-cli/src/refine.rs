@@ -1,0 +1,73 @@
+//! The continuous optimum: the grid's best battery position refined by Brent's method on the
+//! interval between its neighbours, each scenario in parallel.
+
+use halfcar_core::brent::minimize;
+use halfcar_core::grid::argmin;
+use halfcar_core::simulate;
+use rayon::prelude::*;
+
+use crate::config::Study;
+use crate::table::POSITION_KEY;
+
+/// Tolerance on the refined position, m: a millimetre is finer than a battery can be placed.
+pub const POSITION_TOLERANCE_M: f64 = 1e-3;
+/// The most simulations one refinement may spend.
+pub const MAX_EVALUATIONS: usize = 40;
+
+/// A refined optimum.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Refined {
+    /// The refined best battery position, m.
+    pub position_m: f64,
+    /// Its seat-acceleration RMS, m/s².
+    pub rms_m_s2: f64,
+}
+
+/// For every optimum line of `study` (the order of `optimum.csv`), the refined optimum, or `None`
+/// where the position is not swept over at least two values, every case failed, or the search
+/// found nothing better than the grid (the grid's best is then reported).
+pub fn refine(study: &Study, rms: &[Option<f64>]) -> Vec<Option<Refined>> {
+    let Some(position) = study.axis(POSITION_KEY) else {
+        return Vec::new();
+    };
+    let lines = study.grid.lines_along(position);
+    lines
+        .par_iter()
+        .map(|line| {
+            let mut points: Vec<(f64, usize)> = line
+                .iter()
+                .map(|&flat| (study.cases[flat].vehicle.battery.position_m, flat))
+                .collect();
+            points.sort_by(|a, b| a.0.total_cmp(&b.0));
+            if points.len() < 2 {
+                return None;
+            }
+            let values: Vec<Option<f64>> = points.iter().map(|&(_, flat)| rms[flat]).collect();
+            let (best, best_rms) = argmin(&values)?;
+            let low = points[best.saturating_sub(1)].0;
+            let high = points[(best + 1).min(points.len() - 1)].0;
+            let template = &study.cases[points[best].1];
+            let found = minimize(
+                |x| {
+                    let mut case = template.clone();
+                    case.vehicle.battery.position_m = x;
+                    simulate(&case).ok().map(|o| o.metrics.seat_acc_rms_m_s2)
+                },
+                low,
+                high,
+                POSITION_TOLERANCE_M,
+                MAX_EVALUATIONS,
+            );
+            Some(match found {
+                Some(m) if m.value < best_rms => Refined {
+                    position_m: m.x,
+                    rms_m_s2: m.value,
+                },
+                _ => Refined {
+                    position_m: points[best].0,
+                    rms_m_s2: best_rms,
+                },
+            })
+        })
+        .collect()
+}
