@@ -116,7 +116,7 @@ mod tests {
     fn a_kinked_function_and_a_minimum_at_the_edge_are_found_too() {
         let m = minimize(|x| Some((x - 0.3).abs()), -1.0, 1.0, 1e-6, 200).unwrap();
         assert!((m.x - 0.3).abs() < 1e-5, "{m:?}");
-        let edge = minimize(|x| Some(x), 0.0, 1.0, 1e-6, 200).unwrap();
+        let edge = minimize(Some, 0.0, 1.0, 1e-6, 200).unwrap();
         assert!(edge.x < 1e-5, "{edge:?}");
     }
 
