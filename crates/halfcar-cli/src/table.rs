@@ -63,9 +63,16 @@ pub struct Table {
 }
 
 /// The metric columns of `results.csv`, after `status`.
-pub const METRIC_COLUMNS: [&str; 7] = [
+pub const METRIC_COLUMNS: [&str; 14] = [
     "seat_acc_rms_m_s2",
     "seat_acc_peak_m_s2",
+    "body_pitch_acc_rms_rad_s2",
+    "front_suspension_travel_max_m",
+    "rear_suspension_travel_max_m",
+    "front_tire_load_rms_ratio",
+    "rear_tire_load_rms_ratio",
+    "front_tire_lift_off_s",
+    "rear_tire_lift_off_s",
     "l_cg_m",
     "pitch_inertia_kg_m2",
     "seat_arm_m",
@@ -145,9 +152,17 @@ pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreErro
     match outcome {
         Ok(o) => {
             row.push(Cell::Text("ok".into()));
+            let c = &o.metrics.chassis;
             row.extend([
                 Cell::Number(o.metrics.seat_acc_rms_m_s2),
                 Cell::Number(o.metrics.seat_acc_peak_m_s2),
+                Cell::Number(c.body_pitch_acc_rms_rad_s2),
+                Cell::Number(c.front_suspension_travel_max_m),
+                Cell::Number(c.rear_suspension_travel_max_m),
+                Cell::Number(c.front_tire_load_rms_ratio),
+                Cell::Number(c.rear_tire_load_rms_ratio),
+                Cell::Number(c.front_tire_lift_off_s),
+                Cell::Number(c.rear_tire_lift_off_s),
                 Cell::Number(o.body.cg_m),
                 Cell::Number(o.body.pitch_inertia_kg_m2),
                 Cell::Number(o.seat_arm_m),

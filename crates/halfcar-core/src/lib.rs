@@ -50,7 +50,7 @@ pub use element::{Damper, Spring, SpringDamper};
 pub use equilibrium::Equilibrium;
 pub use error::Error;
 pub use metrics::Metrics;
-pub use model::{HalfCar, ModelOptions, SeatOffset, State};
+pub use model::{HalfCar, ModelOptions, SeatOffset, State, TireContact};
 pub use ode::{OdeSystem, Stats};
 pub use params::Vehicle;
 pub use road::{Iso8608Road, Road, RoadInput, RoadSignal, SineRoad, SineSquaredRoad};

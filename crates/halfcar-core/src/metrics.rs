@@ -11,6 +11,102 @@ pub struct Metrics {
     pub seat_acc_peak_m_s2: f64,
     /// ISO 2631-1 metrics of the seat, when asked for (`metrics.iso2631`).
     pub comfort: Option<ComfortMetrics>,
+    /// Body pitch, suspension travel, road holding and tyre lift-off.
+    pub chassis: ChassisMetrics,
+}
+
+/// What the ride does to the body, the suspensions and the tyres' grip, from the output points.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ChassisMetrics {
+    /// RMS of the body's pitch acceleration `θ̈`, rad/s².
+    pub body_pitch_acc_rms_rad_s2: f64,
+    /// Largest front suspension travel from its static deflection, m.
+    pub front_suspension_travel_max_m: f64,
+    /// Largest rear suspension travel from its static deflection, m.
+    pub rear_suspension_travel_max_m: f64,
+    /// RMS of the front tyre's dynamic load over its static load (road holding).
+    pub front_tire_load_rms_ratio: f64,
+    /// RMS of the rear tyre's dynamic load over its static load.
+    pub rear_tire_load_rms_ratio: f64,
+    /// Time the front tyre is (or, with bilateral contact, would be) off the road, s.
+    pub front_tire_lift_off_s: f64,
+    /// Time the rear tyre is (or would be) off the road, s.
+    pub rear_tire_lift_off_s: f64,
+}
+
+/// Accumulates [`ChassisMetrics`] over output points, each weighted by the time since the last
+/// (trapezoidal for the mean squares).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ChassisRecorder {
+    last: Option<(f64, [f64; 3])>,
+    integrals: [f64; 3],
+    duration: f64,
+    travel: [f64; 2],
+    lift_off: [f64; 2],
+    static_travel: [f64; 2],
+    static_load: [f64; 2],
+}
+
+impl ChassisRecorder {
+    /// A recorder for a ride starting from static suspension deflections (rear, front) and static
+    /// tyre forces (rear, front).
+    pub fn new(static_travel: [f64; 2], static_load: [f64; 2]) -> Self {
+        Self {
+            static_travel,
+            static_load,
+            ..Self::default()
+        }
+    }
+
+    /// Records one output point: time, pitch acceleration, suspension deflections and tyre forces
+    /// (rear, front).
+    pub fn add(&mut self, t: f64, pitch_acc: f64, suspension: [f64; 2], tire: [f64; 2]) {
+        let dynamic = [tire[0] - self.static_load[0], tire[1] - self.static_load[1]];
+        let squares = [
+            pitch_acc * pitch_acc,
+            dynamic[0] * dynamic[0],
+            dynamic[1] * dynamic[1],
+        ];
+        for axle in 0..2 {
+            self.travel[axle] =
+                self.travel[axle].max((suspension[axle] - self.static_travel[axle]).abs());
+        }
+        if let Some((t0, previous)) = self.last {
+            let dt = t - t0;
+            for k in 0..3 {
+                self.integrals[k] += 0.5 * dt * (previous[k] + squares[k]);
+            }
+            for axle in 0..2 {
+                if tire[axle] > 0.0 {
+                    self.lift_off[axle] += dt;
+                }
+            }
+            self.duration += dt;
+        }
+        self.last = Some((t, squares));
+    }
+
+    /// The metrics so far (rear and front reordered front first, as named).
+    pub fn finish(&self) -> ChassisMetrics {
+        let rms = |k: usize| {
+            if self.duration > 0.0 {
+                (self.integrals[k] / self.duration).sqrt()
+            } else {
+                0.0
+            }
+        };
+        let ratio =
+            |k: usize, axle: usize| rms(k) / self.static_load[axle].abs().max(f64::MIN_POSITIVE);
+        ChassisMetrics {
+            body_pitch_acc_rms_rad_s2: rms(0),
+            front_suspension_travel_max_m: self.travel[1],
+            rear_suspension_travel_max_m: self.travel[0],
+            front_tire_load_rms_ratio: ratio(2, 1),
+            rear_tire_load_rms_ratio: ratio(1, 0),
+            front_tire_lift_off_s: self.lift_off[1],
+            rear_tire_lift_off_s: self.lift_off[0],
+        }
+    }
 }
 
 /// Running RMS and peak of a signal sampled on a uniform grid, as the thesis takes it: every sample

@@ -85,6 +85,17 @@ impl SeatOffset {
     }
 }
 
+/// How a tyre meets the road.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TireContact {
+    /// The tyre spring and damper act in tension too (the thesis' model).
+    #[default]
+    Bilateral,
+    /// A tyre can leave the road: its total force never becomes tensile.
+    Unilateral,
+}
+
 /// Modelling choices that are not vehicle parameters.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -93,6 +104,8 @@ pub struct ModelOptions {
     pub seat_offset: SeatOffset,
     /// Whether the in-wheel motors' rotating unbalance excites the motors (spec §4).
     pub motor_unbalance: bool,
+    /// Whether a tyre may leave the road.
+    pub tire_contact: TireContact,
     /// `false` drops every cubic spring and damper term and takes `sin θ ≈ θ`, `cos θ ≈ 1`: the
     /// linear half-car of the earlier literature. Sweeping `[true, false]` shows what the
     /// nonlinearity changes.
@@ -107,6 +120,7 @@ impl Default for ModelOptions {
         Self {
             seat_offset: SeatOffset::Signed,
             motor_unbalance: true,
+            tire_contact: TireContact::Bilateral,
             nonlinear: true,
             allow_softening: false,
         }
@@ -229,6 +243,8 @@ pub struct HalfCar {
     front_unbalance: Unbalance,
     /// Small-angle pitch kinematics (the linear model).
     pub(crate) linear_pitch: bool,
+    /// Tyres that cannot pull on the road.
+    pub(crate) unilateral: bool,
 }
 
 impl HalfCar {
@@ -296,6 +312,7 @@ impl HalfCar {
             rear_unbalance: unbalance(&vehicle.rear),
             front_unbalance: unbalance(&vehicle.front),
             linear_pitch: !options.nonlinear,
+            unilateral: options.tire_contact == TireContact::Unilateral,
         }
     }
 
@@ -312,6 +329,42 @@ impl HalfCar {
         } else {
             (r.force(t), f.force(t))
         }
+    }
+
+    /// The tyre forces the road can carry: a unilateral tyre's force (compression negative, spec §3)
+    /// is never tensile.
+    #[inline(always)]
+    fn contact(&self, rear: f64, front: f64) -> (f64, f64) {
+        if self.unilateral {
+            (rear.min(0.0), front.min(0.0))
+        } else {
+            (rear, front)
+        }
+    }
+
+    /// The rear and front tyres' total spring-and-damper forces at state `x` over `road`, before any
+    /// contact condition (positive: the tyre would pull the wheel onto the road), N.
+    pub fn tire_forces(&self, x: &State, road: &RoadInput) -> (f64, f64) {
+        let q = &x.as_slice()[..7];
+        let d = self.deflections(q, self.pitch_sin_cos(x[dof::PITCH]).0, road);
+        let v = &x.as_slice()[7..];
+        (
+            self.rear_tire
+                .force(d.rear_tire, v[dof::REAR_UNSPRUNG] - road.rear_rate),
+            self.front_tire
+                .force(d.front_tire, v[dof::FRONT_UNSPRUNG] - road.front_rate),
+        )
+    }
+
+    /// The rear and front suspension deflections at state `x`, m.
+    pub fn suspension_deflections(&self, x: &State) -> (f64, f64) {
+        let q = &x.as_slice()[..7];
+        let d = self.deflections(
+            q,
+            self.pitch_sin_cos(x[dof::PITCH]).0,
+            &RoadInput::default(),
+        );
+        (d.rear_suspension, d.front_suspension)
     }
 
     /// `(sin θ, cos θ)` as the model takes them: exact, or `(θ, 1)` in the linear model.
@@ -390,8 +443,10 @@ impl HalfCar {
         let f_sf = self.front_suspension.force(d.front_suspension, r_sf);
         let f_mr = self.rear_isolator.force(d.rear_isolator, r_mr);
         let f_mf = self.front_isolator.force(d.front_isolator, r_mf);
-        let f_tr = self.rear_tire.force(d.rear_tire, r_tr);
-        let f_tf = self.front_tire.force(d.front_tire, r_tf);
+        let (f_tr, f_tf) = self.contact(
+            self.rear_tire.force(d.rear_tire, r_tr),
+            self.front_tire.force(d.front_tire, r_tf),
+        );
         let f_st = self.seat.force(d.seat, r_st);
 
         let g = self.g;

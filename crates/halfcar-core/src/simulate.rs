@@ -7,7 +7,7 @@ use crate::body::BodyProperties;
 use crate::comfort::{self, ComfortMetrics, RunningRms, WkFilter};
 use crate::dopri5::{self, Dopri5Options};
 use crate::equilibrium::{self, Equilibrium};
-use crate::metrics::{rms_from_integral, Metrics, SampledRms};
+use crate::metrics::{rms_from_integral, ChassisRecorder, Metrics, SampledRms};
 use crate::model::{dof, HalfCar, ModelOptions, State};
 use crate::ode::{OdeSystem, Stats};
 use crate::params::Vehicle;
@@ -389,8 +389,20 @@ pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Resul
     let duration = road.duration_s();
     let breakpoints = road.breakpoints();
     let mut seat = SampledRms::default();
+    let eq_state = equilibrium.state();
+    let (static_rear, static_front) = car.suspension_deflections(&eq_state);
+    let (load_rear, load_front) = car.tire_forces(&eq_state, &RoadInput::default());
+    let mut chassis = ChassisRecorder::new([static_rear, static_front], [load_rear, load_front]);
     let mut on_point = |t: f64, x: &State, dx: &State| {
         seat.add(dx[SEAT_ACCELERATION]);
+        let (travel_rear, travel_front) = car.suspension_deflections(x);
+        let (tire_rear, tire_front) = car.tire_forces(x, &road.at(t));
+        chassis.add(
+            t,
+            dx[dof::VELOCITY + dof::PITCH],
+            [travel_rear, travel_front],
+            [tire_rear, tire_front],
+        );
         observe(&Sample {
             t,
             state: x,
@@ -463,6 +475,7 @@ pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Resul
             seat_acc_rms_m_s2: seat_rms,
             seat_acc_peak_m_s2: seat.peak(),
             comfort: comfort_metrics,
+            chassis: chassis.finish(),
         },
         body: *car.body(),
         seat_arm_m: car.seat_arm_m(),

@@ -264,3 +264,56 @@ fn without_cubic_terms_the_two_models_differ_only_by_the_small_angle_approximati
     );
     assert!(exact != linear);
 }
+
+#[test]
+fn a_gentle_road_gives_identical_results_with_either_tire_contact() {
+    let gentle = |contact| {
+        let mut case = sine_case(0.005, true);
+        case.model.tire_contact = contact;
+        simulate(&case).unwrap().metrics
+    };
+    let bilateral = gentle(halfcar_core::TireContact::Bilateral);
+    let unilateral = gentle(halfcar_core::TireContact::Unilateral);
+    assert_eq!(bilateral.chassis.front_tire_lift_off_s, 0.0);
+    assert_eq!(bilateral.chassis.rear_tire_lift_off_s, 0.0);
+    assert_eq!(
+        bilateral.seat_acc_rms_m_s2.to_bits(),
+        unilateral.seat_acc_rms_m_s2.to_bits()
+    );
+    assert_eq!(bilateral, unilateral);
+}
+
+#[test]
+fn over_the_thesis_humps_the_tyres_leave_the_road_and_a_unilateral_tyre_changes_the_ride() {
+    let humps = |contact| {
+        let mut case = Case::default();
+        case.speed_kmh = 30.0;
+        case.model.tire_contact = contact;
+        simulate(&case).unwrap().metrics
+    };
+    let bilateral = humps(halfcar_core::TireContact::Bilateral);
+    let unilateral = humps(halfcar_core::TireContact::Unilateral);
+    // the bilateral tyre is in tension (it "pulls" on the road) for a good part of the ride
+    assert!(
+        bilateral.chassis.front_tire_lift_off_s > 0.5,
+        "{:?}",
+        bilateral.chassis
+    );
+    assert!(unilateral.chassis.front_tire_lift_off_s > 0.5);
+    assert!((unilateral.seat_acc_rms_m_s2 - bilateral.seat_acc_rms_m_s2).abs() > 0.01);
+}
+
+#[test]
+fn road_holding_metrics_vanish_on_a_flat_road() {
+    let mut case = sine_case(0.0, true);
+    case.model.motor_unbalance = false;
+    let c = simulate(&case).unwrap().metrics.chassis;
+    assert!(
+        c.front_tire_load_rms_ratio < 1e-9 && c.rear_tire_load_rms_ratio < 1e-9,
+        "{c:?}"
+    );
+    assert!(
+        c.front_suspension_travel_max_m < 1e-12 && c.body_pitch_acc_rms_rad_s2 < 1e-9,
+        "{c:?}"
+    );
+}
