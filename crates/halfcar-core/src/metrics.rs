@@ -67,18 +67,22 @@ impl ChassisRecorder {
             dynamic[0] * dynamic[0],
             dynamic[1] * dynamic[1],
         ];
-        for axle in 0..2 {
-            self.travel[axle] =
-                self.travel[axle].max((suspension[axle] - self.static_travel[axle]).abs());
+        for ((travel, &now), &rest) in self
+            .travel
+            .iter_mut()
+            .zip(&suspension)
+            .zip(&self.static_travel)
+        {
+            *travel = travel.max((now - rest).abs());
         }
         if let Some((t0, previous)) = self.last {
             let dt = t - t0;
             for k in 0..3 {
                 self.integrals[k] += 0.5 * dt * (previous[k] + squares[k]);
             }
-            for axle in 0..2 {
-                if tire[axle] > 0.0 {
-                    self.lift_off[axle] += dt;
+            for (airborne, &force) in self.lift_off.iter_mut().zip(&tire) {
+                if force > 0.0 {
+                    *airborne += dt;
                 }
             }
             self.duration += dt;
