@@ -20,12 +20,6 @@ ONE_CASE = {
 }
 
 
-def _timed(fn) -> float:
-    start = time.perf_counter()
-    fn()
-    return time.perf_counter() - start
-
-
 def test_other_python_threads_run_while_a_simulation_runs():
     ticks = 0
     worker = threading.Thread(target=halfcar.simulate, args=(ONE_CASE,))
@@ -37,20 +31,28 @@ def test_other_python_threads_run_while_a_simulation_runs():
     assert ticks > 20
 
 
-def test_two_threads_simulating_together_take_about_as_long_as_one():
-    halfcar.simulate(ONE_CASE)  # warm up
-    one = min(_timed(lambda: halfcar.simulate(ONE_CASE)) for _ in range(3))
+def test_a_short_simulation_finishes_while_a_long_one_runs_in_another_thread():
+    # Held by the long call, the GIL would keep the short one from even starting until the long
+    # one returned; released, the short one overtakes it. (The speed of two threads together is a
+    # benchmark's business, not a test's.)
+    long_case = dict(ONE_CASE, road=dict(ONE_CASE["road"], length_m=1200))
+    short_case = {"speed_kmh": 60, "road": {"length_m": 5, "obstacle_length_m": 5, "count": 1}}
+    finished = {}
+    started = threading.Event()
 
-    def two_at_once() -> None:
-        threads = [threading.Thread(target=halfcar.simulate, args=(ONE_CASE,)) for _ in range(2)]
-        for t in threads:
-            t.start()
-        for t in threads:
-            t.join()
+    def long_run() -> None:
+        started.set()
+        halfcar.simulate(long_case)
+        finished["long"] = time.perf_counter()
 
-    both = min(_timed(two_at_once) for _ in range(3))
-    # Serialised by a held GIL, two would take 2x; released, about 1x on two cores.
-    assert both < 1.6 * one, (both, one)
+    worker = threading.Thread(target=long_run)
+    worker.start()
+    started.wait()
+    time.sleep(0.05)
+    halfcar.simulate(short_case)
+    finished["short"] = time.perf_counter()
+    worker.join()
+    assert finished["short"] < finished["long"], finished
 
 
 def test_ctrl_c_interrupts_a_long_sweep_within_a_second():

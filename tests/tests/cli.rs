@@ -31,6 +31,16 @@ road: { kind: sine_squared, height_m: 0.12, count: 2, obstacle_length_m: 10, len
 speed_kmh: [30, 60]
 ";
 
+/// `halfcar run -q --config CONFIG --out OUT`, asserted on.
+fn run_quiet(config: &Path, out: &Path) -> assert_cmd::assert::Assert {
+    halfcar()
+        .args(["run", "-q", "--config"])
+        .arg(config)
+        .arg("--out")
+        .arg(out)
+        .assert()
+}
+
 fn read_csv(path: &Path) -> Vec<csv::StringRecord> {
     let mut reader = csv::Reader::from_path(path).unwrap();
     let mut rows = vec![reader.headers().unwrap().clone()];
@@ -119,13 +129,7 @@ fn the_published_humps_column_comes_out_of_the_thesis_config() {
         );
     let config = write_config(tmp.path(), "humps30.yaml", &text);
     let out = tmp.path().join("out");
-    halfcar()
-        .args(["run", "-q", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .assert()
-        .code(0);
+    run_quiet(&config, &out).code(0);
     let reference = [
         ("-0.4", 3.0937),
         ("0", 2.6933),
@@ -294,12 +298,7 @@ fn an_unwritable_output_exits_one_after_the_run() {
     );
     let out = tmp.path().join("out");
     fs::create_dir_all(out.join("results.csv/blocker")).unwrap();
-    halfcar()
-        .args(["run", "-q", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .assert()
+    run_quiet(&config, &out)
         .code(1)
         .stderr(predicates::str::contains("cannot write"));
     let leftovers: Vec<_> = fs::read_dir(&out)
@@ -381,13 +380,7 @@ fn a_single_case_with_time_history_writes_history_csv() {
         "road: {length_m: 2, obstacle_length_m: 2, count: 1}\nspeed_kmh: 36\noutput: {time_history: true}\n",
     );
     let out = tmp.path().join("out");
-    halfcar()
-        .args(["run", "-q", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .assert()
-        .code(0);
+    run_quiet(&config, &out).code(0);
     let rows = read_csv(&out.join("history.csv"));
     assert_eq!(rows[0].len(), 1 + 14 + 7 + 4);
     assert_eq!(&rows[0][0], "t_s");
@@ -406,13 +399,7 @@ fn an_interrupted_sweep_keeps_its_rows_exits_130_and_resumes_to_the_uninterrupte
         "vehicle: {battery: {position_m: {from: -0.4, to: 3.1, step: 0.05}}}\nspeed_kmh: [30, 45, 60, 75, 90, 105, 120]\n",
     );
     let whole = tmp.path().join("whole");
-    halfcar()
-        .args(["run", "-q", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&whole)
-        .assert()
-        .code(0);
+    run_quiet(&config, &whole).code(0);
 
     let cut = tmp.path().join("cut");
     let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("halfcar"))
@@ -518,13 +505,7 @@ fn a_position_sweep_draws_its_figures_and_figures_false_turns_them_off() {
     let tmp = tempfile::tempdir().unwrap();
     let config = write_config(tmp.path(), "small.yaml", SMALL_SWEEP);
     let out = tmp.path().join("out");
-    halfcar()
-        .args(["run", "-q", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .assert()
-        .code(0);
+    run_quiet(&config, &out).code(0);
     assert_svg(&out.join("rms_vs_position.svg"));
     assert_svg(&out.join("optimum.svg"));
     assert!(fs::read_to_string(out.join("rms_vs_position.svg"))
@@ -537,13 +518,7 @@ fn a_position_sweep_draws_its_figures_and_figures_false_turns_them_off() {
         &format!("{SMALL_SWEEP}output: {{figures: false}}\n"),
     );
     let out = tmp.path().join("off");
-    halfcar()
-        .args(["run", "-q", "--config"])
-        .arg(&off)
-        .arg("--out")
-        .arg(&out)
-        .assert()
-        .code(0);
+    run_quiet(&off, &out).code(0);
     assert!(!out.join("rms_vs_position.svg").exists());
     assert!(out.join("results.csv").exists());
 }
@@ -558,13 +533,7 @@ fn a_wavelength_sweep_draws_the_optimum_histogram_and_a_history_draws_history_sv
          vehicle: {battery: {position_m: [0.5, 1.5]}}\nmodel: {motor_unbalance: false}\nsolver: {method: dopri5}\n",
     );
     let out = tmp.path().join("out");
-    halfcar()
-        .args(["run", "-q", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .assert()
-        .code(0);
+    run_quiet(&config, &out).code(0);
     assert_svg(&out.join("optimum_histogram.svg"));
     let single = write_config(
         tmp.path(),
@@ -572,13 +541,7 @@ fn a_wavelength_sweep_draws_the_optimum_histogram_and_a_history_draws_history_sv
         "road: {length_m: 2, obstacle_length_m: 2, count: 1}\noutput: {time_history: true}\n",
     );
     let out = tmp.path().join("one");
-    halfcar()
-        .args(["run", "-q", "--config"])
-        .arg(&single)
-        .arg("--out")
-        .arg(&out)
-        .assert()
-        .code(0);
+    run_quiet(&single, &out).code(0);
     assert_svg(&out.join("history.svg"));
 }
 
@@ -657,13 +620,7 @@ fn the_refined_optimum_lies_between_the_grid_neighbours_and_is_no_worse() {
         "vehicle: {battery: {position_m: [0.7, 0.9, 1.1, 1.3, 1.5, 1.7]}}\nspeed_kmh: 30\n",
     );
     let out = tmp.path().join("out");
-    halfcar()
-        .args(["run", "-q", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .assert()
-        .code(0);
+    run_quiet(&config, &out).code(0);
     let rows = read_csv(&out.join("optimum.csv"));
     let column = |name: &str| rows[0].iter().position(|c| c == name).unwrap();
     let grid: f64 = rows[1][column("battery_opt_m")].parse().unwrap();
@@ -684,4 +641,80 @@ fn the_refined_optimum_lies_between_the_grid_neighbours_and_is_no_worse() {
         .metrics
         .seat_acc_rms_m_s2;
     assert_eq!(direct, refined_rms);
+}
+
+fn write_humps_profile(dir: &Path, spacing_m: f64) -> PathBuf {
+    // The default humps (h = 0.12 m, N = 14 over 70 m, then flat to 140 m) sampled as stations.
+    let mut text = String::from("x_m,height_m\n");
+    let n = (140.0 / spacing_m).round() as usize;
+    for k in 0..=n {
+        let x = k as f64 * spacing_m;
+        let h = if x < 70.0 {
+            0.12 * (14.0 * std::f64::consts::PI * x / 70.0).sin().powi(2)
+        } else {
+            0.0
+        };
+        text.push_str(&format!("{x},{h}\n"));
+    }
+    let path = dir.join("humps.csv");
+    fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn a_measured_profile_of_the_humps_rides_like_the_humps() {
+    let tmp = tempfile::tempdir().unwrap();
+    write_humps_profile(tmp.path(), 0.01);
+    let config = write_config(
+        tmp.path(),
+        "profile.yaml",
+        "road: [{name: measured, kind: profile, file: humps.csv}, {name: exact, kind: sine_squared}]\nspeed_kmh: 30\n",
+    );
+    let out = tmp.path().join("out");
+    run_quiet(&config, &out).code(0);
+    let rows = read_csv(&out.join("results.csv"));
+    let rms: Vec<f64> = rows[1..].iter().map(|r| r[2].parse().unwrap()).collect();
+    assert!((rms[0] - rms[1]).abs() / rms[1] < 1e-3, "{rms:?}");
+}
+
+#[test]
+fn a_bad_profile_is_bad_input_naming_its_row() {
+    let tmp = tempfile::tempdir().unwrap();
+    fs::write(
+        tmp.path().join("p.csv"),
+        "x_m,height_m\n0,0\n1,0.01\n0.5,0\n",
+    )
+    .unwrap();
+    let config = write_config(tmp.path(), "p.yaml", "road: {kind: profile, file: p.csv}\n");
+    halfcar()
+        .args(["check", "--config"])
+        .arg(&config)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains(
+            "`road.file`: p.csv, data row 3: x_m = 0.5 comes after 1",
+        ));
+    let missing = write_config(
+        tmp.path(),
+        "q.yaml",
+        "road: {kind: profile, file: nowhere.csv}\n",
+    );
+    halfcar()
+        .args(["check", "--config"])
+        .arg(&missing)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains(
+            "cannot read the road profile nowhere.csv",
+        ));
+    fs::write(tmp.path().join("h.csv"), "x,y\n0,0\n").unwrap();
+    let header = write_config(tmp.path(), "h.yaml", "road: {kind: profile, file: h.csv}\n");
+    halfcar()
+        .args(["check", "--config"])
+        .arg(&header)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains(
+            "the header must be `x_m,height_m`",
+        ));
 }

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 use halfcar_core::grid::Grid;
-use halfcar_core::{Case, Error as CoreError, Road};
+use halfcar_core::{Case, Error as CoreError, ProfileRoad, Road};
 use serde::Deserialize;
 
 use crate::error::ConfigError;
@@ -71,7 +71,12 @@ impl Study {
             ConfigError::new("", None, format!("cannot read the configuration: {e}"))
                 .in_source(&name)
         })?;
-        Study::from_yaml(&text, &name)
+        let root = crate::yaml::parse(&text).map_err(|e| e.in_source(&name))?;
+        // A road profile's file is found next to the configuration that names it.
+        let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let mut study = resolve(root, &base).map_err(|e| e.in_source(&name))?;
+        study.source_name = name;
+        Ok(study)
     }
 
     /// Parses and validates YAML text; `source_name` labels its errors.
@@ -82,7 +87,7 @@ impl Study {
 
     /// Validates a parsed document.
     pub fn from_node(root: Node, source_name: &str) -> Result<Study, ConfigError> {
-        let mut study = resolve(root).map_err(|e| e.in_source(source_name))?;
+        let mut study = resolve(root, Path::new("")).map_err(|e| e.in_source(source_name))?;
         study.source_name = source_name.to_owned();
         Ok(study)
     }
@@ -141,7 +146,8 @@ fn json_at_mut<'a>(
     path.iter().try_fold(value, |v, k| v.get_mut(k))
 }
 
-fn resolve(root: Node) -> Result<Study, ConfigError> {
+/// `base` is the folder relative file names (road profiles) are taken from.
+fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     let Value::Map(entries) = &root.value else {
         return Err(ConfigError::new(
             "",
@@ -170,7 +176,7 @@ fn resolve(root: Node) -> Result<Study, ConfigError> {
         let index = grid.unravel(flat);
         let mut document = substitute(&root, &axes, &index);
         take_key(&mut document, "output");
-        let case = deserialize_case(&document).and_then(|case| {
+        let case = deserialize_case(&document, base).and_then(|case| {
             case.validate().map_err(|e| core_error(&document, e))?;
             Ok(case)
         });
@@ -239,7 +245,7 @@ fn parse_output(node: &Node) -> Result<Output, ConfigError> {
 }
 
 /// The road kinds a configuration may name (`road.kind`).
-pub const ROAD_KINDS: [&str; 3] = ["sine_squared", "sine", "iso8608"];
+pub const ROAD_KINDS: [&str; 4] = ["sine_squared", "sine", "iso8608", "profile"];
 
 /// Takes `key` out of a mapping, returning its value.
 fn take_key(node: &mut Node, key: &str) -> Option<Node> {
@@ -252,7 +258,7 @@ fn take_key(node: &mut Node, key: &str) -> Option<Node> {
 
 /// A road mapping: `kind` (default `sine_squared`) chooses the profile; the other keys are that
 /// profile's. Parsed here rather than by serde's tagged enum so that errors keep their key path.
-fn parse_road(node: &Node) -> Result<Road, ConfigError> {
+fn parse_road(node: &Node, base: &Path) -> Result<Road, ConfigError> {
     let mut rest = node.clone();
     if !matches!(rest.value, Value::Map(_)) {
         return Err(ConfigError::new(
@@ -286,6 +292,21 @@ fn parse_road(node: &Node) -> Result<Road, ConfigError> {
         "sine_squared" => Ok(Road::SineSquared(deserialize_at(&rest, "road")?)),
         "sine" => Ok(Road::Sine(deserialize_at(&rest, "road")?)),
         "iso8608" => Ok(Road::Iso8608(deserialize_at(&rest, "road")?)),
+        "profile" => {
+            let mut road: ProfileRoad = deserialize_at(&rest, "road")?;
+            let at = node.get("file").and_then(|f| f.location).or(node.location);
+            if road.file.is_empty() {
+                return Err(ConfigError::new(
+                    "road.file",
+                    at,
+                    "a profile road needs `file`: a CSV of `x_m,height_m` rows",
+                ));
+            }
+            let stations = crate::profile::read(&base.join(&road.file), &road.file)
+                .map_err(|message| ConfigError::new("road.file", at, message))?;
+            road.stations = std::sync::Arc::new(stations);
+            Ok(Road::Profile(road))
+        }
         other => {
             let hint = nearest(other, ROAD_KINDS)
                 .map(|n| format!(" (did you mean `{n}`?)"))
@@ -320,7 +341,7 @@ fn merge(base: &mut serde_json::Value, over: serde_json::Value) {
     }
 }
 
-fn deserialize_case(document: &Node) -> Result<Case, ConfigError> {
+fn deserialize_case(document: &Node, base: &Path) -> Result<Case, ConfigError> {
     let mut rest = document.clone();
     let road = take_key(&mut rest, "road");
     let mut defaults = serde_json::to_value(Case::default()).unwrap_or_default();
@@ -329,7 +350,7 @@ fn deserialize_case(document: &Node) -> Result<Case, ConfigError> {
     }
     let mut case: Case = deserialize_over(&rest, "", Some(defaults))?;
     if let Some(road) = road {
-        case.road = parse_road(&road)?;
+        case.road = parse_road(&road, base)?;
     }
     Ok(case)
 }

@@ -14,6 +14,7 @@ pub use error::ConfigError;
 pub mod equilibrium_report;
 pub mod figures;
 pub mod partial;
+pub mod profile;
 pub mod refine;
 pub mod run_json;
 pub mod runner;

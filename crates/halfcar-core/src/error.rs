@@ -24,6 +24,16 @@ pub enum Error {
         /// The valid choices, in words.
         valid: &'static str,
     },
+    /// A measured road profile is unusable.
+    #[error("{file}, data row {row}: {reason}")]
+    InvalidProfile {
+        /// The profile's file.
+        file: String,
+        /// The data row (1 = the first after the header).
+        row: usize,
+        /// What is wrong and what would be valid.
+        reason: String,
+    },
     /// A spring with a negative cubic term loses all stiffness within the deflections the study can
     /// reach (its force stops growing with deflection).
     #[error("{path} = {cubic} softens the spring to zero stiffness at |δ| = {zero_stiffness_at_m:.3} m, within the {reach_m:.3} m this study can reach (static load plus three road heights); use a cubic term >= {minimum:.6e}, or set model.allow_softening: true")]
@@ -93,6 +103,7 @@ impl Error {
             | Error::InvalidChoice { path, .. }
             | Error::SofteningSpring { path, .. } => Some(path),
             Error::StepTooCoarse { .. } => Some("solver.step_s"),
+            Error::InvalidProfile { .. } => Some("road.file"),
             _ => None,
         }
     }
@@ -102,6 +113,7 @@ impl Error {
         match self {
             Error::InvalidParameter { .. }
             | Error::InvalidChoice { .. }
+            | Error::InvalidProfile { .. }
             | Error::SofteningSpring { .. }
             | Error::StepTooCoarse { .. } => "invalid",
             Error::EquilibriumNotConverged { .. } => "no_equilibrium",

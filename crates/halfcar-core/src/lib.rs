@@ -38,6 +38,7 @@ pub mod model;
 pub mod modes;
 pub mod ode;
 pub mod params;
+pub mod profile_road;
 pub mod random_road;
 pub mod rk4;
 pub mod road;
@@ -53,7 +54,7 @@ pub use metrics::Metrics;
 pub use model::{HalfCar, ModelOptions, SeatOffset, State, TireContact};
 pub use ode::{OdeSystem, Stats};
 pub use params::Vehicle;
-pub use road::{Iso8608Road, Road, RoadInput, RoadSignal, SineRoad, SineSquaredRoad};
+pub use road::{Iso8608Road, ProfileRoad, Road, RoadInput, RoadSignal, SineRoad, SineSquaredRoad};
 pub use simulate::{
     simulate, simulate_with_history, Case, History, Method, MetricOptions, Outcome, Solver,
 };

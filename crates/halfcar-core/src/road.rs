@@ -4,6 +4,8 @@ use serde::{Deserialize, Serialize};
 
 use std::sync::Arc;
 
+pub use crate::profile_road::ProfileRoad;
+use crate::profile_road::Stations;
 pub use crate::random_road::Iso8608Road;
 use crate::random_road::Table;
 use crate::validate::{finite, join, positive};
@@ -22,6 +24,8 @@ pub enum Road {
     Sine(SineRoad),
     /// A random road of an ISO 8608 class.
     Iso8608(Iso8608Road),
+    /// A measured profile from a CSV file.
+    Profile(ProfileRoad),
 }
 
 /// `u(x) = h sin²(N π x / L_o)` on `0 ≤ x < L_o`, flat after it up to `L` (spec §6).
@@ -110,6 +114,19 @@ impl Road {
                 positive(&join(path, "length_m"), r.length_m)
             }
             Road::Iso8608(r) => r.validate(path),
+            Road::Profile(r) => {
+                if r.stations.positions().len() < 2 {
+                    return Err(Error::InvalidProfile {
+                        file: r.file.clone(),
+                        row: 0,
+                        reason: "no stations were loaded from this profile".into(),
+                    });
+                }
+                match r.length_m {
+                    Some(length) => positive(&join(path, "length_m"), length),
+                    None => Ok(()),
+                }
+            }
         }
     }
 
@@ -119,6 +136,7 @@ impl Road {
             Road::SineSquared(r) => r.name.as_deref(),
             Road::Sine(r) => r.name.as_deref(),
             Road::Iso8608(r) => r.name.as_deref(),
+            Road::Profile(r) => r.name.as_deref(),
         }
     }
 
@@ -129,6 +147,7 @@ impl Road {
             Road::Sine(r) => r.amplitude_m.abs(),
             // three standard deviations of the random profile
             Road::Iso8608(r) => 3.0 * r.variance_m2().sqrt(),
+            Road::Profile(r) => r.stations.height_scale_m(),
         }
     }
 
@@ -138,6 +157,8 @@ impl Road {
             Road::SineSquared(r) => r.obstacle_length_m / f64::from(r.count.max(1)),
             Road::Sine(r) => r.wavelength_m,
             Road::Iso8608(r) => 1.0 / r.band_max_cycles_per_m,
+            // a segment is the finest feature a linear profile has
+            Road::Profile(r) => r.stations.shortest_spacing_m(),
         }
     }
 
@@ -147,6 +168,7 @@ impl Road {
             Road::SineSquared(r) => r.length_m,
             Road::Sine(r) => r.length_m,
             Road::Iso8608(r) => r.length_m,
+            Road::Profile(r) => r.length_m.unwrap_or_else(|| r.stations.length_m()),
         }
     }
 }
@@ -174,6 +196,8 @@ enum Shape {
     },
     /// `u = A sin(Ω t)` for every `t`.
     Sine { amplitude: f64, omega: f64 },
+    /// Linear between measured stations: `u = profile(V t)`.
+    Profile { stations: Arc<Stations>, speed: f64 },
     /// `u = table(V t)`, zero before the road's start.
     Table {
         table: Arc<Table>,
@@ -209,6 +233,10 @@ impl RoadSignal {
                 amplitude: r.amplitude_m,
                 omega: 2.0 * std::f64::consts::PI * speed_m_s / r.wavelength_m,
             },
+            Road::Profile(r) => Shape::Profile {
+                stations: Arc::clone(&r.stations),
+                speed: speed_m_s,
+            },
             Road::Iso8608(r) => Shape::Table {
                 table: Arc::new(r.tabulate(TABLE_SPACING_M)),
                 speed: speed_m_s,
@@ -218,7 +246,7 @@ impl RoadSignal {
         let delay_s = wheelbase_m / speed_m_s;
         let omega = match shape {
             Shape::SineSquared { omega, .. } | Shape::Sine { omega, .. } => omega,
-            Shape::Table { .. } => 0.0,
+            Shape::Table { .. } | Shape::Profile { .. } => 0.0,
         };
         let (sin_lag, cos_lag) = (omega * delay_s).sin_cos();
         Self {
@@ -277,6 +305,16 @@ impl RoadSignal {
                     rear_rate,
                 }
             }
+            Shape::Profile { stations, speed } => {
+                let (front, front_slope) = stations.at(speed * t);
+                let (rear, rear_slope) = stations.at(speed * (t - self.delay_s));
+                RoadInput {
+                    front,
+                    front_rate: speed * front_slope,
+                    rear,
+                    rear_rate: speed * rear_slope,
+                }
+            }
             Shape::Table { table, speed, .. } => {
                 let (front, front_slope) = table.at(speed * t);
                 let (rear, rear_slope) = table.at(speed * (t - self.delay_s));
@@ -310,6 +348,12 @@ impl RoadSignal {
             &Shape::Table { fade_end_s, .. } => {
                 vec![self.delay_s, fade_end_s, fade_end_s + self.delay_s]
             }
+            // every station is a kink of the input, for each axle
+            Shape::Profile { stations, speed } => stations
+                .positions()
+                .iter()
+                .flat_map(|&x| [x / speed, x / speed + self.delay_s])
+                .collect(),
         };
         points.retain(|&t| t > 0.0 && t < self.duration_s);
         points.sort_by(f64::total_cmp);
