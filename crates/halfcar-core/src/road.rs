@@ -305,26 +305,8 @@ impl RoadSignal {
                     rear_rate,
                 }
             }
-            Shape::Profile { stations, speed } => {
-                let (front, front_slope) = stations.at(speed * t);
-                let (rear, rear_slope) = stations.at(speed * (t - self.delay_s));
-                RoadInput {
-                    front,
-                    front_rate: speed * front_slope,
-                    rear,
-                    rear_rate: speed * rear_slope,
-                }
-            }
-            Shape::Table { table, speed, .. } => {
-                let (front, front_slope) = table.at(speed * t);
-                let (rear, rear_slope) = table.at(speed * (t - self.delay_s));
-                RoadInput {
-                    front,
-                    front_rate: speed * front_slope,
-                    rear,
-                    rear_rate: speed * rear_slope,
-                }
-            }
+            Shape::Profile { stations, speed } => self.along(t, *speed, |x| stations.at(x)),
+            Shape::Table { table, speed, .. } => self.along(t, *speed, |x| table.at(x)),
             &Shape::Sine { amplitude, omega } => {
                 let (s, c) = (omega * t).sin_cos();
                 let (s_rear, c_rear) = (s * cos_lag - c * sin_lag, c * cos_lag + s * sin_lag);
@@ -335,6 +317,20 @@ impl RoadSignal {
                     rear_rate: amplitude * omega * c_rear,
                 }
             }
+        }
+    }
+
+    /// Both axles' inputs at `t` for a road given as height and slope against distance `x`, driven
+    /// at `speed`: `u(t) = h(V t)`, `u̇(t) = V h'(V t)`, the rear `τ` later.
+    #[inline(always)]
+    fn along(&self, t: f64, speed: f64, at: impl Fn(f64) -> (f64, f64)) -> RoadInput {
+        let (front, front_slope) = at(speed * t);
+        let (rear, rear_slope) = at(speed * (t - self.delay_s));
+        RoadInput {
+            front,
+            front_rate: speed * front_slope,
+            rear,
+            rear_rate: speed * rear_slope,
         }
     }
 
