@@ -345,26 +345,32 @@ impl HalfCar {
     /// The rear and front tyres' total spring-and-damper forces at state `x` over `road`, before any
     /// contact condition (positive: the tyre would pull the wheel onto the road), N.
     pub fn tire_forces(&self, x: &State, road: &RoadInput) -> (f64, f64) {
-        let q = &x.as_slice()[..7];
-        let d = self.deflections(q, self.pitch_sin_cos(x[dof::PITCH]).0, road);
-        let v = &x.as_slice()[7..];
-        (
-            self.rear_tire
-                .force(d.rear_tire, v[dof::REAR_UNSPRUNG] - road.rear_rate),
-            self.front_tire
-                .force(d.front_tire, v[dof::FRONT_UNSPRUNG] - road.front_rate),
-        )
+        let (_, tires) = self.suspension_and_tires(x, road);
+        (tires[0], tires[1])
     }
 
     /// The rear and front suspension deflections at state `x`, m.
     pub fn suspension_deflections(&self, x: &State) -> (f64, f64) {
+        let (suspension, _) = self.suspension_and_tires(x, &RoadInput::default());
+        (suspension[0], suspension[1])
+    }
+
+    /// Rear and front suspension deflections (m) and tyre forces (N, before any contact condition)
+    /// at state `x` over `road`, from one evaluation of the deflections.
+    #[inline]
+    pub fn suspension_and_tires(&self, x: &State, road: &RoadInput) -> ([f64; 2], [f64; 2]) {
         let q = &x.as_slice()[..7];
-        let d = self.deflections(
-            q,
-            self.pitch_sin_cos(x[dof::PITCH]).0,
-            &RoadInput::default(),
-        );
-        (d.rear_suspension, d.front_suspension)
+        let d = self.deflections(q, self.pitch_sin_cos(x[dof::PITCH]).0, road);
+        let v = &x.as_slice()[7..];
+        (
+            [d.rear_suspension, d.front_suspension],
+            [
+                self.rear_tire
+                    .force(d.rear_tire, v[dof::REAR_UNSPRUNG] - road.rear_rate),
+                self.front_tire
+                    .force(d.front_tire, v[dof::FRONT_UNSPRUNG] - road.front_rate),
+            ],
+        )
     }
 
     /// `(sin θ, cos θ)` as the model takes them: exact, or `(θ, 1)` in the linear model.

@@ -395,14 +395,8 @@ pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Resul
     let mut chassis = ChassisRecorder::new([static_rear, static_front], [load_rear, load_front]);
     let mut on_point = |t: f64, x: &State, dx: &State| {
         seat.add(dx[SEAT_ACCELERATION]);
-        let (travel_rear, travel_front) = car.suspension_deflections(x);
-        let (tire_rear, tire_front) = car.tire_forces(x, &road.at(t));
-        chassis.add(
-            t,
-            dx[dof::VELOCITY + dof::PITCH],
-            [travel_rear, travel_front],
-            [tire_rear, tire_front],
-        );
+        let (travel, tires) = car.suspension_and_tires(x, &road.at(t));
+        chassis.add(t, dx[dof::VELOCITY + dof::PITCH], travel, tires);
         observe(&Sample {
             t,
             state: x,
