@@ -6,14 +6,12 @@ use std::path::{Path, PathBuf};
 use assert_cmd::Command;
 
 fn halfcar() -> Command {
-    Command::cargo_bin("halfcar").expect("the halfcar binary is built")
+    Command::new(env!("CARGO_BIN_EXE_halfcar"))
 }
 
 fn repo_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
-        .to_path_buf()
+    // These tests belong to crates/halfcar-cli (see its Cargo.toml).
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
 fn write_config(dir: &Path, name: &str, text: &str) -> PathBuf {
@@ -402,7 +400,7 @@ fn an_interrupted_sweep_keeps_its_rows_exits_130_and_resumes_to_the_uninterrupte
     run_quiet(&config, &whole).code(0);
 
     let cut = tmp.path().join("cut");
-    let mut child = std::process::Command::new(assert_cmd::cargo::cargo_bin("halfcar"))
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_halfcar"))
         .args(["run", "-q", "--config"])
         .arg(&config)
         .arg("--out")

@@ -8,7 +8,8 @@ use std::path::{Path, PathBuf};
 use assert_cmd::Command;
 
 fn corpus() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("bad-configs")
+    // These tests belong to crates/halfcar-cli (see its Cargo.toml).
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/bad-configs")
 }
 
 fn configs() -> Vec<String> {
@@ -28,8 +29,7 @@ fn every_bad_config_exits_two_with_its_expected_message() {
     assert!(names.len() >= 25, "the corpus shrank to {}", names.len());
     let mut mismatches = Vec::new();
     for name in &names {
-        let output = Command::cargo_bin("halfcar")
-            .unwrap()
+        let output = Command::new(env!("CARGO_BIN_EXE_halfcar"))
             .current_dir(corpus())
             .args(["check", "--config", name])
             .output()
@@ -61,8 +61,7 @@ fn no_bad_config_writes_a_file() {
     let tmp = tempfile::tempdir().unwrap();
     for name in configs() {
         let out = tmp.path().join(&name);
-        Command::cargo_bin("halfcar")
-            .unwrap()
+        Command::new(env!("CARGO_BIN_EXE_halfcar"))
             .current_dir(corpus())
             .args(["run", "--config", &name, "--out"])
             .arg(&out)
