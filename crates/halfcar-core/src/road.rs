@@ -173,6 +173,60 @@ impl Road {
     }
 }
 
+/// Anything that gives both axles' road input at a time: a [`RoadSignal`], or a [`RecentRoad`]
+/// in front of one.
+pub trait RoadAt {
+    /// Both axles' inputs at time `t`.
+    fn at(&self, t: f64) -> RoadInput;
+}
+
+impl RoadAt for RoadSignal {
+    #[inline(always)]
+    fn at(&self, t: f64) -> RoadInput {
+        RoadSignal::at(self, t)
+    }
+}
+
+/// A [`RoadSignal`] that remembers its last answer. RK4's two middle stages ask for the same
+/// instant, and so do its last stage, the next step's first stage and the observer at a grid
+/// point (Dormand–Prince's last stage, by FSAL, and its observer likewise): one evaluation of the
+/// road serves them all, and its sines are a large part of a derivative's cost. The answer is the
+/// signal's own, bit for bit.
+#[derive(Debug)]
+pub struct RecentRoad<'a> {
+    signal: &'a RoadSignal,
+    last: std::cell::Cell<(f64, RoadInput)>,
+}
+
+impl<'a> RecentRoad<'a> {
+    /// Remembers the answers of `signal`.
+    pub fn new(signal: &'a RoadSignal) -> Self {
+        Self {
+            signal,
+            last: std::cell::Cell::new((f64::NAN, RoadInput::default())),
+        }
+    }
+
+    /// The signal behind the memory.
+    pub fn signal(&self) -> &'a RoadSignal {
+        self.signal
+    }
+}
+
+impl RoadAt for RecentRoad<'_> {
+    #[inline(always)]
+    fn at(&self, t: f64) -> RoadInput {
+        let (last_t, last) = self.last.get();
+        // The same bits: -0.0 is not 0.0 here, so the answer is the signal's exactly.
+        if last_t.to_bits() == t.to_bits() {
+            return last;
+        }
+        let input = self.signal.at(t);
+        self.last.set((t, input));
+        input
+    }
+}
+
 /// Road height and its rate under both tyres at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RoadInput {
@@ -361,6 +415,16 @@ impl RoadSignal {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_remembered_road_answers_exactly_as_its_signal_at_any_sequence_of_instants() {
+        let signal = RoadSignal::new(&Road::default(), 60.0 / 3.6, 2.7);
+        let recent = RecentRoad::new(&signal);
+        for &t in &[0.0, 0.0, 0.1, 0.1, 0.05, 0.2, 0.1, 0.2, 0.2, 7.9, 0.0] {
+            assert_eq!(recent.at(t), signal.at(t), "t = {t}");
+        }
+        assert_eq!(recent.at(-0.0), signal.at(-0.0));
+    }
 
     #[test]
     fn sine_squared_rate_is_the_derivative_of_its_height() {

@@ -12,7 +12,7 @@ use crate::model::{dof, HalfCar, ModelOptions, State};
 use crate::ode::{OdeSystem, Stats};
 use crate::params::Vehicle;
 use crate::rk4;
-use crate::road::{Road, RoadInput, RoadSignal};
+use crate::road::{RecentRoad, Road, RoadAt, RoadInput, RoadSignal};
 use crate::validate::{join, positive};
 use crate::Error;
 
@@ -219,16 +219,25 @@ impl Case {
     }
 }
 
-/// The half-car driven over a road: the 14-state system both integrators solve.
-#[derive(Clone, Copy, Debug)]
-pub struct Ride<'a> {
+/// The half-car driven over a road: the 14-state system both integrators solve. The road is a
+/// [`RoadSignal`], or a [`RecentRoad`] that spares the repeated instants.
+#[derive(Debug)]
+pub struct Ride<'a, R = RoadSignal> {
     /// The model.
     pub car: &'a HalfCar,
     /// The road input.
-    pub road: &'a RoadSignal,
+    pub road: &'a R,
 }
 
-impl OdeSystem<14> for Ride<'_> {
+impl<R> Clone for Ride<'_, R> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<R> Copy for Ride<'_, R> {}
+
+impl<R: RoadAt> OdeSystem<14> for Ride<'_, R> {
     #[inline(always)]
     fn rhs(&self, t: f64, y: &State) -> State {
         self.car.derivative(t, y, &self.road.at(t))
@@ -238,9 +247,9 @@ impl OdeSystem<14> for Ride<'_> {
 /// [`Ride`] with a 15th state carrying `∫ ÿ_S² dt`, so that an adaptive method delivers the RMS to its
 /// own tolerance without resampling (spec §7).
 #[derive(Clone, Copy, Debug)]
-struct RideWithQuadrature<'a>(Ride<'a>);
+struct RideWithQuadrature<'a, R>(Ride<'a, R>);
 
-impl OdeSystem<15> for RideWithQuadrature<'_> {
+impl<R: RoadAt> OdeSystem<15> for RideWithQuadrature<'_, R> {
     #[inline(always)]
     fn rhs(&self, t: f64, y: &SVector<f64, 15>) -> SVector<f64, 15> {
         let dx = self.0.rhs(t, &head(y));
@@ -283,12 +292,12 @@ mod comfort_state {
 /// [`Ride`] with the ISO 2631-1 Wk filter driven by the seat acceleration, and the quadratures of
 /// `ÿ_S²`, `a_w²` and `a_w⁴`: 25 states.
 #[derive(Clone, Copy, Debug)]
-struct RideWithComfort<'a> {
-    ride: Ride<'a>,
+struct RideWithComfort<'a, R> {
+    ride: Ride<'a, R>,
     filter: WkFilter,
 }
 
-impl RideWithComfort<'_> {
+impl<R> RideWithComfort<'_, R> {
     fn filter_states(y: &SVector<f64, 25>) -> [f64; comfort::STATES] {
         let mut z = [0.0; comfort::STATES];
         z.copy_from_slice(&y.as_slice()[comfort_state::FILTER..comfort_state::SQUARE]);
@@ -296,7 +305,7 @@ impl RideWithComfort<'_> {
     }
 }
 
-impl OdeSystem<25> for RideWithComfort<'_> {
+impl<R: RoadAt> OdeSystem<25> for RideWithComfort<'_, R> {
     #[inline(always)]
     fn rhs(&self, t: f64, y: &SVector<f64, 25>) -> SVector<f64, 25> {
         let dx = self.ride.rhs(t, &head(y));
@@ -380,14 +389,15 @@ pub fn simulate(case: &Case) -> Result<Outcome, Error> {
 /// Dormand–Prince step), `t = 0` included.
 pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Result<Outcome, Error> {
     let car = case.model();
-    let road = case.road_signal();
+    let signal = case.road_signal();
+    let road = RecentRoad::new(&signal);
     let equilibrium = equilibrium::solve(&car)?;
     let ride = Ride {
         car: &car,
         road: &road,
     };
-    let duration = road.duration_s();
-    let breakpoints = road.breakpoints();
+    let duration = signal.duration_s();
+    let breakpoints = signal.breakpoints();
     let mut seat = SampledRms::default();
     let eq_state = equilibrium.state();
     let (static_rear, static_front) = car.suspension_deflections(&eq_state);
@@ -401,7 +411,7 @@ pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Resul
             t,
             state: x,
             derivative: dx,
-            signal: &road,
+            signal: &signal,
         });
     };
     let mut comfort_metrics = None;
@@ -418,7 +428,10 @@ pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Resul
             &breakpoints,
             |t, y, dy| {
                 let dx = head(dy);
-                let a_w = filter.output(&RideWithComfort::filter_states(y), dx[SEAT_ACCELERATION]);
+                let a_w = filter.output(
+                    &RideWithComfort::<RecentRoad>::filter_states(y),
+                    dx[SEAT_ACCELERATION],
+                );
                 peak = peak.max(a_w.abs());
                 running.push(t, y[comfort_state::WEIGHTED_SQUARE]);
                 on_point(t, &head(y), &dx);
