@@ -1,6 +1,7 @@
 //! Whole cases of each study, and sweep throughput.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use halfcar_core::lockstep::{simulate_lockstep, LANES};
 use halfcar_core::{simulate, sweep, Case, Method, Road, SineRoad};
 
 fn humps_case() -> Case {
@@ -38,6 +39,20 @@ fn bench_cases(c: &mut Criterion) {
     group.bench_function("sine_dopri5_harshest", |b| {
         b.iter(|| simulate(&sine_case(Method::Dopri5, 0.1, 0.2, 96.0)).unwrap())
     });
+    // The same RK4 case at LANES battery positions: one after the other, then in lock-step.
+    let positions: Vec<Case> = (0..LANES)
+        .map(|l| {
+            let mut case = sine_case(Method::Rk4, 0.02, 5.0, 50.0);
+            case.vehicle.battery.position_m = 0.3 + 0.6 * l as f64;
+            case
+        })
+        .collect();
+    group.bench_function("sine_rk4_positions_one_by_one", |b| {
+        b.iter(|| positions.iter().map(simulate).collect::<Vec<_>>())
+    });
+    group.bench_function("sine_rk4_positions_lockstep", |b| {
+        b.iter(|| simulate_lockstep(&positions))
+    });
     group.finish();
 
     // One (A, λ, V) scenario of the sinusoid study: its 36 battery positions.
@@ -53,6 +68,17 @@ fn bench_cases(c: &mut Criterion) {
     group.throughput(Throughput::Elements(cases.len() as u64));
     group.bench_function("sine_dopri5_36_positions", |b| {
         b.iter(|| sweep::run_all(&cases))
+    });
+    let rk4_cases: Vec<Case> = cases
+        .iter()
+        .map(|c| {
+            let mut c = c.clone();
+            c.solver.method = Method::Rk4;
+            c
+        })
+        .collect();
+    group.bench_function("sine_rk4_36_positions", |b| {
+        b.iter(|| sweep::run_all(&rk4_cases))
     });
     group.finish();
 }

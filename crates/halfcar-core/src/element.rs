@@ -2,6 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::lanes::Real;
+
 /// A Duffing spring, `f(δ) = k δ + k₃ δ³` (spec §3).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -30,8 +32,8 @@ impl Spring {
 
     /// Restoring force at deflection `delta` (m), N.
     #[inline(always)]
-    pub fn force(&self, delta: f64) -> f64 {
-        delta * (self.linear + self.cubic * delta * delta)
+    pub fn force<T: Real>(&self, delta: T) -> T {
+        delta * (T::splat(self.linear) + T::splat(self.cubic) * delta * delta)
     }
 
     /// Tangent stiffness `df/dδ = k + 3 k₃ δ²` at deflection `delta`, N/m.
@@ -56,8 +58,8 @@ impl Damper {
 
     /// Damping force at rate `rate` (m/s), N.
     #[inline(always)]
-    pub fn force(&self, rate: f64) -> f64 {
-        rate * (self.linear + self.cubic * rate * rate)
+    pub fn force<T: Real>(&self, rate: T) -> T {
+        rate * (T::splat(self.linear) + T::splat(self.cubic) * rate * rate)
     }
 
     /// Tangent damping `dg/dv = c + 3 c₃ v²` at rate `rate`, N·s/m.
@@ -80,7 +82,7 @@ pub struct SpringDamper {
 impl SpringDamper {
     /// Total force `F = f(δ) + g(v)` of the pair, N.
     #[inline(always)]
-    pub fn force(&self, delta: f64, rate: f64) -> f64 {
+    pub fn force<T: Real>(&self, delta: T, rate: T) -> T {
         self.spring.force(delta) + self.damper.force(rate)
     }
 }

@@ -33,6 +33,8 @@ pub mod element;
 pub mod equilibrium;
 mod error;
 pub mod grid;
+pub mod lanes;
+pub mod lockstep;
 pub mod metrics;
 pub mod model;
 pub mod modes;

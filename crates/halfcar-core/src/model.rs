@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::body::BodyProperties;
 use crate::element::{Spring, SpringDamper};
+use crate::lanes::Real;
 use crate::params::Vehicle;
 use crate::road::RoadInput;
 
@@ -170,42 +171,78 @@ impl Unbalance {
 /// (|θ| ≤ 0.2 rad: the truncation, below 10⁻¹⁸, is far under an ulp) and by the library beyond.
 #[inline(always)]
 pub fn small_angle_sin_cos(theta: f64) -> (f64, f64) {
-    if theta.abs() > 0.2 {
+    if theta.abs() > SMALL_ANGLE {
         return theta.sin_cos();
     }
+    small_angle_polynomials(theta)
+}
+
+/// The largest |θ| [`small_angle_sin_cos`] takes by its polynomials, rad.
+const SMALL_ANGLE: f64 = 0.2;
+
+/// [`small_angle_sin_cos`] in every lane: the polynomials when every lane's angle is small (the
+/// rule), the lane-by-lane function otherwise.
+#[inline(always)]
+fn small_angle_sin_cos_of<T: Real>(theta: T) -> (T, T) {
+    if theta.all_within(SMALL_ANGLE) {
+        small_angle_polynomials(theta)
+    } else {
+        theta.map2(small_angle_sin_cos)
+    }
+}
+
+#[inline(always)]
+fn small_angle_polynomials<T: Real>(theta: T) -> (T, T) {
+    let c = T::splat;
     let x2 = theta * theta;
     // sin θ = θ (1 − θ²/3! + θ⁴/5! − … − θ¹⁰/11!), cos θ = 1 − θ²/2! + … + θ¹²/12!
     let sin = theta
-        * (1.0
-            + x2 * (-1.0 / 6.0
-                + x2 * (1.0 / 120.0
-                    + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362_880.0 + x2 * (-1.0 / 39_916_800.0))))));
-    let cos = 1.0
-        + x2 * (-0.5
-            + x2 * (1.0 / 24.0
-                + x2 * (-1.0 / 720.0
-                    + x2 * (1.0 / 40_320.0
-                        + x2 * (-1.0 / 3_628_800.0 + x2 * (1.0 / 479_001_600.0))))));
+        * (c(1.0)
+            + x2 * (c(-1.0 / 6.0)
+                + x2 * (c(1.0 / 120.0)
+                    + x2 * (c(-1.0 / 5040.0)
+                        + x2 * (c(1.0 / 362_880.0) + x2 * c(-1.0 / 39_916_800.0))))));
+    let cos = c(1.0)
+        + x2 * (c(-0.5)
+            + x2 * (c(1.0 / 24.0)
+                + x2 * (c(-1.0 / 720.0)
+                    + x2 * (c(1.0 / 40_320.0)
+                        + x2 * (c(-1.0 / 3_628_800.0) + x2 * c(1.0 / 479_001_600.0))))));
     (sin, cos)
+}
+
+/// The parameters that the battery's position changes (spec §2): the body's lever arms and its
+/// inverse pitch inertia. Cases that differ only in the battery share everything else, so they
+/// can be stepped in lock-step with these in [`Lanes`](crate::lanes::Lanes).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Arms<T> {
+    /// `l_CG`, m.
+    pub rear: T,
+    /// `l − l_CG`, m.
+    pub front: T,
+    /// `d_S`, m.
+    pub seat: T,
+    /// `1 / I_B`, 1/(kg·m²).
+    pub inv_inertia: T,
 }
 
 /// Deflections of the seven pairs (spec §3), m.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Deflections {
+pub struct Deflections<T = f64> {
     /// Rear suspension `δ_SR`.
-    pub rear_suspension: f64,
+    pub rear_suspension: T,
     /// Front suspension `δ_SF`.
-    pub front_suspension: f64,
+    pub front_suspension: T,
     /// Rear motor isolator `δ_MR`.
-    pub rear_isolator: f64,
+    pub rear_isolator: T,
     /// Front motor isolator `δ_MF`.
-    pub front_isolator: f64,
+    pub front_isolator: T,
     /// Rear tyre `δ_TR`.
-    pub rear_tire: f64,
+    pub rear_tire: T,
     /// Front tyre `δ_TF`.
-    pub front_tire: f64,
+    pub front_tire: T,
     /// Seat `δ_St`.
-    pub seat: f64,
+    pub seat: T,
 }
 
 /// The half-car for one case, flattened for the hot loop: every mass inverted, every lever arm and the
@@ -334,9 +371,9 @@ impl HalfCar {
     /// The tyre forces the road can carry: a unilateral tyre's force (compression negative, spec §3)
     /// is never tensile.
     #[inline(always)]
-    fn contact(&self, rear: f64, front: f64) -> (f64, f64) {
+    fn contact<T: Real>(&self, rear: T, front: T) -> (T, T) {
         if self.unilateral {
-            (rear.min(0.0), front.min(0.0))
+            (rear.min_zero(), front.min_zero())
         } else {
             (rear, front)
         }
@@ -411,39 +448,63 @@ impl HalfCar {
         ])
     }
 
+    /// The battery-dependent parameters of this case.
+    #[inline(always)]
+    pub fn arms(&self) -> Arms<f64> {
+        Arms {
+            rear: self.arm_rear,
+            front: self.arm_front,
+            seat: self.arm_seat,
+            inv_inertia: self.inv_i_body,
+        }
+    }
+
     /// Deflections of the seven pairs at coordinates `q` over road heights `road` (spec §3).
     #[inline(always)]
     pub fn deflections(&self, q: &[f64], sin_theta: f64, road: &RoadInput) -> Deflections {
-        let y_b = q[dof::BODY];
-        Deflections {
-            rear_suspension: y_b + self.arm_rear * sin_theta - q[dof::REAR_UNSPRUNG],
-            front_suspension: y_b - self.arm_front * sin_theta - q[dof::FRONT_UNSPRUNG],
-            rear_isolator: q[dof::REAR_MOTOR] - q[dof::REAR_UNSPRUNG],
-            front_isolator: q[dof::FRONT_MOTOR] - q[dof::FRONT_UNSPRUNG],
-            rear_tire: q[dof::REAR_UNSPRUNG] - road.rear,
-            front_tire: q[dof::FRONT_UNSPRUNG] - road.front,
-            seat: q[dof::SEAT] - (y_b - self.arm_seat * sin_theta),
-        }
+        let q: &[f64; 7] = q[..7].try_into().expect("seven coordinates");
+        deflections_of(&self.arms(), q, sin_theta, road)
     }
 
     /// The state derivative `ẋ = (q̇, q̈)` at time `t`, state `x` and road input `road` (spec §3–4).
     #[inline(always)]
     pub fn derivative(&self, t: f64, x: &State, road: &RoadInput) -> State {
-        let q = &x.as_slice()[..7];
-        let v = &x.as_slice()[7..];
-        let (sin_theta, cos_theta) = self.pitch_sin_cos(x[dof::PITCH]);
-        let d = self.deflections(q, sin_theta, road);
+        let x: &[f64; 14] = x.as_slice().try_into().expect("fourteen states");
+        State::from(self.derivative_of(&self.arms(), t, x, road))
+    }
+
+    /// The state derivative of several cases at once, which differ only in `arms` (their battery
+    /// positions): `x[i]` holds state `i` of every case. Each case gets exactly what
+    /// [`HalfCar::derivative`] gives it.
+    #[inline(always)]
+    pub fn derivative_of<T: Real>(
+        &self,
+        arms: &Arms<T>,
+        t: f64,
+        x: &[T; 14],
+        road: &RoadInput,
+    ) -> [T; 14] {
+        let c = T::splat;
+        let (q, v) = x.split_at(7);
+        let q: &[T; 7] = q.try_into().expect("seven coordinates");
+        let theta = x[dof::PITCH];
+        let (sin_theta, cos_theta) = if self.linear_pitch {
+            (theta, c(1.0))
+        } else {
+            small_angle_sin_cos_of(theta)
+        };
+        let d = deflections_of(arms, q, sin_theta, road);
 
         // Rates: the time derivatives of the deflections (spec §3).
         let v_b = v[dof::BODY];
         let pitch_rate = v[dof::PITCH] * cos_theta;
-        let r_sr = v_b + self.arm_rear * pitch_rate - v[dof::REAR_UNSPRUNG];
-        let r_sf = v_b - self.arm_front * pitch_rate - v[dof::FRONT_UNSPRUNG];
+        let r_sr = v_b + arms.rear * pitch_rate - v[dof::REAR_UNSPRUNG];
+        let r_sf = v_b - arms.front * pitch_rate - v[dof::FRONT_UNSPRUNG];
         let r_mr = v[dof::REAR_MOTOR] - v[dof::REAR_UNSPRUNG];
         let r_mf = v[dof::FRONT_MOTOR] - v[dof::FRONT_UNSPRUNG];
-        let r_tr = v[dof::REAR_UNSPRUNG] - road.rear_rate;
-        let r_tf = v[dof::FRONT_UNSPRUNG] - road.front_rate;
-        let r_st = v[dof::SEAT] - (v_b - self.arm_seat * pitch_rate);
+        let r_tr = v[dof::REAR_UNSPRUNG] - c(road.rear_rate);
+        let r_tf = v[dof::FRONT_UNSPRUNG] - c(road.front_rate);
+        let r_st = v[dof::SEAT] - (v_b - arms.seat * pitch_rate);
 
         let f_sr = self.rear_suspension.force(d.rear_suspension, r_sr);
         let f_sf = self.front_suspension.force(d.front_suspension, r_sf);
@@ -455,22 +516,22 @@ impl HalfCar {
         );
         let f_st = self.seat.force(d.seat, r_st);
 
-        let g = self.g;
+        let g = c(self.g);
         let (unbalance_rear, unbalance_front) = self.unbalance_forces(t);
         // Equations of motion, spec §4.
-        let a_mr = (-f_mr + unbalance_rear) * self.inv_m_rear_motor - g;
-        let a_mf = (-f_mf + unbalance_front) * self.inv_m_front_motor - g;
-        let a_ur = (f_sr + f_mr - f_tr) * self.inv_m_rear_unsprung - g;
-        let a_uf = (f_sf + f_mf - f_tf) * self.inv_m_front_unsprung - g;
-        let a_s = -f_st * self.inv_m_seat - g;
-        let a_b = (-f_sr - f_sf + f_st) * self.inv_m_body - g;
-        let a_theta = (-f_st * self.arm_seat + f_sf * self.arm_front - f_sr * self.arm_rear)
+        let a_mr = (-f_mr + c(unbalance_rear)) * c(self.inv_m_rear_motor) - g;
+        let a_mf = (-f_mf + c(unbalance_front)) * c(self.inv_m_front_motor) - g;
+        let a_ur = (f_sr + f_mr - f_tr) * c(self.inv_m_rear_unsprung) - g;
+        let a_uf = (f_sf + f_mf - f_tf) * c(self.inv_m_front_unsprung) - g;
+        let a_s = -f_st * c(self.inv_m_seat) - g;
+        let a_b = (-f_sr - f_sf + f_st) * c(self.inv_m_body) - g;
+        let a_theta = (-f_st * arms.seat + f_sf * arms.front - f_sr * arms.rear)
             * cos_theta
-            * self.inv_i_body;
+            * arms.inv_inertia;
 
-        State::from([
+        [
             v[0], v[1], v[2], v[3], v[4], v[5], v[6], a_mr, a_mf, a_ur, a_uf, a_s, a_b, a_theta,
-        ])
+        ]
     }
 
     /// Total mechanical energy `H` of spec §4 with the road flat (`u = 0`), J. Conserved when every
@@ -496,6 +557,27 @@ impl HalfCar {
         let elastic: f64 = springs.iter().map(|(s, delta)| s.energy(*delta)).sum();
         let gravity: f64 = (0..6).map(|i| masses[i] * q[i]).sum::<f64>() * self.g;
         kinetic + elastic + gravity
+    }
+}
+
+/// Deflections of the seven pairs at coordinates `q` over road heights `road` (spec §3), in any
+/// [`Real`].
+#[inline(always)]
+fn deflections_of<T: Real>(
+    arms: &Arms<T>,
+    q: &[T; 7],
+    sin_theta: T,
+    road: &RoadInput,
+) -> Deflections<T> {
+    let y_b = q[dof::BODY];
+    Deflections {
+        rear_suspension: y_b + arms.rear * sin_theta - q[dof::REAR_UNSPRUNG],
+        front_suspension: y_b - arms.front * sin_theta - q[dof::FRONT_UNSPRUNG],
+        rear_isolator: q[dof::REAR_MOTOR] - q[dof::REAR_UNSPRUNG],
+        front_isolator: q[dof::FRONT_MOTOR] - q[dof::FRONT_UNSPRUNG],
+        rear_tire: q[dof::REAR_UNSPRUNG] - T::splat(road.rear),
+        front_tire: q[dof::FRONT_UNSPRUNG] - T::splat(road.front),
+        seat: q[dof::SEAT] - (y_b - arms.seat * sin_theta),
     }
 }
 

@@ -398,15 +398,10 @@ pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Resul
     };
     let duration = signal.duration_s();
     let breakpoints = signal.breakpoints();
-    let mut seat = SampledRms::default();
     let eq_state = equilibrium.state();
-    let (static_rear, static_front) = car.suspension_deflections(&eq_state);
-    let (load_rear, load_front) = car.tire_forces(&eq_state, &RoadInput::default());
-    let mut chassis = ChassisRecorder::new([static_rear, static_front], [load_rear, load_front]);
+    let mut recorder = CaseRecorder::new(&car, &eq_state);
     let mut on_point = |t: f64, x: &State, dx: &State| {
-        seat.add(dx[SEAT_ACCELERATION]);
-        let (travel, tires) = car.suspension_and_tires(x, &road.at(t));
-        chassis.add(t, dx[dof::VELOCITY + dof::PITCH], travel, tires);
+        recorder.add(&car, t, x, dx, &road.at(t));
         observe(&Sample {
             t,
             state: x,
@@ -476,19 +471,60 @@ pub fn simulate_observed(case: &Case, mut observe: impl FnMut(&Sample)) -> Resul
             }
         }
     };
-    let seat_rms = seat_rms.unwrap_or_else(|| seat.rms());
-    Ok(Outcome {
-        metrics: Metrics {
-            seat_acc_rms_m_s2: seat_rms,
-            seat_acc_peak_m_s2: seat.peak(),
-            comfort: comfort_metrics,
-            chassis: chassis.finish(),
-        },
-        body: *car.body(),
-        seat_arm_m: car.seat_arm_m(),
-        equilibrium,
-        stats,
-    })
+    Ok(recorder.outcome(&car, equilibrium, seat_rms, comfort_metrics, stats))
+}
+
+/// What is recorded of one case at each output point: the seat acceleration's samples (the
+/// thesis' RMS, spec §7, and the peak) and the chassis figures.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct CaseRecorder {
+    seat: SampledRms,
+    chassis: ChassisRecorder,
+}
+
+impl CaseRecorder {
+    /// A recorder for `car` starting from its static equilibrium `rest`.
+    pub(crate) fn new(car: &HalfCar, rest: &State) -> Self {
+        let (static_rear, static_front) = car.suspension_deflections(rest);
+        let (load_rear, load_front) = car.tire_forces(rest, &RoadInput::default());
+        Self {
+            seat: SampledRms::default(),
+            chassis: ChassisRecorder::new([static_rear, static_front], [load_rear, load_front]),
+        }
+    }
+
+    /// Records the output point `(t, x, ẋ)` over road input `road`.
+    #[inline(always)]
+    pub(crate) fn add(&mut self, car: &HalfCar, t: f64, x: &State, dx: &State, road: &RoadInput) {
+        self.seat.add(dx[SEAT_ACCELERATION]);
+        let (travel, tires) = car.suspension_and_tires(x, road);
+        self.chassis
+            .add(t, dx[dof::VELOCITY + dof::PITCH], travel, tires);
+    }
+
+    /// The case's outcome: its seat RMS is `seat_rms` when the integration carried it as a
+    /// quadrature, the sampled one otherwise.
+    pub(crate) fn outcome(
+        &self,
+        car: &HalfCar,
+        equilibrium: Equilibrium,
+        seat_rms: Option<f64>,
+        comfort: Option<ComfortMetrics>,
+        stats: Stats,
+    ) -> Outcome {
+        Outcome {
+            metrics: Metrics {
+                seat_acc_rms_m_s2: seat_rms.unwrap_or_else(|| self.seat.rms()),
+                seat_acc_peak_m_s2: self.seat.peak(),
+                comfort,
+                chassis: self.chassis.finish(),
+            },
+            body: *car.body(),
+            seat_arm_m: car.seat_arm_m(),
+            equilibrium,
+            stats,
+        }
+    }
 }
 
 /// The time history of a simulation, one row per output point.

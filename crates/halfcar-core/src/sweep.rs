@@ -4,6 +4,9 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
+use std::ops::Range;
+
+use crate::lockstep::{can_share_steps, simulate_lockstep, LANES};
 use crate::simulate::{simulate, Case, Outcome};
 use crate::Error;
 
@@ -11,7 +14,35 @@ use crate::Error;
 /// case is computed by the same sequential code whichever thread takes it, so the numbers are
 /// bit-identical for any thread count. A failing case fails alone.
 pub fn run_all(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
-    cases.par_iter().map(simulate).collect()
+    run_controlled(cases, &Control::new(), |_, _| {})
+        .into_iter()
+        .map(|r| r.expect("an uncancelled sweep runs every case"))
+        .collect()
+}
+
+/// The sweep cut into units of work, in order: runs of [`LANES`] neighbouring cases that differ
+/// only in the battery's position go together ([`simulate_lockstep`]), every other case alone. The
+/// cut depends on the cases only, and a group's outcomes are its cases' own, so neither the
+/// grouping nor the thread count changes a number.
+fn work_units(cases: &[Case]) -> Vec<Range<usize>> {
+    let mut units = Vec::with_capacity(cases.len());
+    let mut start = 0;
+    while start < cases.len() {
+        let mut end = start + 1;
+        while end < cases.len()
+            && end - start < LANES
+            && can_share_steps(&cases[start], &cases[end])
+        {
+            end += 1;
+        }
+        if end - start == LANES {
+            units.push(start..end);
+        } else {
+            units.extend((start..end).map(|i| i..i + 1));
+        }
+        start = end;
+    }
+    units
 }
 
 /// Progress and cancellation shared between a running sweep and whoever watches it.
@@ -51,24 +82,46 @@ pub fn run_controlled(
     control: &Control,
     on_done: impl Fn(usize, &Result<Outcome, Error>) + Sync,
 ) -> Vec<Option<Result<Outcome, Error>>> {
-    cases
+    let units = work_units(cases);
+    let per_unit: Vec<Vec<Option<Result<Outcome, Error>>>> = units
         .par_iter()
-        .enumerate()
-        .map(|(i, case)| {
+        .map(|unit| {
             if control.is_cancelled() {
-                return None;
+                return vec![None; unit.len()];
             }
-            let outcome = simulate(case);
-            on_done(i, &outcome);
-            control.done.fetch_add(1, Ordering::Relaxed);
-            Some(outcome)
+            let outcomes = if unit.len() == LANES {
+                simulate_lockstep(&cases[unit.clone()])
+            } else {
+                vec![simulate(&cases[unit.start])]
+            };
+            for (i, outcome) in unit.clone().zip(&outcomes) {
+                on_done(i, outcome);
+            }
+            control.done.fetch_add(unit.len(), Ordering::Relaxed);
+            outcomes.into_iter().map(Some).collect()
         })
-        .collect()
+        .collect();
+    per_unit.into_iter().flatten().collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn neighbours_that_differ_only_in_the_battery_are_grouped_by_four() {
+        let mut cases = vec![Case::default(); 11];
+        for (i, c) in cases.iter_mut().enumerate() {
+            c.vehicle.battery.position_m = 0.1 * i as f64;
+        }
+        cases[5].speed_kmh = 30.0;
+        let units = work_units(&cases);
+        assert_eq!(units, vec![0..4, 4..5, 5..6, 6..10, 10..11]);
+        let outcomes = run_all(&cases);
+        for (case, outcome) in cases.iter().zip(&outcomes) {
+            assert_eq!(outcome, &simulate(case));
+        }
+    }
 
     #[test]
     fn a_cancelled_sweep_runs_no_case_and_counts_none() {

@@ -1,0 +1,199 @@
+//! Cases that differ only in the battery's position, integrated together by RK4: one pass of the
+//! equations advances [`LANES`] cases, which share the road, the step grid and every parameter but
+//! the body's lever arms and pitch inertia (spec §2).
+//!
+//! Each lane performs exactly the arithmetic of the case run alone ([`crate::lanes`]), so the
+//! outcomes are bit for bit those of [`simulate`]; a group in which any case fails (an
+//! equilibrium that does not converge, a divergence) is run again case by case, so that each case
+//! fails alone and with its own error.
+
+use nalgebra::SVector;
+
+use crate::equilibrium;
+use crate::lanes::Lanes;
+use crate::model::{Arms, HalfCar, State};
+use crate::ode::OdeSystem;
+use crate::rk4;
+use crate::road::{RecentRoad, RoadAt};
+use crate::simulate::{simulate, Case, CaseRecorder, Method, Outcome};
+use crate::Error;
+
+/// Cases per group.
+pub const LANES: usize = 4;
+
+/// The states of a group: state `s` of lane `l` at `s * LANES + l`.
+const STATES: usize = 14 * LANES;
+
+/// Whether `b` can be integrated in lock-step with `a`: both by RK4 without the ISO 2631 states,
+/// and equal in everything but the battery's position.
+pub fn can_share_steps(a: &Case, b: &Case) -> bool {
+    if a.solver.method != Method::Rk4 || a.metrics.iso2631 {
+        return false;
+    }
+    let mut b = b.clone();
+    b.vehicle.battery.position_m = a.vehicle.battery.position_m;
+    &b == a
+}
+
+/// The half-car of every lane over one road.
+struct LockstepRide<'a, 'r> {
+    car: &'a HalfCar,
+    arms: Arms<Lanes<LANES>>,
+    road: &'a RecentRoad<'r>,
+}
+
+impl OdeSystem<STATES> for LockstepRide<'_, '_> {
+    #[inline(always)]
+    fn rhs(&self, t: f64, y: &SVector<f64, STATES>) -> SVector<f64, STATES> {
+        let mut x = [Lanes([0.0; LANES]); 14];
+        for (s, lanes) in x.iter_mut().enumerate() {
+            lanes
+                .0
+                .copy_from_slice(&y.as_slice()[s * LANES..(s + 1) * LANES]);
+        }
+        let dx = self.car.derivative_of(&self.arms, t, &x, &self.road.at(t));
+        let mut out = SVector::<f64, STATES>::zeros();
+        for (s, lanes) in dx.iter().enumerate() {
+            out.as_mut_slice()[s * LANES..(s + 1) * LANES].copy_from_slice(&lanes.0);
+        }
+        out
+    }
+}
+
+/// Lane `l` of a group's states.
+#[inline(always)]
+fn lane(y: &SVector<f64, STATES>, l: usize) -> State {
+    State::from_fn(|s, _| y[s * LANES + l])
+}
+
+/// Simulates a group of [`LANES`] cases that [`can_share_steps`] with the first; returns exactly
+/// what [`simulate`] returns for each. Any other slice is simulated case by case.
+pub fn simulate_lockstep(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
+    let one_by_one = || cases.iter().map(simulate).collect();
+    if cases.len() != LANES || !cases.iter().all(|c| can_share_steps(&cases[0], c)) {
+        return one_by_one();
+    }
+    let cars: [HalfCar; LANES] = std::array::from_fn(|l| cases[l].model());
+    let mut equilibria = Vec::with_capacity(LANES);
+    for car in &cars {
+        match equilibrium::solve(car) {
+            Ok(eq) => equilibria.push(eq),
+            Err(_) => return one_by_one(),
+        }
+    }
+    let rests: [State; LANES] = std::array::from_fn(|l| equilibria[l].state());
+    let arm = |f: fn(&Arms<f64>) -> f64| Lanes(std::array::from_fn(|l| f(&cars[l].arms())));
+    let signal = cases[0].road_signal();
+    let road = RecentRoad::new(&signal);
+    let system = LockstepRide {
+        car: &cars[0],
+        arms: Arms {
+            rear: arm(|a| a.rear),
+            front: arm(|a| a.front),
+            seat: arm(|a| a.seat),
+            inv_inertia: arm(|a| a.inv_inertia),
+        },
+        road: &road,
+    };
+    let y0 = SVector::<f64, STATES>::from_fn(|i, _| rests[i % LANES][i / LANES]);
+    let mut recorders: [CaseRecorder; LANES] =
+        std::array::from_fn(|l| CaseRecorder::new(&cars[l], &rests[l]));
+    let integrated = rk4::integrate(
+        &system,
+        y0,
+        signal.duration_s(),
+        cases[0].solver.step_s,
+        &signal.breakpoints(),
+        |t, y, dy| {
+            let input = road.at(t);
+            for (l, recorder) in recorders.iter_mut().enumerate() {
+                recorder.add(&cars[l], t, &lane(y, l), &lane(dy, l), &input);
+            }
+        },
+    );
+    match integrated {
+        Ok((_, stats)) => (0..LANES)
+            .map(|l| Ok(recorders[l].outcome(&cars[l], equilibria[l], None, None, stats)))
+            .collect(),
+        Err(_) => one_by_one(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::road::{Road, SineRoad};
+
+    fn group(amplitude_m: f64) -> Vec<Case> {
+        (0..LANES)
+            .map(|l| {
+                let mut case = Case::default();
+                case.model.motor_unbalance = true;
+                case.speed_kmh = 50.0;
+                case.road = Road::Sine(SineRoad {
+                    name: None,
+                    amplitude_m,
+                    wavelength_m: 1.0,
+                    length_m: 5.0,
+                });
+                case.vehicle.battery.position_m = -0.4 + 1.1 * l as f64;
+                case
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_group_gives_each_case_exactly_its_single_run() {
+        for cases in [group(0.02), {
+            let mut humps = vec![Case::default(); LANES];
+            for (l, c) in humps.iter_mut().enumerate() {
+                c.vehicle.battery.position_m = 0.3 * l as f64;
+                c.speed_kmh = 90.0;
+            }
+            humps
+        }] {
+            let together = simulate_lockstep(&cases);
+            for (case, outcome) in cases.iter().zip(together) {
+                assert_eq!(outcome.unwrap(), simulate(case).unwrap());
+            }
+        }
+    }
+
+    #[test]
+    fn a_diverging_case_fails_alone_with_its_own_error() {
+        let mut cases = group(0.02);
+        // The harshest sinusoid (spec §10): RK4 at 0.1 ms diverges there.
+        for c in &mut cases {
+            c.speed_kmh = 96.0;
+            c.road = Road::Sine(SineRoad {
+                name: None,
+                amplitude_m: 0.1,
+                wavelength_m: 0.2,
+                length_m: 5.0,
+            });
+        }
+        let together = simulate_lockstep(&cases);
+        for (case, outcome) in cases.iter().zip(together) {
+            assert!(
+                matches!(outcome, Err(Error::Diverged { .. })),
+                "{outcome:?}"
+            );
+            assert_eq!(outcome, simulate(case));
+        }
+    }
+
+    #[test]
+    fn only_cases_equal_but_for_the_battery_share_steps() {
+        let cases = group(0.02);
+        assert!(can_share_steps(&cases[0], &cases[3]));
+        let mut faster = cases[1].clone();
+        faster.speed_kmh += 1.0;
+        assert!(!can_share_steps(&cases[0], &faster));
+        let mut adaptive = cases[0].clone();
+        adaptive.solver.method = Method::Dopri5;
+        assert!(!can_share_steps(&adaptive, &adaptive.clone()));
+        let mut heavier = cases[1].clone();
+        heavier.vehicle.battery.mass_kg += 1.0;
+        assert!(!can_share_steps(&cases[0], &heavier));
+    }
+}
