@@ -42,7 +42,7 @@ SAMPLE = {
     "amplitude_m": [0.01, 0.05, 0.1],
     "wavelength_m": [0.2, 1.0, 10.0, 30.0],
     "speed_kmh": [30.0, 50.0, 96.0],
-    "battery_m": [-0.4, 1.2, 3.1],
+    "battery_m": [-0.4, 0.8, 2.0, 3.1],
 }
 SMALL = {
     "amplitude_m": [0.01, 0.1],
@@ -165,7 +165,9 @@ def fastest(repeat, run):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="small samples everywhere")
-    parser.add_argument("--repeat", type=int, default=3, help="runs of each halfcar sweep (the fastest counts)")
+    parser.add_argument(
+        "--repeat", type=int, default=3, help="runs of each RK4 and halfcar sweep (the fastest counts)"
+    )
     parser.add_argument("--cli", default="target/release/halfcar", help="the halfcar binary")
     args = parser.parse_args()
     rk4_grid = SAMPLE if args.quick else STUDY
@@ -181,7 +183,7 @@ def main():
 
     # 1. The thesis' method, one thread.
     reference, t_rk4 = fastest(args.repeat, lambda: halfcar_rms(rk4_grid, RK4, threads=1))
-    peer, t_peer = numba_rk4(rk4_grid)
+    peer, t_peer = fastest(args.repeat, lambda: numba_rk4(rk4_grid))
     rows.append(("halfcar RK4 0.1 ms, 1 thread", n_rk4, t_rk4, t_rk4, 0.0, 0))
     rows.append(("numba RK4 0.1 ms, 1 thread", n_rk4, t_peer, t_rk4, *worst_relative(peer, reference)))
 
