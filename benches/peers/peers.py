@@ -202,6 +202,17 @@ def main():
     full_dp5, t_full = fastest(args.repeat, lambda: halfcar_rms(STUDY, DOPRI5, threads=threads))
     _, t_full_1 = fastest(args.repeat, lambda: halfcar_rms(STUDY, DOPRI5, threads=1))
     worst = worst_relative(full_dp5, full_rk4) if full_rk4 is not None else (math.nan, 0)
+    if full_rk4 is not None:
+        # Where RK4 at 0.1 ms diverges (spec section 10's harshest sinusoid), RK4 at 0.01 ms is the
+        # reference instead.
+        fine = np.where(np.isfinite(full_rk4), full_rk4, math.nan)
+        harsh = {"amplitude_m": [0.1], "wavelength_m": [0.2], "speed_kmh": [96.0], "battery_m": STUDY["battery_m"]}
+        harsh_rk4, _ = halfcar_rms(harsh, {"method": "rk4", "step_s": STEP_S / 10}, threads=threads)
+        index = {case: i for i, case in enumerate(cases(STUDY))}
+        for case, value in zip(cases(harsh), harsh_rk4):
+            if not np.isfinite(fine[index[case]]):
+                fine[index[case]] = value
+        worst = worst_relative(full_dp5, fine)
     rows.append((f"halfcar Dormand-Prince, whole study, {threads} threads, Python", n_study, t_full, t_full, *worst))
     rows.append(("halfcar Dormand-Prince, whole study, 1 thread, Python", n_study, t_full_1, t_full, math.nan, 0))
     if os.path.exists(args.cli):
@@ -217,7 +228,7 @@ def main():
         "\nRatio: against the halfcar row above it (RK4: halfcar RK4; SciPy: halfcar Dormand-Prince on"
         " the same cases; the whole study: the multi-threaded Python run). Differences: RK4 against"
         " halfcar's RK4; SciPy against halfcar's Dormand-Prince; halfcar's whole Dormand-Prince"
-        " study against its RK4 at 0.1 ms on every case both solved."
+        " study against its RK4 at 0.1 ms, or at 0.01 ms where 0.1 ms diverges."
     )
 
 

@@ -51,10 +51,11 @@ def _results(
     columns: Dict[str, Any],
     failures: List[Failure],
     started: float,
+    threads: Optional[int] = None,
 ) -> Results:
     cases = _frame(columns)
     rms = np.asarray(cases["seat_acc_rms_m_s2"], dtype=float).tolist()
-    reduced = study.reductions(rms)
+    reduced = study.reductions(rms, threads)
     return Results(
         cases=cases,
         optimum=None if reduced["optimum"] is None else _frame(reduced["optimum"]),
@@ -89,7 +90,7 @@ def run(
     else:
         columns, raw_failures = study.run(threads=threads, progress=progress)
     failures = [Failure(case, status, reason) for case, status, reason in raw_failures]
-    return _results(study, columns, failures, started)
+    return _results(study, columns, failures, started, threads)
 
 
 @dataclass

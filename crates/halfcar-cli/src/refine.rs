@@ -25,8 +25,20 @@ pub struct Refined {
 
 /// For every optimum line of `study` (the order of `optimum.csv`), the refined optimum, or `None`
 /// where the position is not swept over at least two values, every case failed, or the search
-/// found nothing better than the grid (the grid's best is then reported).
-pub fn refine(study: &Study, rms: &[Option<f64>]) -> Vec<Option<Refined>> {
+/// found nothing better than the grid (the grid's best is then reported). The lines are refined
+/// in parallel on `threads` worker threads (all cores for `None`), as the sweep itself was.
+pub fn refine(study: &Study, rms: &[Option<f64>], threads: Option<usize>) -> Vec<Option<Refined>> {
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+    {
+        Ok(pool) => pool.install(|| refine_lines(study, rms)),
+        // Without a pool of its own the refinement still runs, on the global one.
+        Err(_) => refine_lines(study, rms),
+    }
+}
+
+fn refine_lines(study: &Study, rms: &[Option<f64>]) -> Vec<Option<Refined>> {
     let Some(position) = study.axis(POSITION_KEY) else {
         return Vec::new();
     };

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
-use halfcar_core::sweep::{run_controlled, Control};
+use halfcar_core::sweep::{for_each_controlled, Control};
 use halfcar_core::{simulate_with_history, Error as CoreError, History, Outcome};
 
 use crate::config::Study;
@@ -142,16 +142,19 @@ pub fn run(
         });
     }
     let todo: Vec<usize> = (0..total).filter(|i| !rows.contains_key(i)).collect();
-    let cases: Vec<_> = todo.iter().map(|&i| study.cases[i].clone()).collect();
+    // A resumed run simulates only what is missing; a fresh one the study's own cases, uncopied.
+    let missing: Option<Vec<_>> =
+        (todo.len() < total).then(|| todo.iter().map(|&i| study.cases[i].clone()).collect());
+    let cases = missing.as_deref().unwrap_or(&study.cases);
     let finished: Mutex<Vec<(usize, Result<Outcome, CoreError>)>> = Mutex::new(Vec::new());
     let progress = watch.progress;
     let mut last_checkpoint = Instant::now();
     std::thread::scope(|scope| {
         let worker = scope.spawn(|| {
             pool.install(|| {
-                run_controlled(&cases, control, |k, outcome| {
+                for_each_controlled(cases, control, |k, outcome| {
                     if let Ok(mut list) = finished.lock() {
-                        list.push((todo[k], outcome.clone()));
+                        list.push((todo[k], outcome));
                     }
                 })
             })
@@ -209,7 +212,7 @@ pub fn write_outputs(dir: &Path, study: &Study, report: &Report) -> std::io::Res
     let refined = study
         .output
         .refine_optimum
-        .then(|| crate::refine::refine(study, &rms));
+        .then(|| crate::refine::refine(study, &rms, Some(report.threads)));
     if let Some(t) = table::optimum(study, &rms, refined.as_deref()) {
         csv("optimum.csv", &t)?;
     }

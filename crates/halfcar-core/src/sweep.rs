@@ -1,6 +1,7 @@
 //! Many cases at once: in parallel, results in input order whatever the thread count.
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::OnceLock;
 
 use rayon::prelude::*;
 
@@ -82,26 +83,37 @@ pub fn run_controlled(
     control: &Control,
     on_done: impl Fn(usize, &Result<Outcome, Error>) + Sync,
 ) -> Vec<Option<Result<Outcome, Error>>> {
-    let units = work_units(cases);
-    let per_unit: Vec<Vec<Option<Result<Outcome, Error>>>> = units
-        .par_iter()
-        .map(|unit| {
-            if control.is_cancelled() {
-                return vec![None; unit.len()];
-            }
-            let outcomes = if unit.len() == LANES {
-                simulate_lockstep(&cases[unit.clone()])
-            } else {
-                vec![simulate(&cases[unit.start])]
-            };
-            for (i, outcome) in unit.clone().zip(&outcomes) {
-                on_done(i, outcome);
-            }
-            control.done.fetch_add(unit.len(), Ordering::Relaxed);
-            outcomes.into_iter().map(Some).collect()
-        })
-        .collect();
-    per_unit.into_iter().flatten().collect()
+    let slots: Vec<OnceLock<Result<Outcome, Error>>> =
+        cases.iter().map(|_| OnceLock::new()).collect();
+    for_each_controlled(cases, control, |i, outcome| {
+        on_done(i, &outcome);
+        // Each case finishes once, so its slot is always free.
+        let _ = slots[i].set(outcome);
+    });
+    slots.into_iter().map(OnceLock::into_inner).collect()
+}
+
+/// As [`run_controlled`], handing each outcome to `on_done(i, result)` and keeping none: a caller
+/// that streams the outcomes away holds no memory per case.
+pub fn for_each_controlled(
+    cases: &[Case],
+    control: &Control,
+    on_done: impl Fn(usize, Result<Outcome, Error>) + Sync,
+) {
+    work_units(cases).par_iter().for_each(|unit| {
+        if control.is_cancelled() {
+            return;
+        }
+        let outcomes = if unit.len() == LANES {
+            simulate_lockstep(&cases[unit.clone()])
+        } else {
+            vec![simulate(&cases[unit.start])]
+        };
+        for (i, outcome) in unit.clone().zip(outcomes) {
+            on_done(i, outcome);
+        }
+        control.done.fetch_add(unit.len(), Ordering::Relaxed);
+    });
 }
 
 #[cfg(test)]

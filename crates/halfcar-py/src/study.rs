@@ -188,7 +188,13 @@ impl Study {
 
     /// `optimum.csv` and `position_mean.csv` as `{column: values}` (or None where the sweep does
     /// not make them), from each case's seat-acceleration RMS (NaN for a failed case).
-    fn reductions<'py>(&self, py: Python<'py>, rms: Vec<f64>) -> PyResult<Bound<'py, PyDict>> {
+    #[pyo3(signature = (rms, threads = None))]
+    fn reductions<'py>(
+        &self,
+        py: Python<'py>,
+        rms: Vec<f64>,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyDict>> {
         if rms.len() != self.inner.cases.len() {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
                 "expected {} RMS values, one per case, got {}",
@@ -205,7 +211,7 @@ impl Study {
             .inner
             .output
             .refine_optimum
-            .then(|| py.detach(|| halfcar_cli::refine::refine(&self.inner, &rms)));
+            .then(|| py.detach(|| halfcar_cli::refine::refine(&self.inner, &rms, threads)));
         let optimum = table::optimum(&self.inner, &rms, refined.as_deref())
             .map(|t| columns(py, &t))
             .transpose()?;
