@@ -31,8 +31,15 @@ speed_kmh: [30, 60]
 
 /// `halfcar run -q --config CONFIG --out OUT`, asserted on.
 fn run_quiet(config: &Path, out: &Path) -> assert_cmd::assert::Assert {
+    run_with(&["-q"], config, out)
+}
+
+/// `halfcar run FLAGS… --config CONFIG --out OUT`, asserted on.
+fn run_with(flags: &[&str], config: &Path, out: &Path) -> assert_cmd::assert::Assert {
     halfcar()
-        .args(["run", "-q", "--config"])
+        .arg("run")
+        .args(flags)
+        .arg("--config")
         .arg(config)
         .arg("--out")
         .arg(out)
@@ -51,13 +58,7 @@ fn run_writes_results_optimum_mean_and_run_json_and_exits_zero() {
     let tmp = tempfile::tempdir().unwrap();
     let config = write_config(tmp.path(), "small.yaml", SMALL_SWEEP);
     let out = tmp.path().join("out");
-    halfcar()
-        .args(["run", "--quiet", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .assert()
-        .code(0);
+    run_with(&["--quiet"], &config, &out).code(0);
     let results = read_csv(&out.join("results.csv"));
     assert_eq!(&results[0][0], "vehicle.battery.position_m");
     assert_eq!(&results[0][1], "speed_kmh");
@@ -98,13 +99,7 @@ fn results_are_byte_identical_with_one_two_and_eight_threads() {
     let mut files = Vec::new();
     for threads in ["1", "2", "8"] {
         let out = tmp.path().join(format!("out{threads}"));
-        halfcar()
-            .args(["run", "--quiet", "--threads", threads, "--config"])
-            .arg(&config)
-            .arg("--out")
-            .arg(&out)
-            .assert()
-            .code(0);
+        run_with(&["--quiet", "--threads", threads], &config, &out).code(0);
         files.push(fs::read(out.join("results.csv")).unwrap());
     }
     assert_eq!(
@@ -166,12 +161,7 @@ fn a_diverging_case_is_a_row_with_its_status_and_exit_three() {
          speed_kmh: 96\nmodel: {motor_unbalance: false}\nvehicle: {battery: {position_m: 1.5}}\n",
     );
     let out = tmp.path().join("out");
-    halfcar()
-        .args(["run", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .assert()
+    run_with(&[], &config, &out)
         .code(3)
         .stderr(predicates::str::contains("dopri5"));
     let rows = read_csv(&out.join("results.csv"));
@@ -248,13 +238,7 @@ fn bad_configs_exit_two_name_the_key_and_write_nothing() {
         let tmp = tempfile::tempdir().unwrap();
         let config = write_config(tmp.path(), name, text);
         let out = tmp.path().join("out");
-        let assert = halfcar()
-            .args(["run", "--config"])
-            .arg(&config)
-            .arg("--out")
-            .arg(&out)
-            .assert()
-            .code(2);
+        let assert = run_with(&[], &config, &out).code(2);
         let stderr = String::from_utf8_lossy(&assert.get_output().stderr).into_owned();
         assert!(
             stderr.contains(key) && stderr.contains(words),
@@ -429,13 +413,7 @@ fn an_interrupted_sweep_keeps_its_rows_exits_130_and_resumes_to_the_uninterrupte
     );
     assert_eq!(&kept[0][0], "case");
 
-    halfcar()
-        .args(["run", "-q", "--resume", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&cut)
-        .assert()
-        .code(0);
+    run_with(&["-q", "--resume"], &config, &cut).code(0);
     assert_eq!(
         fs::read(cut.join("results.csv")).unwrap(),
         fs::read(whole.join("results.csv")).unwrap()
@@ -452,23 +430,13 @@ fn resume_refuses_another_configurations_rows_and_an_empty_directory() {
     let tmp = tempfile::tempdir().unwrap();
     let config = write_config(tmp.path(), "a.yaml", SMALL_SWEEP);
     let out = tmp.path().join("out");
-    halfcar()
-        .args(["run", "--resume", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .assert()
+    run_with(&["--resume"], &config, &out)
         .code(2)
         .stderr(predicates::str::contains("nothing to resume"));
     fs::create_dir_all(&out).unwrap();
     fs::write(out.join("results.partial.csv"), "case\n").unwrap();
     fs::write(out.join("run.partial.json"), "{\"fingerprint\": \"other\"}").unwrap();
-    halfcar()
-        .args(["run", "--resume", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&out)
-        .assert()
+    run_with(&["--resume"], &config, &out)
         .code(2)
         .stderr(predicates::str::contains("another configuration"));
 }
@@ -549,12 +517,7 @@ fn an_output_directory_that_cannot_be_created_is_bad_input_and_nothing_runs() {
     let config = write_config(tmp.path(), "small.yaml", SMALL_SWEEP);
     let blocker = tmp.path().join("a-file");
     fs::write(&blocker, "not a directory").unwrap();
-    halfcar()
-        .args(["run", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(blocker.join("out"))
-        .assert()
+    run_with(&[], &config, &blocker.join("out"))
         .code(2)
         .stderr(predicates::str::contains(
             "`--out`: cannot write to the output directory",
