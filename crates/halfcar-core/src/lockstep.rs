@@ -11,18 +11,17 @@ use nalgebra::SVector;
 
 use crate::equilibrium;
 use crate::lanes::Lanes;
-use crate::model::{Arms, HalfCar, State};
+use crate::model::{dof, Arms, HalfCar, State};
 use crate::ode::OdeSystem;
 use crate::rk4;
 use crate::road::{RecentRoad, RoadAt};
 use crate::simulate::{simulate, Case, CaseRecorder, Method, Outcome};
 use crate::Error;
 
-/// Cases per group.
+/// Cases per group: groups of eight where a run of neighbours allows, then of four.
 pub const LANES: usize = 4;
-
-/// The states of a group: state `s` of lane `l` at `s * LANES + l`.
-const STATES: usize = 14 * LANES;
+/// The larger group.
+pub const WIDE_LANES: usize = 8;
 
 /// Whether `b` can be integrated in lock-step with `a`: both by RK4 without the ISO 2631 states,
 /// and equal in everything but the battery's position.
@@ -35,69 +34,81 @@ pub fn can_share_steps(a: &Case, b: &Case) -> bool {
     &b == a
 }
 
-/// The half-car of every lane over one road.
-struct LockstepRide<'a, 'r> {
+/// The half-car of every lane over one road: `L` lanes, `N = 14 L` states, state `s` of lane `l`
+/// at `s * L + l`.
+struct LockstepRide<'a, 'r, const L: usize> {
     car: &'a HalfCar,
-    arms: Arms<Lanes<LANES>>,
+    arms: Arms<Lanes<L>>,
     road: &'a RecentRoad<'r>,
 }
 
-impl OdeSystem<STATES> for LockstepRide<'_, '_> {
+/// The group's states as the equations take them: `x[s]` holds state `s` of every lane.
+#[inline(always)]
+fn unpack<const L: usize, const N: usize>(y: &SVector<f64, N>) -> [Lanes<L>; 14] {
+    let mut x = [Lanes([0.0; L]); 14];
+    for (s, lanes) in x.iter_mut().enumerate() {
+        lanes.0.copy_from_slice(&y.as_slice()[s * L..(s + 1) * L]);
+    }
+    x
+}
+
+impl<const L: usize, const N: usize> OdeSystem<N> for LockstepRide<'_, '_, L> {
     #[inline(always)]
-    fn rhs(&self, t: f64, y: &SVector<f64, STATES>) -> SVector<f64, STATES> {
-        let mut x = [Lanes([0.0; LANES]); 14];
-        for (s, lanes) in x.iter_mut().enumerate() {
-            lanes
-                .0
-                .copy_from_slice(&y.as_slice()[s * LANES..(s + 1) * LANES]);
-        }
-        let dx = self.car.derivative_of(&self.arms, t, &x, &self.road.at(t));
-        let mut out = SVector::<f64, STATES>::zeros();
+    fn rhs(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N> {
+        let dx = self
+            .car
+            .derivative_of(&self.arms, t, &unpack::<L, N>(y), &self.road.at(t));
+        let mut out = SVector::<f64, N>::zeros();
         for (s, lanes) in dx.iter().enumerate() {
-            out.as_mut_slice()[s * LANES..(s + 1) * LANES].copy_from_slice(&lanes.0);
+            out.as_mut_slice()[s * L..(s + 1) * L].copy_from_slice(&lanes.0);
         }
         out
     }
 }
 
-/// Lane `l` of a group's states.
-#[inline(always)]
-fn lane(y: &SVector<f64, STATES>, l: usize) -> State {
-    State::from_fn(|s, _| y[s * LANES + l])
+/// Simulates a group of [`LANES`] or [`WIDE_LANES`] cases that [`can_share_steps`] with the
+/// first; returns exactly what [`simulate`] returns for each. Any other slice is simulated case by
+/// case.
+pub fn simulate_lockstep(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
+    let shared = cases.iter().all(|c| can_share_steps(&cases[0], c));
+    match cases.len() {
+        LANES if shared => simulate_group::<LANES, { 14 * LANES }>(cases),
+        WIDE_LANES if shared => simulate_group::<WIDE_LANES, { 14 * WIDE_LANES }>(cases),
+        _ => cases.iter().map(simulate).collect(),
+    }
 }
 
-/// Simulates a group of [`LANES`] cases that [`can_share_steps`] with the first; returns exactly
-/// what [`simulate`] returns for each. Any other slice is simulated case by case.
-pub fn simulate_lockstep(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
+fn simulate_group<const L: usize, const N: usize>(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
+    debug_assert_eq!(N, 14 * L);
     let one_by_one = || cases.iter().map(simulate).collect();
-    if cases.len() != LANES || !cases.iter().all(|c| can_share_steps(&cases[0], c)) {
-        return one_by_one();
-    }
-    let cars: [HalfCar; LANES] = std::array::from_fn(|l| cases[l].model());
-    let mut equilibria = Vec::with_capacity(LANES);
+    let cars: [HalfCar; L] = std::array::from_fn(|l| cases[l].model());
+    let mut equilibria = Vec::with_capacity(L);
     for car in &cars {
         match equilibrium::solve(car) {
             Ok(eq) => equilibria.push(eq),
             Err(_) => return one_by_one(),
         }
     }
-    let rests: [State; LANES] = std::array::from_fn(|l| equilibria[l].state());
+    let rests: [State; L] = std::array::from_fn(|l| equilibria[l].state());
     let arm = |f: fn(&Arms<f64>) -> f64| Lanes(std::array::from_fn(|l| f(&cars[l].arms())));
+    let arms = Arms {
+        rear: arm(|a| a.rear),
+        front: arm(|a| a.front),
+        seat: arm(|a| a.seat),
+        inv_inertia: arm(|a| a.inv_inertia),
+    };
     let signal = cases[0].road_signal();
     let road = RecentRoad::new(&signal);
-    let system = LockstepRide {
+    let system = LockstepRide::<L> {
         car: &cars[0],
-        arms: Arms {
-            rear: arm(|a| a.rear),
-            front: arm(|a| a.front),
-            seat: arm(|a| a.seat),
-            inv_inertia: arm(|a| a.inv_inertia),
-        },
+        arms,
         road: &road,
     };
-    let y0 = SVector::<f64, STATES>::from_fn(|i, _| rests[i % LANES][i / LANES]);
-    let mut recorders: [CaseRecorder; LANES] =
+    let y0 = SVector::<f64, N>::from_fn(|i, _| rests[i % L][i / L]);
+    let mut recorders: [CaseRecorder; L] =
         std::array::from_fn(|l| CaseRecorder::new(&cars[l], &rests[l]));
+    let seat = dof::VELOCITY + dof::SEAT;
+    let pitch = dof::VELOCITY + dof::PITCH;
     let integrated = rk4::integrate(
         &system,
         y0,
@@ -105,14 +116,21 @@ pub fn simulate_lockstep(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
         cases[0].solver.step_s,
         &signal.breakpoints(),
         |t, y, dy| {
-            let input = road.at(t);
+            let (travel, tires) =
+                cars[0].suspension_and_tires_of(&arms, &unpack::<L, N>(y), &road.at(t));
             for (l, recorder) in recorders.iter_mut().enumerate() {
-                recorder.add(&cars[l], t, &lane(y, l), &lane(dy, l), &input);
+                recorder.add_point(
+                    t,
+                    dy[seat * L + l],
+                    dy[pitch * L + l],
+                    [travel[0].0[l], travel[1].0[l]],
+                    [tires[0].0[l], tires[1].0[l]],
+                );
             }
         },
     );
     match integrated {
-        Ok((_, stats)) => (0..LANES)
+        Ok((_, stats)) => (0..L)
             .map(|l| Ok(recorders[l].outcome(&cars[l], equilibria[l], None, None, stats)))
             .collect(),
         Err(_) => one_by_one(),
@@ -125,7 +143,11 @@ mod tests {
     use crate::road::{Road, SineRoad};
 
     fn group(amplitude_m: f64) -> Vec<Case> {
-        (0..LANES)
+        wide_group(amplitude_m, LANES)
+    }
+
+    fn wide_group(amplitude_m: f64, lanes: usize) -> Vec<Case> {
+        (0..lanes)
             .map(|l| {
                 let mut case = Case::default();
                 case.model.motor_unbalance = true;
@@ -136,7 +158,7 @@ mod tests {
                     wavelength_m: 1.0,
                     length_m: 5.0,
                 });
-                case.vehicle.battery.position_m = -0.4 + 1.1 * l as f64;
+                case.vehicle.battery.position_m = -0.4 + 3.5 * l as f64 / lanes as f64;
                 case
             })
             .collect()
@@ -144,7 +166,7 @@ mod tests {
 
     #[test]
     fn a_group_gives_each_case_exactly_its_single_run() {
-        for cases in [group(0.02), {
+        for cases in [group(0.02), wide_group(0.03, WIDE_LANES), {
             let mut humps = vec![Case::default(); LANES];
             for (l, c) in humps.iter_mut().enumerate() {
                 c.vehicle.battery.position_m = 0.3 * l as f64;

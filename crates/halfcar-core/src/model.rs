@@ -396,16 +396,33 @@ impl HalfCar {
     /// at state `x` over `road`, from one evaluation of the deflections.
     #[inline]
     pub fn suspension_and_tires(&self, x: &State, road: &RoadInput) -> ([f64; 2], [f64; 2]) {
-        let q = &x.as_slice()[..7];
-        let d = self.deflections(q, self.pitch_sin_cos(x[dof::PITCH]).0, road);
-        let v = &x.as_slice()[7..];
+        let x: &[f64; 14] = x.as_slice().try_into().expect("fourteen states");
+        self.suspension_and_tires_of(&self.arms(), x, road)
+    }
+
+    /// [`HalfCar::suspension_and_tires`] of several cases at once, laid out as in
+    /// [`HalfCar::derivative_of`].
+    #[inline(always)]
+    pub fn suspension_and_tires_of<T: Real>(
+        &self,
+        arms: &Arms<T>,
+        x: &[T; 14],
+        road: &RoadInput,
+    ) -> ([T; 2], [T; 2]) {
+        let (q, v) = x.split_at(7);
+        let q: &[T; 7] = q.try_into().expect("seven coordinates");
+        let d = deflections_of(arms, q, self.pitch_sin_cos_of(x[dof::PITCH]).0, road);
         (
             [d.rear_suspension, d.front_suspension],
             [
-                self.rear_tire
-                    .force(d.rear_tire, v[dof::REAR_UNSPRUNG] - road.rear_rate),
-                self.front_tire
-                    .force(d.front_tire, v[dof::FRONT_UNSPRUNG] - road.front_rate),
+                self.rear_tire.force(
+                    d.rear_tire,
+                    v[dof::REAR_UNSPRUNG] - T::splat(road.rear_rate),
+                ),
+                self.front_tire.force(
+                    d.front_tire,
+                    v[dof::FRONT_UNSPRUNG] - T::splat(road.front_rate),
+                ),
             ],
         )
     }
@@ -413,10 +430,16 @@ impl HalfCar {
     /// `(sin θ, cos θ)` as the model takes them: exact, or `(θ, 1)` in the linear model.
     #[inline(always)]
     pub fn pitch_sin_cos(&self, theta: f64) -> (f64, f64) {
+        self.pitch_sin_cos_of(theta)
+    }
+
+    /// [`HalfCar::pitch_sin_cos`] in every lane.
+    #[inline(always)]
+    fn pitch_sin_cos_of<T: Real>(&self, theta: T) -> (T, T) {
         if self.linear_pitch {
-            (theta, 1.0)
+            (theta, T::splat(1.0))
         } else {
-            small_angle_sin_cos(theta)
+            small_angle_sin_cos_of(theta)
         }
     }
 
@@ -488,11 +511,7 @@ impl HalfCar {
         let (q, v) = x.split_at(7);
         let q: &[T; 7] = q.try_into().expect("seven coordinates");
         let theta = x[dof::PITCH];
-        let (sin_theta, cos_theta) = if self.linear_pitch {
-            (theta, c(1.0))
-        } else {
-            small_angle_sin_cos_of(theta)
-        };
+        let (sin_theta, cos_theta) = self.pitch_sin_cos_of(theta);
         let d = deflections_of(arms, q, sin_theta, road);
 
         // Rates: the time derivatives of the deflections (spec §3).

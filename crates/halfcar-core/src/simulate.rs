@@ -496,10 +496,29 @@ impl CaseRecorder {
     /// Records the output point `(t, x, ẋ)` over road input `road`.
     #[inline(always)]
     pub(crate) fn add(&mut self, car: &HalfCar, t: f64, x: &State, dx: &State, road: &RoadInput) {
-        self.seat.add(dx[SEAT_ACCELERATION]);
         let (travel, tires) = car.suspension_and_tires(x, road);
-        self.chassis
-            .add(t, dx[dof::VELOCITY + dof::PITCH], travel, tires);
+        self.add_point(
+            t,
+            dx[SEAT_ACCELERATION],
+            dx[dof::VELOCITY + dof::PITCH],
+            travel,
+            tires,
+        );
+    }
+
+    /// Records an output point from its seat and pitch accelerations, suspension deflections and
+    /// tyre forces ([`HalfCar::suspension_and_tires`]).
+    #[inline(always)]
+    pub(crate) fn add_point(
+        &mut self,
+        t: f64,
+        seat_acceleration: f64,
+        pitch_acceleration: f64,
+        travel: [f64; 2],
+        tires: [f64; 2],
+    ) {
+        self.seat.add(seat_acceleration);
+        self.chassis.add(t, pitch_acceleration, travel, tires);
     }
 
     /// The case's outcome: its seat RMS is `seat_rms` when the integration carried it as a

@@ -7,7 +7,7 @@ use rayon::prelude::*;
 
 use std::ops::Range;
 
-use crate::lockstep::{can_share_steps, simulate_lockstep, LANES};
+use crate::lockstep::{can_share_steps, simulate_lockstep, LANES, WIDE_LANES};
 use crate::simulate::{simulate, Case, Outcome};
 use crate::Error;
 
@@ -21,27 +21,33 @@ pub fn run_all(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
         .collect()
 }
 
-/// The sweep cut into units of work, in order: runs of [`LANES`] neighbouring cases that differ
-/// only in the battery's position go together ([`simulate_lockstep`]), every other case alone. The
-/// cut depends on the cases only, and a group's outcomes are its cases' own, so neither the
-/// grouping nor the thread count changes a number.
+/// The sweep cut into units of work, in order: runs of [`WIDE_LANES`] or [`LANES`] neighbouring
+/// cases that differ only in the battery's position go together ([`simulate_lockstep`]), every
+/// other case alone. The cut depends on the cases only, and a group's outcomes are its cases' own,
+/// so neither the grouping nor the thread count changes a number.
 fn work_units(cases: &[Case]) -> Vec<Range<usize>> {
     let mut units = Vec::with_capacity(cases.len());
     let mut start = 0;
     while start < cases.len() {
         let mut end = start + 1;
         while end < cases.len()
-            && end - start < LANES
+            && end - start < WIDE_LANES
             && can_share_steps(&cases[start], &cases[end])
         {
             end += 1;
         }
-        if end - start == LANES {
-            units.push(start..end);
+        let run = end - start;
+        let group = if run == WIDE_LANES {
+            WIDE_LANES
+        } else if run >= LANES {
+            LANES
         } else {
             units.extend((start..end).map(|i| i..i + 1));
-        }
-        start = end;
+            start = end;
+            continue;
+        };
+        units.push(start..start + group);
+        start += group;
     }
     units
 }
@@ -104,7 +110,7 @@ pub fn for_each_controlled(
         if control.is_cancelled() {
             return;
         }
-        let outcomes = if unit.len() == LANES {
+        let outcomes = if unit.len() > 1 {
             simulate_lockstep(&cases[unit.clone()])
         } else {
             vec![simulate(&cases[unit.start])]
@@ -121,14 +127,28 @@ mod tests {
     use super::*;
 
     #[test]
-    fn neighbours_that_differ_only_in_the_battery_are_grouped_by_four() {
-        let mut cases = vec![Case::default(); 11];
+    fn neighbours_that_differ_only_in_the_battery_are_grouped_by_eight_or_four() {
+        let mut cases = vec![Case::default(); 25];
         for (i, c) in cases.iter_mut().enumerate() {
             c.vehicle.battery.position_m = 0.1 * i as f64;
+            c.speed_kmh = if i < 11 { 60.0 } else { 90.0 };
         }
         cases[5].speed_kmh = 30.0;
         let units = work_units(&cases);
-        assert_eq!(units, vec![0..4, 4..5, 5..6, 6..10, 10..11]);
+        assert_eq!(
+            units,
+            vec![
+                0..4,
+                4..5,
+                5..6,
+                6..10,
+                10..11,
+                11..19,
+                19..23,
+                23..24,
+                24..25
+            ]
+        );
         let outcomes = run_all(&cases);
         for (case, outcome) in cases.iter().zip(&outcomes) {
             assert_eq!(outcome, &simulate(case));
