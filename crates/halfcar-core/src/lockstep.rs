@@ -78,7 +78,34 @@ pub fn simulate_lockstep(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
     }
 }
 
+/// [`simulate_group_portable`] compiled for AVX2 where the CPU has it: a group's lanes then fill
+/// whole 256-bit registers instead of spilling pairs of 128-bit ones. The arithmetic is the same
+/// IEEE operations in the same order (Rust never fuses a multiply and an add on its own), so the
+/// outcomes are bit for bit those of the portable build.
 fn simulate_group<const L: usize, const N: usize>(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        #[allow(unsafe_code)]
+        // SAFETY: calling an AVX2 function is sound on a CPU that has just reported AVX2.
+        return unsafe { simulate_group_avx2::<L, N>(cases) };
+    }
+    simulate_group_portable::<L, N>(cases)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn simulate_group_avx2<const L: usize, const N: usize>(
+    cases: &[Case],
+) -> Vec<Result<Outcome, Error>> {
+    simulate_group_portable::<L, N>(cases)
+}
+
+/// The group's simulation, inlined whole (integrator, derivative and observers) into whichever
+/// of the two builds above calls it.
+#[inline(always)]
+fn simulate_group_portable<const L: usize, const N: usize>(
+    cases: &[Case],
+) -> Vec<Result<Outcome, Error>> {
     debug_assert_eq!(N, 14 * L);
     let one_by_one = || cases.iter().map(simulate).collect();
     let cars: [HalfCar; L] = std::array::from_fn(|l| cases[l].model());
@@ -176,6 +203,14 @@ mod tests {
         }] {
             let together = simulate_lockstep(&cases);
             for (case, outcome) in cases.iter().zip(together) {
+                assert_eq!(outcome.unwrap(), simulate(case).unwrap());
+            }
+            // The portable build too, whichever one this CPU dispatches to.
+            let portable = match cases.len() {
+                LANES => simulate_group_portable::<LANES, { 14 * LANES }>(&cases),
+                _ => simulate_group_portable::<WIDE_LANES, { 14 * WIDE_LANES }>(&cases),
+            };
+            for (case, outcome) in cases.iter().zip(portable) {
                 assert_eq!(outcome.unwrap(), simulate(case).unwrap());
             }
         }

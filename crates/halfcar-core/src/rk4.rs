@@ -28,6 +28,7 @@ pub fn step<const N: usize, S: OdeSystem<N>>(
 ///
 /// `observe(t, y, f(t, y))` is called at every grid point, `t = 0` and `t_end` included; the derivative
 /// it receives is the first stage of the next step, so observing costs nothing.
+#[inline(always)]
 pub fn integrate<const N: usize, S: OdeSystem<N>>(
     system: &S,
     y0: SVector<f64, N>,
