@@ -182,8 +182,13 @@ def main():
     rows = []  # (what, cases, seconds, seconds of the row it is compared with, worst difference, mismatched)
 
     # 1. The thesis' method, one thread.
-    reference, t_rk4 = fastest(args.repeat, lambda: halfcar_rms(rk4_grid, RK4, threads=1))
-    peer, t_peer = fastest(args.repeat, lambda: numba_rk4(rk4_grid))
+    # Alternated, so that both see the same load on a shared machine.
+    t_rk4 = t_peer = math.inf
+    for _ in range(args.repeat):
+        reference, seconds = halfcar_rms(rk4_grid, RK4, threads=1)
+        t_rk4 = min(t_rk4, seconds)
+        peer, seconds = numba_rk4(rk4_grid)
+        t_peer = min(t_peer, seconds)
     rows.append(("halfcar RK4 0.1 ms, 1 thread", n_rk4, t_rk4, t_rk4, 0.0, 0))
     rows.append(("numba RK4 0.1 ms, 1 thread", n_rk4, t_peer, t_rk4, *worst_relative(peer, reference)))
 
