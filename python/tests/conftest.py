@@ -25,7 +25,9 @@ def halfcar_bin() -> pathlib.Path:
     subprocess.run(
         ["cargo", "build", "--release", "--quiet", "-p", "halfcar-cli"], cwd=ROOT, check=True
     )
-    path = ROOT / "target" / "release" / "halfcar"
+    # Where cargo put it: CARGO_TARGET_DIR when set (relative to the checkout), else target/.
+    target = ROOT / os.environ.get("CARGO_TARGET_DIR", "target")
+    path = target / "release" / "halfcar"
     assert path.exists()
     return path
 
