@@ -46,6 +46,7 @@ pub mod rk4;
 pub mod road;
 pub mod simulate;
 pub mod sweep;
+pub mod trig;
 mod validate;
 
 pub use body::BodyProperties;

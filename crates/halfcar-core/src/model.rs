@@ -8,6 +8,7 @@ use crate::element::{Spring, SpringDamper};
 use crate::lanes::Real;
 use crate::params::Vehicle;
 use crate::road::RoadInput;
+use crate::trig;
 
 /// The 14 states: the seven coordinates of spec §1, then their seven velocities.
 pub type State = SVector<f64, 14>;
@@ -162,7 +163,7 @@ impl Unbalance {
         if self.amplitude_n == 0.0 {
             0.0
         } else {
-            self.amplitude_n * (self.omega_rad_s * t).sin()
+            self.amplitude_n * trig::sin(self.omega_rad_s * t)
         }
     }
 }
@@ -361,7 +362,7 @@ impl HalfCar {
             if r.amplitude_n == 0.0 && f.amplitude_n == 0.0 {
                 return (0.0, 0.0);
             }
-            let s = (r.omega_rad_s * t).sin();
+            let s = trig::sin(r.omega_rad_s * t);
             (r.amplitude_n * s, f.amplitude_n * s)
         } else {
             (r.force(t), f.force(t))

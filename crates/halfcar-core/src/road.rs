@@ -8,6 +8,7 @@ pub use crate::profile_road::ProfileRoad;
 use crate::profile_road::Stations;
 pub use crate::random_road::Iso8608Road;
 use crate::random_road::Table;
+use crate::trig;
 use crate::validate::{finite, join, positive};
 use crate::Error;
 
@@ -340,7 +341,7 @@ impl RoadSignal {
                 if !front_on && !rear_on {
                     return RoadInput::default();
                 }
-                let (s, c) = (omega * t).sin_cos();
+                let (s, c) = trig::sin_cos(omega * t);
                 let (s_rear, c_rear) = (s * cos_lag - c * sin_lag, c * cos_lag + s * sin_lag);
                 // u = h sin²(Ωt/2) = (h/2)(1 − cos Ωt), u̇ = (hΩ/2) sin Ωt (spec §6).
                 let on = |on: bool, s: f64, c: f64| {
@@ -362,7 +363,7 @@ impl RoadSignal {
             Shape::Profile { stations, speed } => self.along(t, *speed, |x| stations.at(x)),
             Shape::Table { table, speed, .. } => self.along(t, *speed, |x| table.at(x)),
             &Shape::Sine { amplitude, omega } => {
-                let (s, c) = (omega * t).sin_cos();
+                let (s, c) = trig::sin_cos(omega * t);
                 let (s_rear, c_rear) = (s * cos_lag - c * sin_lag, c * cos_lag + s * sin_lag);
                 RoadInput {
                     front: amplitude * s,
