@@ -69,7 +69,7 @@ pub const B_HAT: [f64; 7] = [
 ];
 
 /// Error weights `e_i = b_i − b̂_i`.
-const E: [f64; 7] = [
+pub(crate) const E: [f64; 7] = [
     71.0 / 57600.0,
     0.0,
     -71.0 / 16695.0,
@@ -156,51 +156,56 @@ pub fn step<const N: usize, S: OdeSystem<N>>(
     }
 }
 
+/// Hairer's scaled RMS norm of an error estimate (Solving ODEs I, eq. II.4.11): component `i` of
+/// `n` is `at(i) = (error, y at the step's start, y at its end)`.
 #[inline(always)]
-fn scaled_rms<const N: usize>(
-    err: &SVector<f64, N>,
-    y0: &SVector<f64, N>,
-    y1: &SVector<f64, N>,
+pub(crate) fn scaled_rms(
+    n: usize,
+    at: impl Fn(usize) -> (f64, f64, f64),
     opts: &Dopri5Options,
 ) -> f64 {
     let mut sum = 0.0;
-    for i in 0..N {
-        let sk = opts.atol + opts.rtol * y0[i].abs().max(y1[i].abs());
-        let r = err[i] / sk;
+    for i in 0..n {
+        let (err, y0, y1) = at(i);
+        let sk = opts.atol + opts.rtol * y0.abs().max(y1.abs());
+        let r = err / sk;
         sum += r * r;
     }
-    (sum / N as f64).sqrt()
+    (sum / n as f64).sqrt()
 }
 
-/// Hairer's starting-step heuristic (Solving ODEs I, §II.4, "Starting step size").
-fn initial_step<const N: usize, S: OdeSystem<N>>(
-    system: &S,
-    t: f64,
-    y: &SVector<f64, N>,
-    f0: &SVector<f64, N>,
-    h_max: f64,
-    opts: &Dopri5Options,
-    stats: &mut Stats,
-) -> f64 {
+/// The first half of Hairer's starting-step heuristic (Solving ODEs I, §II.4, "Starting step
+/// size"): the explicit Euler probe step `h₀` from `y` and `f₀ = f(t, y)`, and `‖f₀‖²`. The caller
+/// evaluates `f₁ = f(t + h₀, y + h₀ f₀)` for [`initial_step_from_probe`].
+pub(crate) fn probe_step(y: &[f64], f0: &[f64], h_max: f64, opts: &Dopri5Options) -> (f64, f64) {
     let mut dnf = 0.0;
     let mut dny = 0.0;
-    for i in 0..N {
-        let sk = opts.atol + opts.rtol * y[i].abs();
-        dnf += (f0[i] / sk).powi(2);
-        dny += (y[i] / sk).powi(2);
+    for (y, f) in y.iter().zip(f0) {
+        let sk = opts.atol + opts.rtol * y.abs();
+        dnf += (f / sk).powi(2);
+        dny += (y / sk).powi(2);
     }
-    let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
+    let h = if dnf <= 1e-10 || dny <= 1e-10 {
         1e-6
     } else {
         (dny / dnf).sqrt() * 0.01
     };
-    h = h.min(h_max);
-    let f1 = system.rhs(t + h, &(y + f0 * h));
-    stats.rhs_evals += 1;
+    (h.min(h_max), dnf)
+}
+
+/// The second half of the heuristic: the first step from the probe `(h₀, ‖f₀‖²)` and `f₁`.
+pub(crate) fn initial_step_from_probe(
+    (h, dnf): (f64, f64),
+    y: &[f64],
+    f0: &[f64],
+    f1: &[f64],
+    h_max: f64,
+    opts: &Dopri5Options,
+) -> f64 {
     let mut der2 = 0.0;
-    for i in 0..N {
-        let sk = opts.atol + opts.rtol * y[i].abs();
-        der2 += ((f1[i] - f0[i]) / sk).powi(2);
+    for ((y, f0), f1) in y.iter().zip(f0).zip(f1) {
+        let sk = opts.atol + opts.rtol * y.abs();
+        der2 += ((f1 - f0) / sk).powi(2);
     }
     let der2 = der2.sqrt() / h;
     let der12 = der2.abs().max(dnf.sqrt());
@@ -210,6 +215,164 @@ fn initial_step<const N: usize, S: OdeSystem<N>>(
         (0.01 / der12).powf(1.0 / 5.0)
     };
     (100.0 * h).min(h1).min(h_max)
+}
+
+/// Hairer's starting step for `(t, y)` with `f0 = f(t, y)`: one probe evaluation.
+fn initial_step<const N: usize, S: OdeSystem<N>>(
+    system: &S,
+    t: f64,
+    y: &SVector<f64, N>,
+    f0: &SVector<f64, N>,
+    h_max: f64,
+    opts: &Dopri5Options,
+    stats: &mut Stats,
+) -> f64 {
+    let probe = probe_step(y.as_slice(), f0.as_slice(), h_max, opts);
+    let f1 = system.rhs(t + probe.0, &(y + f0 * probe.0));
+    stats.rhs_evals += 1;
+    initial_step_from_probe(
+        probe,
+        y.as_slice(),
+        f0.as_slice(),
+        f1.as_slice(),
+        h_max,
+        opts,
+    )
+}
+
+/// The next trial step, as [`Clock::plan`] sets it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Plan {
+    /// Where the trial step ends: `t + h`, or exactly the segment's end.
+    pub(crate) t1: f64,
+    /// Whether it ends the segment.
+    pub(crate) last: bool,
+}
+
+/// What the error control made of a trial step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Verdict {
+    /// Taken: the solution moves to the trial's end.
+    Accepted,
+    /// Refused: the same start is tried again with the smaller step now in the clock.
+    Rejected,
+}
+
+/// One integration's time, step size and controller memory: everything of Dormand–Prince but
+/// the states, so that cases integrated side by side keep each its own ([`crate::lane_dopri5`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Clock {
+    /// The current time.
+    pub(crate) t: f64,
+    /// The next trial's step size.
+    pub(crate) h: f64,
+    /// `err_old^β` of the PI controller, updated on acceptance only (powf is not cheap).
+    err_old_beta: f64,
+    /// Whether the last trial was rejected (the step may then not grow, Hairer's rule).
+    rejected_last: bool,
+    /// Work so far.
+    pub(crate) stats: Stats,
+}
+
+impl Clock {
+    /// A clock at `t` with first step `h`, having spent `stats`.
+    pub(crate) fn new(t: f64, h: f64, stats: Stats) -> Self {
+        Self {
+            t,
+            h,
+            err_old_beta: 1e-4_f64.powf(BETA),
+            rejected_last: false,
+            stats,
+        }
+    }
+
+    /// A new segment begins at a breakpoint: its first trial may grow the step again.
+    pub(crate) fn start_segment(&mut self) {
+        self.rejected_last = false;
+    }
+
+    /// Sets up the next trial towards `segment_end`, stretching the step to land on it when it is
+    /// within 1 % of reach, or fails when the budget is spent or the step has underflowed.
+    #[inline(always)]
+    pub(crate) fn plan(&mut self, segment_end: f64, opts: &Dopri5Options) -> Result<Plan, Error> {
+        let t = self.t;
+        if self.stats.steps >= opts.max_steps {
+            return Err(Error::MaxSteps {
+                t,
+                steps: opts.max_steps,
+            });
+        }
+        if 0.1 * self.h.abs() <= t.abs() * f64::EPSILON {
+            return Err(Error::StepSizeUnderflow { t, step: self.h });
+        }
+        let last = t + 1.01 * self.h >= segment_end;
+        if last {
+            self.h = segment_end - t;
+        }
+        self.stats.steps += 1;
+        let t1 = if last { segment_end } else { t + self.h };
+        Ok(Plan { t1, last })
+    }
+
+    /// Judges the trial `plan` by its scaled error `err`; `trial_finite` tells whether its solution
+    /// is finite and `start_finite()` whether the state it started from is. On acceptance the
+    /// clock moves to `plan.t1`; either way it holds the next step size.
+    #[inline(always)]
+    pub(crate) fn judge(
+        &mut self,
+        plan: Plan,
+        err: f64,
+        trial_finite: bool,
+        start_finite: impl FnOnce() -> bool,
+    ) -> Result<Verdict, Error> {
+        let h = self.h;
+        if !err.is_finite() || !trial_finite {
+            // A non-finite trial step only tells that h is far too large while the state is finite.
+            if start_finite() && h.abs() > f64::EPSILON * self.t.abs().max(1.0) * 1e3 {
+                self.h = h * FAC_MIN;
+                self.rejected_last = true;
+                self.stats.rejected += 1;
+                return Ok(Verdict::Rejected);
+            }
+            return Err(Error::Diverged { t: self.t, step: h });
+        }
+        // PI controller with Lund stabilisation: fac = err^α / err_old^β, bounded, with safety.
+        let fac11 = err.powf(ALPHA);
+        let fac = (fac11 / self.err_old_beta / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+        let mut h_new = h / fac;
+        if err <= 1.0 {
+            self.err_old_beta = err.max(1e-4).powf(BETA);
+            self.stats.accepted += 1;
+            self.t = plan.t1;
+            if self.rejected_last {
+                h_new = h_new.min(h);
+            }
+            self.rejected_last = false;
+            self.h = h_new;
+            Ok(Verdict::Accepted)
+        } else {
+            self.h = h / (1.0 / FAC_MIN).min(fac11 / SAFETY);
+            self.rejected_last = true;
+            if self.stats.accepted >= 1 {
+                self.stats.rejected += 1;
+            }
+            Ok(Verdict::Rejected)
+        }
+    }
+}
+
+/// The segment ends of an integration from `t0` to `t_end`: the breakpoints strictly inside, then
+/// `t_end`.
+pub(crate) fn segment_ends(
+    t0: f64,
+    t_end: f64,
+    breakpoints: &[f64],
+) -> impl Iterator<Item = f64> + '_ {
+    breakpoints
+        .iter()
+        .copied()
+        .filter(move |&b| b > t0 && b < t_end)
+        .chain(std::iter::once(t_end))
 }
 
 /// Integrates from `(t0, y0)` to `t_end`, landing exactly on every breakpoint in between (each one
@@ -228,90 +391,40 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
 ) -> Result<(SVector<f64, N>, Stats), Error> {
     let mut stats = Stats::default();
     let mut y = y0;
-    let mut t = t0;
-    let mut k1 = system.rhs(t, &y);
+    let mut k1 = system.rhs(t0, &y);
     stats.rhs_evals += 1;
-    observe(t, &y, &k1);
+    observe(t0, &y, &k1);
     let span = t_end - t0;
-    let mut h = match opts.initial_step {
+    let h = match opts.initial_step {
         Some(h) => h.min(span),
-        None => initial_step(system, t, &y, &k1, span, opts, &mut stats),
+        None => initial_step(system, t0, &y, &k1, span, opts, &mut stats),
     };
-    // err_old^β of the PI controller, updated on acceptance only (powf is not cheap).
-    let mut err_old_beta = 1e-4_f64.powf(BETA);
-    let ends = breakpoints
-        .iter()
-        .copied()
-        .filter(|&b| b > t0 && b < t_end)
-        .chain(std::iter::once(t_end));
-    for (segment, segment_end) in ends.enumerate() {
+    let mut clock = Clock::new(t0, h, stats);
+    for (segment, segment_end) in segment_ends(t0, t_end, breakpoints).enumerate() {
         if segment > 0 {
-            k1 = system.rhs(t, &y);
-            stats.rhs_evals += 1;
+            k1 = system.rhs(clock.t, &y);
+            clock.stats.rhs_evals += 1;
+            clock.start_segment();
         }
-        let mut rejected_last = false;
         loop {
-            if stats.steps >= opts.max_steps {
-                return Err(Error::MaxSteps {
-                    t,
-                    steps: opts.max_steps,
-                });
-            }
-            if 0.1 * h.abs() <= t.abs() * f64::EPSILON {
-                return Err(Error::StepSizeUnderflow { t, step: h });
-            }
-            let last = t + 1.01 * h >= segment_end;
-            if last {
-                h = segment_end - t;
-            }
-            stats.steps += 1;
-
-            let t1 = if last { segment_end } else { t + h };
-            let trial = step(system, t, &y, &k1, h, t1);
-            stats.rhs_evals += 6;
-            let (y1, k7, err_vec) = (trial.y, trial.derivative, trial.error);
-            let err = scaled_rms(&err_vec, &y, &y1, opts);
-            if !err.is_finite() || !all_finite(&y1) {
-                // A non-finite trial step only tells that h is far too large while the state is finite.
-                if all_finite(&y) && h.abs() > f64::EPSILON * t.abs().max(1.0) * 1e3 {
-                    h *= FAC_MIN;
-                    rejected_last = true;
-                    stats.rejected += 1;
-                    continue;
+            let plan = clock.plan(segment_end, opts)?;
+            let trial = step(system, clock.t, &y, &k1, clock.h, plan.t1);
+            clock.stats.rhs_evals += 6;
+            let err = scaled_rms(N, |i| (trial.error[i], y[i], trial.y[i]), opts);
+            match clock.judge(plan, err, all_finite(&trial.y), || all_finite(&y))? {
+                Verdict::Accepted => {
+                    k1 = trial.derivative;
+                    y = trial.y;
+                    observe(clock.t, &y, &k1);
+                    if plan.last {
+                        break;
+                    }
                 }
-                return Err(Error::Diverged { t, step: h });
-            }
-            // PI controller with Lund stabilisation: fac = err^α / err_old^β, bounded, with safety.
-            let fac11 = err.powf(ALPHA);
-            let fac = (fac11 / err_old_beta / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
-            let mut h_new = h / fac;
-            if err <= 1.0 {
-                err_old_beta = err.max(1e-4).powf(BETA);
-                stats.accepted += 1;
-                k1 = k7;
-                y = y1;
-                t = t1;
-                observe(t, &y, &k1);
-                if rejected_last {
-                    h_new = h_new.min(h);
-                }
-                rejected_last = false;
-                if last {
-                    h = h_new;
-                    break;
-                }
-                h = h_new;
-            } else {
-                h_new = h / (1.0 / FAC_MIN).min(fac11 / SAFETY);
-                rejected_last = true;
-                if stats.accepted >= 1 {
-                    stats.rejected += 1;
-                }
-                h = h_new;
+                Verdict::Rejected => {}
             }
         }
     }
-    Ok((y, stats))
+    Ok((y, clock.stats))
 }
 
 #[cfg(test)]

@@ -33,6 +33,7 @@ pub mod element;
 pub mod equilibrium;
 mod error;
 pub mod grid;
+mod lane_dopri5;
 pub mod lanes;
 pub mod lockstep;
 pub mod metrics;

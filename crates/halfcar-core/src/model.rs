@@ -356,7 +356,7 @@ impl HalfCar {
 
     /// The rear and front unbalance forces at `t`: one sine for both when the wheels turn alike.
     #[inline(always)]
-    fn unbalance_forces(&self, t: f64) -> (f64, f64) {
+    pub fn unbalance_forces(&self, t: f64) -> (f64, f64) {
         let (r, f) = (&self.rear_unbalance, &self.front_unbalance);
         if r.omega_rad_s == f.omega_rad_s {
             if r.amplitude_n == 0.0 && f.amplitude_n == 0.0 {
@@ -408,7 +408,7 @@ impl HalfCar {
         &self,
         arms: &Arms<T>,
         x: &[T; 14],
-        road: &RoadInput,
+        road: &RoadInput<T>,
     ) -> ([T; 2], [T; 2]) {
         let (q, v) = x.split_at(7);
         let q: &[T; 7] = q.try_into().expect("seven coordinates");
@@ -416,14 +416,10 @@ impl HalfCar {
         (
             [d.rear_suspension, d.front_suspension],
             [
-                self.rear_tire.force(
-                    d.rear_tire,
-                    v[dof::REAR_UNSPRUNG] - T::splat(road.rear_rate),
-                ),
-                self.front_tire.force(
-                    d.front_tire,
-                    v[dof::FRONT_UNSPRUNG] - T::splat(road.front_rate),
-                ),
+                self.rear_tire
+                    .force(d.rear_tire, v[dof::REAR_UNSPRUNG] - road.rear_rate),
+                self.front_tire
+                    .force(d.front_tire, v[dof::FRONT_UNSPRUNG] - road.front_rate),
             ],
         )
     }
@@ -508,6 +504,21 @@ impl HalfCar {
         x: &[T; 14],
         road: &RoadInput,
     ) -> [T; 14] {
+        let (rear, front) = self.unbalance_forces(t);
+        self.derivative_at(arms, (T::splat(rear), T::splat(front)), x, &road.splat())
+    }
+
+    /// The state derivative of several cases, each at its own instant: `unbalance` holds the rear
+    /// and front motors' unbalance forces ([`HalfCar::unbalance_forces`]) and `road` the road
+    /// input of each lane's instant.
+    #[inline(always)]
+    pub fn derivative_at<T: Real>(
+        &self,
+        arms: &Arms<T>,
+        unbalance: (T, T),
+        x: &[T; 14],
+        road: &RoadInput<T>,
+    ) -> [T; 14] {
         let c = T::splat;
         let (q, v) = x.split_at(7);
         let q: &[T; 7] = q.try_into().expect("seven coordinates");
@@ -522,8 +533,8 @@ impl HalfCar {
         let r_sf = v_b - arms.front * pitch_rate - v[dof::FRONT_UNSPRUNG];
         let r_mr = v[dof::REAR_MOTOR] - v[dof::REAR_UNSPRUNG];
         let r_mf = v[dof::FRONT_MOTOR] - v[dof::FRONT_UNSPRUNG];
-        let r_tr = v[dof::REAR_UNSPRUNG] - c(road.rear_rate);
-        let r_tf = v[dof::FRONT_UNSPRUNG] - c(road.front_rate);
+        let r_tr = v[dof::REAR_UNSPRUNG] - road.rear_rate;
+        let r_tf = v[dof::FRONT_UNSPRUNG] - road.front_rate;
         let r_st = v[dof::SEAT] - (v_b - arms.seat * pitch_rate);
 
         let f_sr = self.rear_suspension.force(d.rear_suspension, r_sr);
@@ -537,10 +548,10 @@ impl HalfCar {
         let f_st = self.seat.force(d.seat, r_st);
 
         let g = c(self.g);
-        let (unbalance_rear, unbalance_front) = self.unbalance_forces(t);
+        let (unbalance_rear, unbalance_front) = unbalance;
         // Equations of motion, spec §4.
-        let a_mr = (-f_mr + c(unbalance_rear)) * c(self.inv_m_rear_motor) - g;
-        let a_mf = (-f_mf + c(unbalance_front)) * c(self.inv_m_front_motor) - g;
+        let a_mr = (-f_mr + unbalance_rear) * c(self.inv_m_rear_motor) - g;
+        let a_mf = (-f_mf + unbalance_front) * c(self.inv_m_front_motor) - g;
         let a_ur = (f_sr + f_mr - f_tr) * c(self.inv_m_rear_unsprung) - g;
         let a_uf = (f_sf + f_mf - f_tf) * c(self.inv_m_front_unsprung) - g;
         let a_s = -f_st * c(self.inv_m_seat) - g;
@@ -587,7 +598,7 @@ fn deflections_of<T: Real>(
     arms: &Arms<T>,
     q: &[T; 7],
     sin_theta: T,
-    road: &RoadInput,
+    road: &RoadInput<T>,
 ) -> Deflections<T> {
     let y_b = q[dof::BODY];
     Deflections {
@@ -595,8 +606,8 @@ fn deflections_of<T: Real>(
         front_suspension: y_b - arms.front * sin_theta - q[dof::FRONT_UNSPRUNG],
         rear_isolator: q[dof::REAR_MOTOR] - q[dof::REAR_UNSPRUNG],
         front_isolator: q[dof::FRONT_MOTOR] - q[dof::FRONT_UNSPRUNG],
-        rear_tire: q[dof::REAR_UNSPRUNG] - T::splat(road.rear),
-        front_tire: q[dof::FRONT_UNSPRUNG] - T::splat(road.front),
+        rear_tire: q[dof::REAR_UNSPRUNG] - road.rear,
+        front_tire: q[dof::FRONT_UNSPRUNG] - road.front,
         seat: q[dof::SEAT] - (y_b - arms.seat * sin_theta),
     }
 }

@@ -4,6 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use std::sync::Arc;
 
+use crate::lanes::{Lanes, Real};
 pub use crate::profile_road::ProfileRoad;
 use crate::profile_road::Stations;
 pub use crate::random_road::Iso8608Road;
@@ -228,17 +229,41 @@ impl RoadAt for RecentRoad<'_> {
     }
 }
 
-/// Road height and its rate under both tyres at one instant.
+/// Road height and its rate under both tyres at one instant (in [`Lanes`], one instant per lane).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct RoadInput {
+pub struct RoadInput<T = f64> {
     /// `u_F`, m.
-    pub front: f64,
+    pub front: T,
     /// `u̇_F`, m/s.
-    pub front_rate: f64,
+    pub front_rate: T,
     /// `u_R`, m.
-    pub rear: f64,
+    pub rear: T,
     /// `u̇_R`, m/s.
-    pub rear_rate: f64,
+    pub rear_rate: T,
+}
+
+impl RoadInput {
+    /// The same input in every lane.
+    #[inline(always)]
+    pub fn splat<T: Real>(&self) -> RoadInput<T> {
+        RoadInput {
+            front: T::splat(self.front),
+            front_rate: T::splat(self.front_rate),
+            rear: T::splat(self.rear),
+            rear_rate: T::splat(self.rear_rate),
+        }
+    }
+}
+
+impl<const L: usize> RoadInput<Lanes<L>> {
+    /// Lane `l`'s input set to `input`.
+    #[inline(always)]
+    pub fn set_lane(&mut self, l: usize, input: &RoadInput) {
+        self.front.0[l] = input.front;
+        self.front_rate.0[l] = input.front_rate;
+        self.rear.0[l] = input.rear;
+        self.rear_rate.0[l] = input.rear_rate;
+    }
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -7,7 +7,7 @@ use rayon::prelude::*;
 
 use std::ops::Range;
 
-use crate::lockstep::{can_share_steps, simulate_lockstep, LANES, WIDE_LANES};
+use crate::lockstep::{can_run_together, simulate_lockstep, LANES, WIDE_LANES};
 use crate::simulate::{simulate, Case, Outcome};
 use crate::Error;
 
@@ -32,7 +32,7 @@ fn work_units(cases: &[Case]) -> Vec<Range<usize>> {
         let mut end = start + 1;
         while end < cases.len()
             && end - start < WIDE_LANES
-            && can_share_steps(&cases[start], &cases[end])
+            && can_run_together(&cases[start], &cases[end])
         {
             end += 1;
         }

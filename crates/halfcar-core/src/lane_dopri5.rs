@@ -1,0 +1,305 @@
+//! Dormand–Prince 5(4) on several cases at once, each lane on its own clock.
+//!
+//! One pass of the equations evaluates a stage for every lane ([`Lanes`]), but each lane keeps
+//! its own time, step size, controller memory and budget ([`Clock`]): a lane accepts, rejects,
+//! lands on a breakpoint or finishes when its own case would, so its numbers are exactly those of
+//! [`dopri5::integrate`] on its case alone, whatever its neighbours do. A lane that has finished
+//! idles with a zero step until the last one is done.
+
+use crate::dopri5::{self, Clock, Dopri5Options, Plan, Verdict, A, C, E};
+use crate::lanes::{Lanes, Real};
+use crate::ode::Stats;
+use crate::Error;
+
+/// `N` states of `L` lanes: `block[s]` holds state `s` of every lane.
+pub type Block<const L: usize, const N: usize> = [Lanes<L>; N];
+
+/// A first-order system of dimension `N` evaluated for `L` lanes, each at its own time.
+pub trait LaneSystem<const L: usize, const N: usize> {
+    /// `f(t_l, y_l)` in every lane `l`.
+    fn rhs(&self, t: Lanes<L>, y: &Block<L, N>) -> Block<L, N>;
+}
+
+/// Lane `l` of `block`.
+#[inline(always)]
+pub fn lane<const L: usize, const N: usize>(block: &Block<L, N>, l: usize) -> [f64; N] {
+    let mut out = [0.0; N];
+    for (o, b) in out.iter_mut().zip(block) {
+        *o = b.0[l];
+    }
+    out
+}
+
+/// Copies lane `l` of `from` into `to`.
+#[inline(always)]
+fn copy_lane<const L: usize, const N: usize>(to: &mut Block<L, N>, from: &Block<L, N>, l: usize) {
+    for (t, f) in to.iter_mut().zip(from) {
+        t.0[l] = f.0[l];
+    }
+}
+
+/// `(Σ_j k_j a_j) h`, summed left to right as [`dopri5::step`] sums its vectors.
+#[inline(always)]
+fn weighted<const L: usize, const N: usize, const J: usize>(
+    h: Lanes<L>,
+    terms: [(&Block<L, N>, f64); J],
+) -> Block<L, N> {
+    // Loops rather than `array::from_fn`, whose closure the compiler does not always inline here.
+    let mut out = [Lanes::splat(0.0); N];
+    for (s, o) in out.iter_mut().enumerate() {
+        let mut sum = terms[0].0[s] * Lanes::splat(terms[0].1);
+        for (k, a) in &terms[1..] {
+            sum = sum + k[s] * Lanes::splat(*a);
+        }
+        *o = sum * h;
+    }
+    out
+}
+
+/// `y + (Σ_j k_j a_j) h`.
+#[inline(always)]
+fn advanced<const L: usize, const N: usize, const J: usize>(
+    y: &Block<L, N>,
+    h: Lanes<L>,
+    terms: [(&Block<L, N>, f64); J],
+) -> Block<L, N> {
+    let mut out = weighted(h, terms);
+    for (o, y) in out.iter_mut().zip(y) {
+        *o = *y + *o;
+    }
+    out
+}
+
+/// One Dormand–Prince trial in every lane: the solution at `t1`, its derivative (FSAL) and the
+/// local error estimate — lane by lane the operations of [`dopri5::step`].
+#[inline(always)]
+fn step<const L: usize, const N: usize, S: LaneSystem<L, N>>(
+    system: &S,
+    t: Lanes<L>,
+    y: &Block<L, N>,
+    k1: &Block<L, N>,
+    h: Lanes<L>,
+    t1: Lanes<L>,
+) -> [Block<L, N>; 3] {
+    let at = |c: f64| t + Lanes::splat(c) * h;
+    let mut first = *y;
+    for (f, k) in first.iter_mut().zip(k1) {
+        *f = *f + *k * (h * Lanes::splat(A[1][0]));
+    }
+    let k2 = system.rhs(at(C[1]), &first);
+    let k3 = system.rhs(at(C[2]), &advanced(y, h, [(k1, A[2][0]), (&k2, A[2][1])]));
+    let k4 = system.rhs(
+        at(C[3]),
+        &advanced(y, h, [(k1, A[3][0]), (&k2, A[3][1]), (&k3, A[3][2])]),
+    );
+    let k5 = system.rhs(
+        at(C[4]),
+        &advanced(
+            y,
+            h,
+            [
+                (k1, A[4][0]),
+                (&k2, A[4][1]),
+                (&k3, A[4][2]),
+                (&k4, A[4][3]),
+            ],
+        ),
+    );
+    let k6 = system.rhs(
+        t1,
+        &advanced(
+            y,
+            h,
+            [
+                (k1, A[5][0]),
+                (&k2, A[5][1]),
+                (&k3, A[5][2]),
+                (&k4, A[5][3]),
+                (&k5, A[5][4]),
+            ],
+        ),
+    );
+    let y1 = advanced(
+        y,
+        h,
+        [
+            (k1, A[6][0]),
+            (&k3, A[6][2]),
+            (&k4, A[6][3]),
+            (&k5, A[6][4]),
+            (&k6, A[6][5]),
+        ],
+    );
+    let k7 = system.rhs(t1, &y1);
+    let error = weighted(
+        h,
+        [
+            (k1, E[0]),
+            (&k3, E[2]),
+            (&k4, E[3]),
+            (&k5, E[4]),
+            (&k6, E[5]),
+            (&k7, E[6]),
+        ],
+    );
+    [y1, k7, error]
+}
+
+/// Where a lane stands.
+#[derive(Clone, Debug, PartialEq)]
+enum Progress {
+    /// Integrating segment `segment`.
+    Running { segment: usize },
+    /// Done: its final state and work, or its error.
+    Finished(Result<Stats, Error>),
+}
+
+/// [`dopri5::integrate`] of `L` cases at once, each from its lane of `y0` at `t0` to `t_end` over
+/// the same breakpoints and options. `observe(l, t, y, f)` is called for lane `l` at `t0` and after
+/// each of its accepted steps. Returns each lane's final state and work, or its error — exactly
+/// what [`dopri5::integrate`] returns for that case alone.
+#[allow(clippy::type_complexity)]
+#[inline(always)]
+pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
+    system: &S,
+    t0: f64,
+    y0: Block<L, N>,
+    t_end: f64,
+    breakpoints: &[f64],
+    opts: &Dopri5Options,
+    mut observe: impl FnMut(usize, f64, &[f64; N], &[f64; N]),
+) -> [Result<([f64; N], Stats), Error>; L] {
+    let ends: Vec<f64> = dopri5::segment_ends(t0, t_end, breakpoints).collect();
+    let span = t_end - t0;
+    let mut y = y0;
+    let mut k1 = system.rhs(Lanes::splat(t0), &y);
+    for l in 0..L {
+        observe(l, t0, &lane(&y, l), &lane(&k1, l));
+    }
+    let mut spent = Stats {
+        rhs_evals: 1,
+        ..Stats::default()
+    };
+    let first_steps: [f64; L] = match opts.initial_step {
+        Some(h) => [h.min(span); L],
+        None => {
+            // Hairer's heuristic in every lane, its probe evaluations done together.
+            let probes: [(f64, f64); L] = std::array::from_fn(|l| {
+                dopri5::probe_step(&lane(&y, l), &lane(&k1, l), span, opts)
+            });
+            let h0 = Lanes(probes.map(|p| p.0));
+            let probe_y: Block<L, N> = std::array::from_fn(|s| y[s] + k1[s] * h0);
+            let f1 = system.rhs(Lanes::splat(t0) + h0, &probe_y);
+            spent.rhs_evals += 1;
+            std::array::from_fn(|l| {
+                dopri5::initial_step_from_probe(
+                    probes[l],
+                    &lane(&y, l),
+                    &lane(&k1, l),
+                    &lane(&f1, l),
+                    span,
+                    opts,
+                )
+            })
+        }
+    };
+    let mut clocks: [Clock; L] = std::array::from_fn(|l| Clock::new(t0, first_steps[l], spent));
+    let mut progress: [Progress; L] = std::array::from_fn(|_| Progress::Running { segment: 0 });
+    let mut plans: [Option<Plan>; L] = [None; L];
+    loop {
+        let mut t = Lanes::splat(0.0);
+        let mut h = Lanes::splat(0.0);
+        let mut t1 = Lanes::splat(0.0);
+        for l in 0..L {
+            t.0[l] = clocks[l].t;
+            t1.0[l] = clocks[l].t;
+            plans[l] = None;
+            let Progress::Running { segment } = progress[l] else {
+                continue;
+            };
+            match clocks[l].plan(ends[segment], opts) {
+                Ok(plan) => {
+                    h.0[l] = clocks[l].h;
+                    t1.0[l] = plan.t1;
+                    plans[l] = Some(plan);
+                }
+                Err(e) => finish(&mut progress[l], &mut y, &y0, l, Err(e)),
+            }
+        }
+        if plans.iter().all(Option::is_none) {
+            break;
+        }
+        let [y1, k7, error] = step(system, t, &y, &k1, h, t1);
+        let mut restarting = [false; L];
+        for l in 0..L {
+            let Some(plan) = plans[l] else {
+                continue;
+            };
+            let clock = &mut clocks[l];
+            clock.stats.rhs_evals += 6;
+            let err = dopri5::scaled_rms(N, |s| (error[s].0[l], y[s].0[l], y1[s].0[l]), opts);
+            let finite = y1.iter().all(|v| v.0[l].is_finite());
+            let verdict = clock.judge(plan, err, finite, || y.iter().all(|v| v.0[l].is_finite()));
+            match verdict {
+                Err(e) => finish(&mut progress[l], &mut y, &y0, l, Err(e)),
+                Ok(Verdict::Rejected) => {}
+                Ok(Verdict::Accepted) => {
+                    copy_lane(&mut y, &y1, l);
+                    copy_lane(&mut k1, &k7, l);
+                    observe(l, clock.t, &lane(&y, l), &lane(&k1, l));
+                    if plan.last {
+                        let Progress::Running { segment } = progress[l] else {
+                            unreachable!("only running lanes have a plan")
+                        };
+                        if segment + 1 == ends.len() {
+                            let stats = clock.stats;
+                            progress[l] = Progress::Finished(Ok(stats));
+                        } else {
+                            progress[l] = Progress::Running {
+                                segment: segment + 1,
+                            };
+                            clock.start_segment();
+                            restarting[l] = true;
+                        }
+                    }
+                }
+            }
+        }
+        if restarting.contains(&true) {
+            // A breakpoint restarts the method with a fresh f (the input may have a kink there):
+            // one evaluation serves every lane that has just landed on one.
+            let t_now = Lanes(std::array::from_fn(|l| clocks[l].t));
+            let fresh = system.rhs(t_now, &y);
+            for l in (0..L).filter(|&l| restarting[l]) {
+                copy_lane(&mut k1, &fresh, l);
+                clocks[l].stats.rhs_evals += 1;
+            }
+        }
+    }
+    let mut l = 0;
+    progress.map(|p| {
+        let result = match p {
+            Progress::Finished(Ok(stats)) => Ok((lane(&y, l), stats)),
+            Progress::Finished(Err(e)) => Err(e),
+            Progress::Running { .. } => unreachable!("the loop ends when every lane has finished"),
+        };
+        l += 1;
+        result
+    })
+}
+
+/// Marks lane `l` finished with `result`; a failed lane's state is reset to its start, so that
+/// the idle lane keeps the others' arithmetic on its fast, finite path.
+#[inline(always)]
+fn finish<const L: usize, const N: usize>(
+    progress: &mut Progress,
+    y: &mut Block<L, N>,
+    y0: &Block<L, N>,
+    l: usize,
+    result: Result<Stats, Error>,
+) {
+    if result.is_err() {
+        copy_lane(y, y0, l);
+    }
+    *progress = Progress::Finished(result);
+}
