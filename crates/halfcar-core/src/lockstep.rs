@@ -89,7 +89,12 @@ impl<const L: usize> LaneSystem<L, 15> for ClockedRide<'_, '_, L> {
         for (l, memory) in self.roads.iter().enumerate() {
             road.set_lane(l, &memory.at(t.0[l]));
         }
-        let unbalance = t.map2(|t| self.car.unbalance_forces(t));
+        // Without unbalance the forces are zero at every instant: no need to ask lane by lane.
+        let unbalance = if self.car.has_unbalance() {
+            t.map2(|t| self.car.unbalance_forces(t))
+        } else {
+            (Lanes::splat(0.0), Lanes::splat(0.0))
+        };
         let x: &[Lanes<L>; 14] = y[..14].try_into().expect("fourteen states");
         let dx = self.car.derivative_at(&self.arms, unbalance, x, &road);
         let a = dx[SEAT_ACCELERATION];

@@ -455,6 +455,12 @@ impl HalfCar {
         (self.rear_unbalance, self.front_unbalance)
     }
 
+    /// Whether either motor's unbalance force is ever non-zero.
+    #[inline(always)]
+    pub fn has_unbalance(&self) -> bool {
+        self.rear_unbalance.amplitude_n != 0.0 || self.front_unbalance.amplitude_n != 0.0
+    }
+
     /// The mass (or, for pitch, the inertia) of each coordinate, in the order of spec §1.
     pub fn masses(&self) -> Coordinates {
         Coordinates::from([
