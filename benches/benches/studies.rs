@@ -39,20 +39,23 @@ fn bench_cases(c: &mut Criterion) {
     group.bench_function("sine_dopri5_harshest", |b| {
         b.iter(|| simulate(&sine_case(Method::Dopri5, 0.1, 0.2, 96.0)).unwrap())
     });
-    // The same RK4 case at LANES battery positions: one after the other, then in lock-step.
-    let positions: Vec<Case> = (0..LANES)
-        .map(|l| {
-            let mut case = sine_case(Method::Rk4, 0.02, 5.0, 50.0);
-            case.vehicle.battery.position_m = 0.3 + 0.6 * l as f64;
-            case
-        })
-        .collect();
-    group.bench_function("sine_rk4_positions_one_by_one", |b| {
-        b.iter(|| positions.iter().map(simulate).collect::<Vec<_>>())
-    });
-    group.bench_function("sine_rk4_positions_lockstep", |b| {
-        b.iter(|| simulate_lockstep(&positions))
-    });
+    // The same case at LANES battery positions, by each method: one after the other, then
+    // together (RK4 in lock-step, Dormand–Prince with a clock per lane).
+    for (method, name) in [(Method::Rk4, "rk4"), (Method::Dopri5, "dopri5")] {
+        let positions: Vec<Case> = (0..LANES)
+            .map(|l| {
+                let mut case = sine_case(method, 0.02, 5.0, 50.0);
+                case.vehicle.battery.position_m = 0.3 + 0.6 * l as f64;
+                case
+            })
+            .collect();
+        group.bench_function(format!("sine_{name}_positions_one_by_one"), |b| {
+            b.iter(|| positions.iter().map(simulate).collect::<Vec<_>>())
+        });
+        group.bench_function(format!("sine_{name}_positions_together"), |b| {
+            b.iter(|| simulate_lockstep(&positions))
+        });
+    }
     group.finish();
 
     // One (A, λ, V) scenario of the sinusoid study: its 36 battery positions.
