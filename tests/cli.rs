@@ -412,6 +412,17 @@ fn an_interrupted_sweep_keeps_its_rows_exits_130_and_resumes_to_the_uninterrupte
         kept.len() - 1
     );
     assert_eq!(&kept[0][0], "case");
+    // The rows kept are the first cases, in order.
+    for (k, row) in kept.iter().skip(1).enumerate() {
+        assert_eq!(&row[0], k.to_string().as_str());
+    }
+    // A crash between checkpoints leaves a torn row after the vouched-for prefix: it is ignored.
+    let mut torn = fs::OpenOptions::new()
+        .append(true)
+        .open(cut.join("results.partial.csv"))
+        .unwrap();
+    std::io::Write::write_all(&mut torn, b"99999,0.5,ok,1.2").unwrap();
+    drop(torn);
 
     run_with(&["-q", "--resume"], &config, &cut).code(0);
     assert_eq!(
@@ -439,6 +450,39 @@ fn resume_refuses_another_configurations_rows_and_an_empty_directory() {
     run_with(&["--resume"], &config, &out)
         .code(2)
         .stderr(predicates::str::contains("another configuration"));
+}
+
+#[test]
+fn rows_kept_after_a_failed_write_resume_without_rerunning_and_a_cut_file_is_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(tmp.path(), "a.yaml", SMALL_SWEEP);
+    let whole = tmp.path().join("whole");
+    run_quiet(&config, &whole).code(0);
+
+    // results.csv cannot be replaced: the run fails after its cases, which stay on disk.
+    let out = tmp.path().join("out");
+    fs::create_dir_all(out.join("results.csv/blocker")).unwrap();
+    run_quiet(&config, &out).code(1);
+    let kept = fs::read(out.join("results.partial.csv")).unwrap();
+    let checkpoint = fs::read(out.join("run.partial.json")).unwrap();
+    fs::remove_dir_all(out.join("results.csv")).unwrap();
+
+    run_with(&["-q", "--resume"], &config, &out).code(0);
+    assert_eq!(
+        fs::read(out.join("results.csv")).unwrap(),
+        fs::read(whole.join("results.csv")).unwrap()
+    );
+    let run: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    assert_eq!(run["resumed_cases"], run["case_count"]);
+
+    // A partial file shorter than its checkpoint says is refused.
+    assert!(!out.join("results.partial.csv").exists());
+    fs::write(out.join("results.partial.csv"), &kept[..kept.len() / 2]).unwrap();
+    fs::write(out.join("run.partial.json"), &checkpoint).unwrap();
+    run_with(&["--resume"], &config, &out)
+        .code(2)
+        .stderr(predicates::str::contains("fewer than the"));
 }
 
 #[test]

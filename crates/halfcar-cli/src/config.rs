@@ -1,8 +1,13 @@
 //! From a configuration document to validated cases: the loader the command line and Python share.
 
+use std::collections::BTreeMap;
+use std::ops::Range;
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
 
 use halfcar_core::grid::Grid;
+use halfcar_core::profile_road::Stations;
+use halfcar_core::sweep::CaseSource;
 use halfcar_core::{Case, Error as CoreError, ProfileRoad, Road};
 use serde::Deserialize;
 
@@ -48,7 +53,9 @@ impl Default for Output {
     }
 }
 
-/// A validated configuration: its sweep axes and every case, in sweep order.
+/// A validated configuration: its sweep axes, and the document every case is built from when a
+/// sweep reaches it (each was built and validated once on loading), so that a study of a million
+/// cases holds one document, not a million cases.
 #[derive(Clone, Debug)]
 pub struct Study {
     /// Where the configuration came from (a file name, `<string>` or `<dict>`).
@@ -57,10 +64,40 @@ pub struct Study {
     pub axes: Vec<Axis>,
     /// The shape of the sweep (one length per axis; a single case has none).
     pub grid: Grid,
-    /// Every case, in sweep order (last axis fastest).
-    pub cases: Vec<Case>,
     /// Output settings.
     pub output: Output,
+    /// The configuration without `output`, each swept key still holding its list.
+    document: Node,
+    /// The road profiles it names, each read once.
+    profiles: Profiles,
+    /// Case 0, kept for what every case shares (the seat-offset mode when not swept, say).
+    first: Case,
+    /// Whether any case asks for the ISO 2631-1 metrics.
+    comfort: bool,
+}
+
+/// Measured road profiles by file name, read on first use and shared by every case (and every
+/// clone of the study) that names them.
+#[derive(Clone, Debug, Default)]
+struct Profiles {
+    /// The folder relative file names are taken from.
+    base: PathBuf,
+    read: Arc<Mutex<BTreeMap<String, Arc<Stations>>>>,
+}
+
+impl Profiles {
+    fn stations(&self, file: &str) -> Result<Arc<Stations>, String> {
+        let mut read = self
+            .read
+            .lock()
+            .map_err(|_| "a profile reader panicked".to_owned())?;
+        if let Some(stations) = read.get(file) {
+            return Ok(Arc::clone(stations));
+        }
+        let stations = Arc::new(crate::profile::read(&self.base.join(file), file)?);
+        read.insert(file.to_owned(), Arc::clone(&stations));
+        Ok(stations)
+    }
 }
 
 impl Study {
@@ -92,6 +129,74 @@ impl Study {
         Ok(study)
     }
 
+    /// How many cases the sweep runs.
+    pub fn case_count(&self) -> usize {
+        self.grid.len()
+    }
+
+    /// Case `flat`, in sweep order (last axis fastest).
+    pub fn case(&self, flat: usize) -> Case {
+        self.build(flat)
+            .expect("every case was built and validated when the study was loaded")
+    }
+
+    /// Cases `range` (within `0..case_count()`) as a sweep's source, numbered from 0, each built
+    /// when the sweep reaches it.
+    pub fn cases(&self, range: Range<usize>) -> CaseRange<'_> {
+        CaseRange { study: self, range }
+    }
+
+    /// Case 0 (the only one of a study that sweeps nothing).
+    pub fn first_case(&self) -> &Case {
+        &self.first
+    }
+
+    /// Whether any case asks for the ISO 2631-1 metrics (`metrics.iso2631`).
+    pub fn has_comfort(&self) -> bool {
+        self.comfort
+    }
+
+    /// Builds and validates case `flat`; an error names the key and, in a sweep, the case.
+    fn build(&self, flat: usize) -> Result<Case, ConfigError> {
+        let index = self.grid.unravel(flat);
+        let document = substitute(&self.document, &self.axes, &index);
+        let case = deserialize_case(&document, &self.profiles).and_then(|case| {
+            case.validate().map_err(|e| core_error(&document, e))?;
+            Ok(case)
+        });
+        case.map_err(|mut e| {
+            if !self.axes.is_empty() {
+                let which: Vec<String> = self
+                    .axes
+                    .iter()
+                    .zip(&index)
+                    .map(|(a, &i)| format!("{} = {}", a.key, a.labels[i]))
+                    .collect();
+                e.message = format!(
+                    "{} (in case {} of {}: {})",
+                    e.message,
+                    flat + 1,
+                    self.grid.len(),
+                    which.join(", ")
+                );
+            }
+            e
+        })
+    }
+
+    /// The battery position of case `flat`: its swept value, read off the axis without building
+    /// the case when the position is swept.
+    pub fn battery_position_m(&self, flat: usize) -> f64 {
+        let swept = self.axis(crate::table::POSITION_KEY).and_then(|axis| {
+            match self.axes[axis].values[self.grid.unravel(flat)[axis]].value {
+                Value::Float(x) => Some(x),
+                Value::Int(i) => Some(i as f64),
+                _ => None,
+            }
+        });
+        swept.unwrap_or_else(|| self.case(flat).vehicle.battery.position_m)
+    }
+
     /// The labels of case `flat`, one per axis.
     pub fn labels(&self, flat: usize) -> Vec<&str> {
         self.grid
@@ -110,13 +215,13 @@ impl Study {
     /// The resolved configuration: the first case with every default filled in, each swept key
     /// replaced by the list of its resolved values.
     pub fn resolved(&self) -> serde_json::Value {
-        let mut resolved = serde_json::to_value(&self.cases[0]).unwrap_or_default();
+        let mut resolved = serde_json::to_value(&self.first).unwrap_or_default();
         for (a, axis) in self.axes.iter().enumerate() {
             let values: Vec<serde_json::Value> = (0..axis.values.len())
                 .map(|i| {
                     let mut index = vec![0; self.axes.len()];
                     index[a] = i;
-                    let case = serde_json::to_value(&self.cases[self.grid.ravel(&index)])
+                    let case = serde_json::to_value(self.case(self.grid.ravel(&index)))
                         .unwrap_or_default();
                     json_at(&case, &axis.path).cloned().unwrap_or_default()
                 })
@@ -171,42 +276,58 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     };
     let axes = find_axes(&root, &["output"])?;
     let grid = Grid::new(axes.iter().map(|a| a.values.len()).collect());
-    let mut cases = Vec::with_capacity(grid.len());
-    for flat in 0..grid.len() {
-        let index = grid.unravel(flat);
-        let mut document = substitute(&root, &axes, &index);
-        take_key(&mut document, "output");
-        let case = deserialize_case(&document, base).and_then(|case| {
-            case.validate().map_err(|e| core_error(&document, e))?;
-            Ok(case)
-        });
-        match case {
-            Ok(case) => cases.push(case),
-            Err(mut e) if !axes.is_empty() => {
-                let which: Vec<String> = axes
-                    .iter()
-                    .zip(&index)
-                    .map(|(a, &i)| format!("{} = {}", a.key, a.labels[i]))
-                    .collect();
-                e.message = format!(
-                    "{} (in case {} of {}: {})",
-                    e.message,
-                    flat + 1,
-                    grid.len(),
-                    which.join(", ")
-                );
-                return Err(e);
-            }
-            Err(e) => return Err(e),
-        }
-    }
-    Ok(Study {
+    let mut document = root;
+    take_key(&mut document, "output");
+    let mut study = Study {
         source_name: String::new(),
         axes,
         grid,
-        cases,
         output,
-    })
+        document,
+        profiles: Profiles {
+            base: base.to_path_buf(),
+            ..Profiles::default()
+        },
+        first: Case::default(),
+        comfort: false,
+    };
+    // Every case is built and validated now, so that a bad one is reported before anything runs;
+    // only the first is kept.
+    for flat in 0..study.grid.len() {
+        let case = study.build(flat)?;
+        study.comfort |= case.metrics.iso2631;
+        if flat == 0 {
+            study.first = case;
+        }
+    }
+    Ok(study)
+}
+
+impl CaseSource for Study {
+    fn count(&self) -> usize {
+        self.case_count()
+    }
+
+    fn case(&self, i: usize) -> Case {
+        Study::case(self, i)
+    }
+}
+
+/// Some consecutive cases of a study ([`Study::cases`]).
+#[derive(Clone, Debug)]
+pub struct CaseRange<'a> {
+    study: &'a Study,
+    range: Range<usize>,
+}
+
+impl CaseSource for CaseRange<'_> {
+    fn count(&self) -> usize {
+        self.range.len()
+    }
+
+    fn case(&self, i: usize) -> Case {
+        self.study.case(self.range.start + i)
+    }
 }
 
 fn reject_non_finite(node: &Node, path: &mut Vec<String>) -> Result<(), ConfigError> {
@@ -258,7 +379,7 @@ fn take_key(node: &mut Node, key: &str) -> Option<Node> {
 
 /// A road mapping: `kind` (default `sine_squared`) chooses the profile; the other keys are that
 /// profile's. Parsed here rather than by serde's tagged enum so that errors keep their key path.
-fn parse_road(node: &Node, base: &Path) -> Result<Road, ConfigError> {
+fn parse_road(node: &Node, profiles: &Profiles) -> Result<Road, ConfigError> {
     let mut rest = node.clone();
     if !matches!(rest.value, Value::Map(_)) {
         return Err(ConfigError::new(
@@ -302,9 +423,9 @@ fn parse_road(node: &Node, base: &Path) -> Result<Road, ConfigError> {
                     "a profile road needs `file`: a CSV of `x_m,height_m` rows",
                 ));
             }
-            let stations = crate::profile::read(&base.join(&road.file), &road.file)
+            road.stations = profiles
+                .stations(&road.file)
                 .map_err(|message| ConfigError::new("road.file", at, message))?;
-            road.stations = std::sync::Arc::new(stations);
             Ok(Road::Profile(road))
         }
         other => {
@@ -341,7 +462,7 @@ fn merge(base: &mut serde_json::Value, over: serde_json::Value) {
     }
 }
 
-fn deserialize_case(document: &Node, base: &Path) -> Result<Case, ConfigError> {
+fn deserialize_case(document: &Node, profiles: &Profiles) -> Result<Case, ConfigError> {
     let mut rest = document.clone();
     let road = take_key(&mut rest, "road");
     let mut defaults = serde_json::to_value(Case::default()).unwrap_or_default();
@@ -350,7 +471,7 @@ fn deserialize_case(document: &Node, base: &Path) -> Result<Case, ConfigError> {
     }
     let mut case: Case = deserialize_over(&rest, "", Some(defaults))?;
     if let Some(road) = road {
-        case.road = parse_road(&road, base)?;
+        case.road = parse_road(&road, profiles)?;
     }
     Ok(case)
 }
@@ -513,7 +634,8 @@ mod tests {
     #[test]
     fn an_empty_file_runs_the_default_case() {
         let study = Study::from_yaml("", "empty.yaml").unwrap();
-        assert_eq!(study.cases, vec![Case::default()]);
+        assert_eq!(study.case_count(), 1);
+        assert_eq!(study.case(0), Case::default());
         assert!(study.axes.is_empty());
     }
 
@@ -582,9 +704,9 @@ mod tests {
             "c.yaml",
         )
         .unwrap();
-        assert_eq!(study.cases.len(), 4);
+        assert_eq!(study.case_count(), 4);
         assert_eq!(study.labels(2), ["waves", "30"]);
-        assert_eq!(study.cases[2].road.name(), Some("waves"));
+        assert_eq!(study.case(2).road.name(), Some("waves"));
     }
 
     #[test]
@@ -594,14 +716,14 @@ mod tests {
             "c.yaml",
         )
         .unwrap();
-        let front = &study.cases[0].vehicle.front.suspension;
+        let front = &study.first_case().vehicle.front.suspension;
         assert_eq!(front.spring.linear, 50000.0);
         assert_eq!(front.spring.cubic, 12000.0);
         assert_eq!(
             front.damper,
             Case::default().vehicle.front.suspension.damper
         );
-        assert_eq!(study.cases[0].vehicle.rear, Case::default().vehicle.rear);
+        assert_eq!(study.case(0).vehicle.rear, Case::default().vehicle.rear);
     }
 
     #[test]

@@ -10,7 +10,6 @@ use halfcar_core::History;
 use plotters::prelude::*;
 
 use crate::config::Study;
-use crate::runner::Report;
 use crate::table::{self, Cell, Table, POSITION_KEY, SPEED_KEY};
 use crate::write;
 
@@ -444,14 +443,18 @@ fn history_figure(path: &Path, history: &History) -> io::Result<()> {
 }
 
 /// Draws every figure the run calls for into `dir`; returns the files written.
-pub fn draw(dir: &Path, study: &Study, report: &Report) -> io::Result<Vec<PathBuf>> {
+pub fn draw(
+    dir: &Path,
+    study: &Study,
+    rms: &[Option<f64>],
+    history: Option<&History>,
+) -> io::Result<Vec<PathBuf>> {
     let mut written = Vec::new();
-    let rms = report.rms(study);
     let path = dir.join("rms_vs_position.svg");
-    if rms_vs_position(&path, study, &rms)? {
+    if rms_vs_position(&path, study, rms)? {
         written.push(path);
     }
-    if let Some(optimum) = table::optimum(study, &rms, None) {
+    if let Some(optimum) = table::optimum(study, rms, None) {
         let path = dir.join("optimum.svg");
         if optimum_figure(&path, &optimum)? {
             written.push(path);
@@ -463,7 +466,7 @@ pub fn draw(dir: &Path, study: &Study, report: &Report) -> io::Result<Vec<PathBu
             }
         }
     }
-    if let Some(history) = &report.history {
+    if let Some(history) = history {
         let path = dir.join("history.svg");
         history_figure(&path, history)?;
         written.push(path);

@@ -9,7 +9,7 @@ pub mod node;
 mod suggest;
 pub mod yaml;
 
-pub use config::{Output, Study};
+pub use config::{CaseRange, Output, Study};
 pub use error::ConfigError;
 pub mod equilibrium_report;
 pub mod figures;

@@ -185,8 +185,8 @@ fn run(
         }
         handler.cancel();
     });
-    let bar = (!quiet && std::io::stderr().is_terminal() && study.cases.len() > 1).then(|| {
-        let bar = ProgressBar::new(study.cases.len() as u64);
+    let bar = (!quiet && std::io::stderr().is_terminal() && study.case_count() > 1).then(|| {
+        let bar = ProgressBar::new(study.case_count() as u64);
         bar.set_style(
             ProgressStyle::with_template("{bar:40} {pos}/{len} cases  {per_sec}  ETA {eta}")
                 .unwrap_or_else(|_| ProgressStyle::default_bar()),
@@ -200,32 +200,34 @@ fn run(
     };
     let watch = Watch {
         progress: &mut progress,
-        checkpoint_dir: Some(dir.clone()),
+        dir: dir.clone(),
         checkpoint_every: Duration::from_secs(10),
     };
-    let report = runner::run(&study, threads, &control, previous, watch)
-        .context("cannot start the worker threads")?;
+    let report = runner::run(&study, threads, &control, previous, watch).with_context(|| {
+        format!(
+            "cannot run the study and keep its rows in {}",
+            dir.join(partial::RESULTS).display()
+        )
+    })?;
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
     if !report.is_complete(&study) {
-        partial::save(&dir, &study, &report.rows, &report.failures)
-            .with_context(|| format!("cannot keep the finished cases in {}", dir.display()))?;
         eprintln!(
             "halfcar: interrupted after {} of {} cases; they are kept in {}. Continue with: halfcar run --config {}{} --resume",
-            report.rows.len(),
-            study.cases.len(),
+            report.done(),
+            study.case_count(),
             dir.join(partial::RESULTS).display(),
             config.display(),
             if key == "--out" { format!(" --out {}", dir.display()) } else { String::new() }
         );
         return Ok(status::INTERRUPTED);
     }
-    runner::write_outputs(&dir, &study, &report)
+    let outputs = runner::write_outputs(&dir, &study, &report)
         .with_context(|| format!("cannot write the results to {}", dir.display()))?;
     partial::discard(&dir);
     if !quiet {
-        summarise(&study, &report, &dir);
+        summarise(&study, &report, &outputs.rms, &dir);
     }
     Ok(if report.failed() > 0 {
         status::FAILED_CASES
@@ -236,12 +238,12 @@ fn run(
 
 /// The closing lines: cases, failures (with a fix), wall time, where the files are, and the best
 /// battery position of each scenario when the position was swept.
-fn summarise(study: &Study, report: &Report, dir: &Path) {
+fn summarise(study: &Study, report: &Report, rms: &[Option<f64>], dir: &Path) {
     let failed = report.failed();
     eprintln!(
         "halfcar: {} case{} ({} failed{}) in {:.2} s on {} thread{}; results in {}",
-        study.cases.len(),
-        if study.cases.len() == 1 { "" } else { "s" },
+        study.case_count(),
+        if study.case_count() == 1 { "" } else { "s" },
         failed,
         if report.resumed > 0 {
             format!(", {} resumed", report.resumed)
@@ -256,7 +258,7 @@ fn summarise(study: &Study, report: &Report, dir: &Path) {
     if failed > 0 {
         eprintln!("halfcar: {}", failure_advice(study, report));
     }
-    if let Some(optimum) = table::optimum(study, &report.rms(study), None) {
+    if let Some(optimum) = table::optimum(study, rms, None) {
         if optimum.rows.len() <= 40 {
             let at = optimum
                 .columns
@@ -294,8 +296,9 @@ fn failure_advice(study: &Study, report: &Report) -> String {
     let diverged_rk4: Vec<f64> = report
         .failures
         .iter()
-        .filter(|f| f.status == "diverged" && study.cases[f.case].solver.method == Method::Rk4)
-        .map(|f| study.cases[f.case].solver.step_s)
+        .map(|f| (f, study.case(f.case).solver))
+        .filter(|(f, solver)| f.status == "diverged" && solver.method == Method::Rk4)
+        .map(|(_, solver)| solver.step_s)
         .collect();
     if let Some(h) = diverged_rk4.iter().copied().reduce(f64::max) {
         advice.push(format!(
@@ -335,16 +338,16 @@ fn failure_advice(study: &Study, report: &Report) -> String {
 }
 
 fn single_case(study: &Study, command: &str) -> Result<halfcar_core::Case, Failure> {
-    if study.cases.len() != 1 {
+    if study.case_count() != 1 {
         let keys: Vec<&str> = study.axes.iter().map(|a| a.key.as_str()).collect();
         return Err(Failure::BadInput(format!(
             "{}: `{command}` needs a single case, but this configuration sweeps {} cases over {}; give single values",
             study.source_name,
-            study.cases.len(),
+            study.case_count(),
             keys.join(", ")
         )));
     }
-    Ok(study.cases[0].clone())
+    Ok(study.first_case().clone())
 }
 
 fn equilibrium(config: &Path, as_json: bool) -> Result<u8, Failure> {
@@ -371,8 +374,8 @@ fn equilibrium(config: &Path, as_json: bool) -> Result<u8, Failure> {
 
 fn modes(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result<u8, Failure> {
     let study = Study::from_file(config)?;
-    if study.cases.len() == 1 {
-        let modes = halfcar_core::modes::modes(&study.cases[0].model())
+    if study.case_count() == 1 {
+        let modes = halfcar_core::modes::modes(&study.first_case().model())
             .map_err(|e| Failure::Other(anyhow::anyhow!("{e}")))?;
         if as_json {
             let json = serde_json::json!({ "modes": modes });
@@ -409,7 +412,7 @@ fn modes(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result<u8, Failu
     write::csv(&path, &table).with_context(|| format!("cannot write {}", path.display()))?;
     eprintln!(
         "halfcar: modes of {} cases in {}",
-        study.cases.len(),
+        study.case_count(),
         path.display()
     );
     Ok(0)
@@ -425,8 +428,8 @@ fn check(config: &Path) -> Result<u8, Failure> {
     println!(
         "{}: ok, {} case{}{}",
         study.source_name,
-        study.cases.len(),
-        if study.cases.len() == 1 { "" } else { "s" },
+        study.case_count(),
+        if study.case_count() == 1 { "" } else { "s" },
         if shape.is_empty() {
             String::new()
         } else {

@@ -48,7 +48,7 @@ fn refine_lines(study: &Study, rms: &[Option<f64>]) -> Vec<Option<Refined>> {
         .map(|line| {
             let mut points: Vec<(f64, usize)> = line
                 .iter()
-                .map(|&flat| (study.cases[flat].vehicle.battery.position_m, flat))
+                .map(|&flat| (study.battery_position_m(flat), flat))
                 .collect();
             points.sort_by(|a, b| a.0.total_cmp(&b.0));
             if points.len() < 2 {
@@ -58,7 +58,7 @@ fn refine_lines(study: &Study, rms: &[Option<f64>]) -> Vec<Option<Refined>> {
             let (best, best_rms) = argmin(&values)?;
             let low = points[best.saturating_sub(1)].0;
             let high = points[(best + 1).min(points.len() - 1)].0;
-            let template = &study.cases[points[best].1];
+            let template = study.case(points[best].1);
             let found = minimize(
                 |x| {
                     let mut case = template.clone();

@@ -12,7 +12,7 @@ pub fn describe(study: &Study, report: &Report) -> Value {
     let resolved = study.resolved();
     let seat_offset = match study.axis(SEAT_OFFSET_KEY) {
         Some(a) => json!(study.axes[a].labels),
-        None => json!(study.cases[0].model.seat_offset.as_str()),
+        None => json!(study.first_case().model.seat_offset.as_str()),
     };
     let failures: Vec<Value> = report
         .failures
@@ -34,7 +34,7 @@ pub fn describe(study: &Study, report: &Report) -> Value {
         "seat_offset": seat_offset,
         "solver": resolved.get("solver").cloned().unwrap_or_default(),
         "sweep": study.axes.iter().map(|a| json!({ "key": a.key, "values": a.labels })).collect::<Vec<_>>(),
-        "case_count": study.cases.len(),
+        "case_count": study.case_count(),
         "failed_count": report.failed(),
         "threads": report.threads,
         "resumed_cases": report.resumed,

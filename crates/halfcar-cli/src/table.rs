@@ -90,7 +90,7 @@ pub const COMFORT_COLUMNS: [&str; 5] = [
 ];
 
 fn with_comfort(study: &Study) -> bool {
-    study.cases.iter().any(|c| c.metrics.iso2631)
+    study.has_comfort()
 }
 
 fn axis_cell(study: &Study, axis: usize, index: usize) -> Cell {
@@ -109,7 +109,7 @@ fn seat_offset_column(study: &Study) -> bool {
 }
 
 fn seat_offset_cell(study: &Study) -> Cell {
-    Cell::Text(study.cases[0].model.seat_offset.as_str().to_owned())
+    Cell::Text(study.first_case().model.seat_offset.as_str().to_owned())
 }
 
 /// The column names of `results.csv`.
@@ -190,8 +190,9 @@ pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreErro
     if seat_offset_column(study) {
         row.push(seat_offset_cell(study));
     }
+    // Present only when not swept, so every case has the first one's method.
     if study.axis("solver.method").is_none() {
-        row.push(Cell::Text(study.cases[flat].solver.method.as_str().into()));
+        row.push(Cell::Text(study.first_case().solver.method.as_str().into()));
     }
     row
 }
@@ -239,9 +240,7 @@ pub fn optimum(
             let values: Vec<Option<f64>> = line.iter().map(|&i| rms[i]).collect();
             match argmin(&values) {
                 Some((best, min)) => {
-                    row.push(Cell::Number(
-                        study.cases[line[best]].vehicle.battery.position_m,
-                    ));
+                    row.push(Cell::Number(study.battery_position_m(line[best])));
                     row.push(Cell::Number(min));
                 }
                 None => row.extend([Cell::Empty, Cell::Empty]),
@@ -353,7 +352,8 @@ pub fn modes(study: &Study) -> Table {
         .map(String::from),
     );
     let mut rows = Vec::new();
-    for (flat, case) in study.cases.iter().enumerate() {
+    for flat in 0..study.case_count() {
+        let case = study.case(flat);
         let index = study.grid.unravel(flat);
         let keys: Vec<Cell> = (0..study.axes.len())
             .map(|a| axis_cell(study, a, index[a]))

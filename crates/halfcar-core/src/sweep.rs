@@ -1,15 +1,44 @@
 //! Many cases at once: in parallel, results in input order whatever the thread count.
 
+use std::collections::VecDeque;
+use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::OnceLock;
 
-use rayon::prelude::*;
-
-use std::ops::Range;
+use rayon::iter::{ParallelBridge, ParallelIterator};
 
 use crate::lockstep::{can_run_together, simulate_lockstep, LANES, WIDE_LANES};
 use crate::simulate::{simulate, Case, Outcome};
 use crate::Error;
+
+/// Where a sweep's cases come from: a slice held in memory, or a study that builds each case when
+/// the sweep reaches it, so that a sweep of a million cases holds only those in flight.
+pub trait CaseSource: Sync {
+    /// How many cases there are.
+    fn count(&self) -> usize;
+    /// Case `i` (`i < count()`), in sweep order.
+    fn case(&self, i: usize) -> Case;
+}
+
+impl CaseSource for [Case] {
+    fn count(&self) -> usize {
+        self.len()
+    }
+
+    fn case(&self, i: usize) -> Case {
+        self[i].clone()
+    }
+}
+
+impl CaseSource for Vec<Case> {
+    fn count(&self) -> usize {
+        self.len()
+    }
+
+    fn case(&self, i: usize) -> Case {
+        self[i].clone()
+    }
+}
 
 /// Simulates every case in parallel on the current rayon pool. Result `i` belongs to case `i`; each
 /// case is computed by the same sequential code whichever thread takes it, so the numbers are
@@ -21,35 +50,70 @@ pub fn run_all(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
         .collect()
 }
 
-/// The sweep cut into units of work, in order: runs of [`WIDE_LANES`] or [`LANES`] neighbouring
-/// cases that differ only in the battery's position go together ([`simulate_lockstep`]), every
-/// other case alone. The cut depends on the cases only, and a group's outcomes are its cases' own,
-/// so neither the grouping nor the thread count changes a number.
-fn work_units(cases: &[Case]) -> Vec<Range<usize>> {
-    let mut units = Vec::with_capacity(cases.len());
-    let mut start = 0;
-    while start < cases.len() {
-        let mut end = start + 1;
-        while end < cases.len()
-            && end - start < WIDE_LANES
-            && can_run_together(&cases[start], &cases[end])
-        {
-            end += 1;
-        }
-        let run = end - start;
-        let group = if run == WIDE_LANES {
-            WIDE_LANES
-        } else if run >= LANES {
-            LANES
-        } else {
-            units.extend((start..end).map(|i| i..i + 1));
-            start = end;
-            continue;
-        };
-        units.push(start..start + group);
-        start += group;
+/// A unit of work: neighbouring cases simulated together, and their indices.
+struct Unit {
+    first: usize,
+    cases: Vec<Case>,
+}
+
+impl Unit {
+    fn range(&self) -> Range<usize> {
+        self.first..self.first + self.cases.len()
     }
-    units
+}
+
+/// The sweep cut into units of work, in order, building each case only when its unit is formed:
+/// runs of [`WIDE_LANES`] or [`LANES`] neighbouring cases that differ only in the battery's
+/// position go together ([`simulate_lockstep`]), every other case alone. The cut depends on the
+/// cases only, and a group's outcomes are its cases' own, so neither the grouping nor the thread
+/// count changes a number.
+struct Units<'a, S: CaseSource + ?Sized> {
+    source: &'a S,
+    /// Index of the first case of `ahead`.
+    next: usize,
+    /// Cases built but not yet handed out (at most [`WIDE_LANES`]).
+    ahead: VecDeque<Case>,
+}
+
+impl<'a, S: CaseSource + ?Sized> Units<'a, S> {
+    fn new(source: &'a S) -> Self {
+        Self {
+            source,
+            next: 0,
+            ahead: VecDeque::with_capacity(WIDE_LANES),
+        }
+    }
+}
+
+impl<S: CaseSource + ?Sized> Iterator for Units<'_, S> {
+    type Item = Unit;
+
+    fn next(&mut self) -> Option<Unit> {
+        let count = self.source.count();
+        while self.ahead.len() < WIDE_LANES && self.next + self.ahead.len() < count {
+            let i = self.next + self.ahead.len();
+            self.ahead.push_back(self.source.case(i));
+        }
+        let first = self.ahead.front()?;
+        // Equality up to the battery is an equivalence, so the run from `first` is contiguous.
+        let run = 1 + self
+            .ahead
+            .iter()
+            .skip(1)
+            .take_while(|c| can_run_together(first, c))
+            .count();
+        let take = match run {
+            WIDE_LANES => WIDE_LANES,
+            r if r >= LANES => LANES,
+            _ => 1,
+        };
+        let unit = Unit {
+            first: self.next,
+            cases: self.ahead.drain(..take).collect(),
+        };
+        self.next += take;
+        Some(unit)
+    }
 }
 
 /// Progress and cancellation shared between a running sweep and whoever watches it.
@@ -84,13 +148,13 @@ impl Control {
 /// As [`run_all`], counting finished cases in `control` and starting no case once it is cancelled:
 /// entry `i` is `None` for a case that never ran. `on_done(i, &result)` is called from the worker
 /// as soon as case `i` finishes (to checkpoint it, say).
-pub fn run_controlled(
-    cases: &[Case],
+pub fn run_controlled<S: CaseSource + ?Sized>(
+    cases: &S,
     control: &Control,
     on_done: impl Fn(usize, &Result<Outcome, Error>) + Sync,
 ) -> Vec<Option<Result<Outcome, Error>>> {
     let slots: Vec<OnceLock<Result<Outcome, Error>>> =
-        cases.iter().map(|_| OnceLock::new()).collect();
+        (0..cases.count()).map(|_| OnceLock::new()).collect();
     for_each_controlled(cases, control, |i, outcome| {
         on_done(i, &outcome);
         // Each case finishes once, so its slot is always free.
@@ -99,26 +163,37 @@ pub fn run_controlled(
     slots.into_iter().map(OnceLock::into_inner).collect()
 }
 
-/// As [`run_controlled`], handing each outcome to `on_done(i, result)` and keeping none: a caller
-/// that streams the outcomes away holds no memory per case.
-pub fn for_each_controlled(
-    cases: &[Case],
+/// As [`run_controlled`], handing each outcome to `on_done(i, result)` and keeping none, building
+/// each case only when the sweep reaches it: a caller that streams the outcomes away holds no
+/// memory per case.
+///
+/// Units of work start in case order (the workers take them one at a time from one cursor), and a
+/// cancelled sweep starts none after the cancel while every unit already started finishes: the
+/// cases done when it returns are always the first `control.done()` ones.
+pub fn for_each_controlled<S: CaseSource + ?Sized>(
+    cases: &S,
     control: &Control,
     on_done: impl Fn(usize, Result<Outcome, Error>) + Sync,
 ) {
-    work_units(cases).par_iter().for_each(|unit| {
+    let mut units = Units::new(cases);
+    // Checked under the cursor's lock, so no unit is taken after the cancel.
+    let pending = std::iter::from_fn(move || {
         if control.is_cancelled() {
-            return;
-        }
-        let outcomes = if unit.len() > 1 {
-            simulate_lockstep(&cases[unit.clone()])
+            None
         } else {
-            vec![simulate(&cases[unit.start])]
+            units.next()
+        }
+    });
+    pending.par_bridge().for_each(|unit| {
+        let outcomes = if unit.cases.len() > 1 {
+            simulate_lockstep(&unit.cases)
+        } else {
+            vec![simulate(&unit.cases[0])]
         };
-        for (i, outcome) in unit.clone().zip(outcomes) {
+        for (i, outcome) in unit.range().zip(outcomes) {
             on_done(i, outcome);
         }
-        control.done.fetch_add(unit.len(), Ordering::Relaxed);
+        control.done.fetch_add(unit.cases.len(), Ordering::Relaxed);
     });
 }
 
@@ -134,7 +209,7 @@ mod tests {
             c.speed_kmh = if i < 11 { 60.0 } else { 90.0 };
         }
         cases[5].speed_kmh = 30.0;
-        let units = work_units(&cases);
+        let units: Vec<Range<usize>> = Units::new(&cases[..]).map(|u| u.range()).collect();
         assert_eq!(
             units,
             vec![
@@ -163,5 +238,64 @@ mod tests {
         let out = run_controlled(&cases, &control, |_, _| {});
         assert!(out.iter().all(Option::is_none));
         assert_eq!(control.done(), 0);
+    }
+
+    /// A source that builds each case on demand and counts how often it was asked.
+    struct Built {
+        count: usize,
+        asked: AtomicUsize,
+    }
+
+    impl CaseSource for Built {
+        fn count(&self) -> usize {
+            self.count
+        }
+
+        fn case(&self, i: usize) -> Case {
+            self.asked.fetch_add(1, Ordering::Relaxed);
+            let mut case = Case::default();
+            case.road = crate::Road::Sine(crate::SineRoad {
+                length_m: 2.0,
+                ..Default::default()
+            });
+            // Every fifth case changes the speed: runs of five, cut into a four and a one.
+            case.speed_kmh = 40.0 + (i / 5) as f64;
+            case.vehicle.battery.position_m = 0.1 * (i % 5) as f64;
+            case
+        }
+    }
+
+    #[test]
+    fn a_sweep_builds_each_case_once_and_a_cancel_leaves_the_first_cases_done() {
+        let source = Built {
+            count: 60,
+            asked: AtomicUsize::new(0),
+        };
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap();
+        let control = Control::new();
+        let done: std::sync::Mutex<Vec<usize>> = std::sync::Mutex::new(Vec::new());
+        pool.install(|| {
+            for_each_controlled(&source, &control, |i, outcome| {
+                assert!(outcome.is_ok());
+                done.lock().unwrap().push(i);
+                if i == 17 {
+                    control.cancel();
+                }
+            })
+        });
+        let mut done = done.into_inner().unwrap();
+        done.sort_unstable();
+        assert!(done.len() >= 18 && done.len() < 60, "{} done", done.len());
+        assert_eq!(done, (0..done.len()).collect::<Vec<_>>());
+        assert_eq!(control.done(), done.len());
+        // Built once each, and none beyond the units started plus one unit's look-ahead.
+        let asked = source.asked.load(Ordering::Relaxed);
+        assert!(
+            asked >= done.len() && asked <= done.len() + WIDE_LANES,
+            "{asked} built"
+        );
     }
 }

@@ -63,14 +63,13 @@ pub fn load_dict(py: Python<'_>, config: &Bound<'_, PyDict>) -> PyResult<Study> 
 
 impl Study {
     fn single_case(&self, py: Python<'_>, call: &str) -> PyResult<&halfcar_core::Case> {
-        match self.inner.cases.as_slice() {
-            [case] => Ok(case),
-            cases => Err(config_message(
+        match self.inner.case_count() {
+            1 => Ok(self.inner.first_case()),
+            count => Err(config_message(
                 py,
                 format!(
-                    "{}: `{call}` needs a single case, but this configuration sweeps {} cases; give single values",
+                    "{}: `{call}` needs a single case, but this configuration sweeps {count} cases; give single values",
                     self.inner.source_name,
-                    cases.len()
                 ),
             )),
         }
@@ -82,7 +81,7 @@ impl Study {
     /// Number of cases the configuration expands to.
     #[getter]
     fn case_count(&self) -> usize {
-        self.inner.cases.len()
+        self.inner.case_count()
     }
 
     /// The swept keys, in sweep order.
@@ -115,7 +114,7 @@ impl Study {
         threads: Option<usize>,
         progress: Option<Bound<'py, PyAny>>,
     ) -> PyResult<(Bound<'py, PyDict>, Vec<Failure>)> {
-        let n = self.inner.cases.len();
+        let n = self.inner.case_count();
         let start = start.unwrap_or(0);
         let stop = stop.unwrap_or(n);
         if start > stop || stop > n {
@@ -123,8 +122,8 @@ impl Study {
                 "cases {start}..{stop} are outside 0..{n}"
             )));
         }
-        let cases = &self.inner.cases[start..stop];
-        let total = cases.len();
+        let cases = self.inner.cases(start..stop);
+        let total = stop - start;
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads.unwrap_or(0))
             .build()
@@ -133,7 +132,7 @@ impl Study {
         let outcomes = std::thread::scope(
             |scope| -> PyResult<Vec<Option<Result<Outcome, CoreError>>>> {
                 let worker =
-                    scope.spawn(|| pool.install(|| run_controlled(cases, &control, |_, _| {})));
+                    scope.spawn(|| pool.install(|| run_controlled(&cases, &control, |_, _| {})));
                 let mut reported = None;
                 loop {
                     let finished = worker.is_finished()
@@ -195,10 +194,10 @@ impl Study {
         rms: Vec<f64>,
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        if rms.len() != self.inner.cases.len() {
+        if rms.len() != self.inner.case_count() {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
                 "expected {} RMS values, one per case, got {}",
-                self.inner.cases.len(),
+                self.inner.case_count(),
                 rms.len()
             )));
         }
