@@ -8,7 +8,9 @@
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
+use crate::lanes::Lanes;
 use crate::ode::{all_finite, OdeSystem, Stats};
+use crate::powers;
 use crate::Error;
 
 /// Nodes `c_i`.
@@ -167,11 +169,17 @@ pub(crate) fn scaled_rms(
     let mut sum = 0.0;
     for i in 0..n {
         let (err, y0, y1) = at(i);
-        let sk = opts.atol + opts.rtol * y0.abs().max(y1.abs());
-        let r = err / sk;
-        sum += r * r;
+        sum += scaled_square(err, y0, y1, opts);
     }
     (sum / n as f64).sqrt()
+}
+
+/// One component's term of [`scaled_rms`]: `(err / sk)²`, `sk = atol + rtol · max(|y₀|, |y₁|)`.
+#[inline(always)]
+pub(crate) fn scaled_square(err: f64, y0: f64, y1: f64, opts: &Dopri5Options) -> f64 {
+    let sk = opts.atol + opts.rtol * y0.abs().max(y1.abs());
+    let r = err / sk;
+    r * r
 }
 
 /// The first half of Hairer's starting-step heuristic (Solving ODEs I, §II.4, "Starting step
@@ -258,6 +266,42 @@ pub(crate) enum Verdict {
     Rejected,
 }
 
+/// The two powers of a trial's error norm that Hairer's PI controller takes:
+/// `err^α` and `max(err, 10⁻⁴)^β` (Solving ODEs I, §IV.2).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ControllerPowers {
+    /// `err^α`.
+    pub(crate) alpha: f64,
+    /// `max(err, 10⁻⁴)^β`, the next trial's `err_old^β` if this one is accepted.
+    pub(crate) beta: f64,
+}
+
+/// Below this error norm the step-size factor sits at its lower bound whatever `err^α` is
+/// (`TINY_ERR^α / (10⁻⁴)^β / SAFETY < 1/FAC_MAX`), so the power may take it instead of zero.
+const TINY_ERR: f64 = 1e-12;
+
+impl ControllerPowers {
+    /// The powers of `err` (any value: a non-finite one gives numbers the controller never uses).
+    #[inline(always)]
+    pub(crate) fn of(err: f64) -> Self {
+        Self {
+            alpha: powers::pow_positive(err.max(TINY_ERR), ALPHA),
+            beta: powers::pow_positive(err.max(1e-4), BETA),
+        }
+    }
+
+    /// [`ControllerPowers::of`] in every lane, each lane's bits the scalar ones'.
+    #[inline(always)]
+    pub(crate) fn of_lanes<const L: usize>(errs: [f64; L]) -> [Self; L] {
+        let alpha = powers::pow_positive_lanes(Lanes(errs.map(|e| e.max(TINY_ERR))), ALPHA);
+        let beta = powers::pow_positive_lanes(Lanes(errs.map(|e| e.max(1e-4))), BETA);
+        std::array::from_fn(|l| Self {
+            alpha: alpha.0[l],
+            beta: beta.0[l],
+        })
+    }
+}
+
 /// One integration's time, step size and controller memory: everything of Dormand–Prince but
 /// the states, so that cases integrated side by side keep each its own ([`crate::lane_dopri5`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -266,7 +310,7 @@ pub(crate) struct Clock {
     pub(crate) t: f64,
     /// The next trial's step size.
     pub(crate) h: f64,
-    /// `err_old^β` of the PI controller, updated on acceptance only (powf is not cheap).
+    /// `err_old^β` of the PI controller, updated on acceptance only.
     err_old_beta: f64,
     /// Whether the last trial was rejected (the step may then not grow, Hairer's rule).
     rejected_last: bool,
@@ -322,6 +366,7 @@ impl Clock {
         &mut self,
         plan: Plan,
         err: f64,
+        powers: ControllerPowers,
         trial_finite: bool,
         start_finite: impl FnOnce() -> bool,
     ) -> Result<Verdict, Error> {
@@ -337,11 +382,11 @@ impl Clock {
             return Err(Error::Diverged { t: self.t, step: h });
         }
         // PI controller with Lund stabilisation: fac = err^α / err_old^β, bounded, with safety.
-        let fac11 = err.powf(ALPHA);
+        let fac11 = powers.alpha;
         let fac = (fac11 / self.err_old_beta / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
         let mut h_new = h / fac;
         if err <= 1.0 {
-            self.err_old_beta = err.max(1e-4).powf(BETA);
+            self.err_old_beta = powers.beta;
             self.stats.accepted += 1;
             self.t = plan.t1;
             if self.rejected_last {
@@ -411,7 +456,8 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
             let trial = step(system, clock.t, &y, &k1, clock.h, plan.t1);
             clock.stats.rhs_evals += 6;
             let err = scaled_rms(N, |i| (trial.error[i], y[i], trial.y[i]), opts);
-            match clock.judge(plan, err, all_finite(&trial.y), || all_finite(&y))? {
+            let powers = ControllerPowers::of(err);
+            match clock.judge(plan, err, powers, all_finite(&trial.y), || all_finite(&y))? {
                 Verdict::Accepted => {
                     k1 = trial.derivative;
                     y = trial.y;

@@ -6,7 +6,7 @@
 //! [`dopri5::integrate`] on its case alone, whatever its neighbours do. A lane that has finished
 //! idles with a zero step until the last one is done.
 
-use crate::dopri5::{self, Clock, Dopri5Options, Plan, Verdict, A, C, E};
+use crate::dopri5::{self, Clock, ControllerPowers, Dopri5Options, Plan, Verdict, A, C, E};
 use crate::lanes::{Lanes, Real};
 use crate::ode::Stats;
 use crate::Error;
@@ -56,22 +56,34 @@ fn weighted<const L: usize, const N: usize, const J: usize>(
     out
 }
 
-/// `y + (Σ_j k_j a_j) h`.
-#[inline(always)]
-fn advanced<const L: usize, const N: usize, const J: usize>(
-    y: &Block<L, N>,
-    h: Lanes<L>,
-    terms: [(&Block<L, N>, f64); J],
-) -> Block<L, N> {
-    let mut out = weighted(h, terms);
-    for (o, y) in out.iter_mut().zip(y) {
-        *o = *y + *o;
-    }
-    out
-}
+/// The nonzero `a_ij` of stages 2 to 7, as `(j, a_ij)` (stage 7's are the weights `b_j`).
+const STAGE_TERMS: [&[(usize, f64)]; 6] = [
+    &[(0, A[1][0])],
+    &[(0, A[2][0]), (1, A[2][1])],
+    &[(0, A[3][0]), (1, A[3][1]), (2, A[3][2])],
+    &[(0, A[4][0]), (1, A[4][1]), (2, A[4][2]), (3, A[4][3])],
+    &[
+        (0, A[5][0]),
+        (1, A[5][1]),
+        (2, A[5][2]),
+        (3, A[5][3]),
+        (4, A[5][4]),
+    ],
+    &[
+        (0, A[6][0]),
+        (2, A[6][2]),
+        (3, A[6][3]),
+        (4, A[6][4]),
+        (5, A[6][5]),
+    ],
+];
 
 /// One Dormand–Prince trial in every lane: the solution at `t1`, its derivative (FSAL) and the
 /// local error estimate — lane by lane the operations of [`dopri5::step`].
+///
+/// The stages go round a loop rather than being written out, so that the (large) derivative is
+/// compiled once per kernel rather than once per stage; the sums are the scalar step's, term by
+/// term in the same order.
 #[inline(always)]
 fn step<const L: usize, const N: usize, S: LaneSystem<L, N>>(
     system: &S,
@@ -81,68 +93,65 @@ fn step<const L: usize, const N: usize, S: LaneSystem<L, N>>(
     h: Lanes<L>,
     t1: Lanes<L>,
 ) -> [Block<L, N>; 3] {
-    let at = |c: f64| t + Lanes::splat(c) * h;
-    let mut first = *y;
-    for (f, k) in first.iter_mut().zip(k1) {
-        *f = *f + *k * (h * Lanes::splat(A[1][0]));
+    let mut k = [*k1; 7];
+    let mut argument = *y;
+    for (stage, terms) in STAGE_TERMS.iter().enumerate() {
+        let stage = stage + 1;
+        if stage == 1 {
+            // y + k1 (h a21), as the scalar step writes it.
+            for ((a, y), k1) in argument.iter_mut().zip(y).zip(k1) {
+                *a = *y + *k1 * (h * Lanes::splat(terms[0].1));
+            }
+        } else {
+            for (s, a) in argument.iter_mut().enumerate() {
+                let (j, c) = terms[0];
+                let mut sum = k[j][s] * Lanes::splat(c);
+                for &(j, c) in &terms[1..] {
+                    sum = sum + k[j][s] * Lanes::splat(c);
+                }
+                *a = y[s] + sum * h;
+            }
+        }
+        // Stages 6 and 7 are at the step's end, exactly where it lands.
+        let at = if stage >= 5 {
+            t1
+        } else {
+            t + Lanes::splat(C[stage]) * h
+        };
+        k[stage] = system.rhs(at, &argument);
     }
-    let k2 = system.rhs(at(C[1]), &first);
-    let k3 = system.rhs(at(C[2]), &advanced(y, h, [(k1, A[2][0]), (&k2, A[2][1])]));
-    let k4 = system.rhs(
-        at(C[3]),
-        &advanced(y, h, [(k1, A[3][0]), (&k2, A[3][1]), (&k3, A[3][2])]),
-    );
-    let k5 = system.rhs(
-        at(C[4]),
-        &advanced(
-            y,
-            h,
-            [
-                (k1, A[4][0]),
-                (&k2, A[4][1]),
-                (&k3, A[4][2]),
-                (&k4, A[4][3]),
-            ],
-        ),
-    );
-    let k6 = system.rhs(
-        t1,
-        &advanced(
-            y,
-            h,
-            [
-                (k1, A[5][0]),
-                (&k2, A[5][1]),
-                (&k3, A[5][2]),
-                (&k4, A[5][3]),
-                (&k5, A[5][4]),
-            ],
-        ),
-    );
-    let y1 = advanced(
-        y,
-        h,
-        [
-            (k1, A[6][0]),
-            (&k3, A[6][2]),
-            (&k4, A[6][3]),
-            (&k5, A[6][4]),
-            (&k6, A[6][5]),
-        ],
-    );
-    let k7 = system.rhs(t1, &y1);
     let error = weighted(
         h,
         [
-            (k1, E[0]),
-            (&k3, E[2]),
-            (&k4, E[3]),
-            (&k5, E[4]),
-            (&k6, E[5]),
-            (&k7, E[6]),
+            (&k[0], E[0]),
+            (&k[2], E[2]),
+            (&k[3], E[3]),
+            (&k[4], E[4]),
+            (&k[5], E[5]),
+            (&k[6], E[6]),
         ],
     );
-    [y1, k7, error]
+    [argument, k[6], error]
+}
+
+/// Every lane's [`dopri5::scaled_rms`] of the trial's error estimate — each lane's sum in the
+/// scalar order, so the same bits, the lanes side by side — and whether its trial state is finite.
+#[inline(always)]
+fn judged<const L: usize, const N: usize>(
+    error: &Block<L, N>,
+    start: &Block<L, N>,
+    end: &Block<L, N>,
+    opts: &Dopri5Options,
+) -> ([f64; L], [bool; L]) {
+    let mut sum = [0.0; L];
+    let mut finite = [true; L];
+    for s in 0..N {
+        for l in 0..L {
+            sum[l] += dopri5::scaled_square(error[s].0[l], start[s].0[l], end[s].0[l], opts);
+            finite[l] &= end[s].0[l].is_finite();
+        }
+    }
+    (sum.map(|x| (x / N as f64).sqrt()), finite)
 }
 
 /// Where a lane stands.
@@ -230,6 +239,8 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
             break;
         }
         let [y1, k7, error] = step(system, t, &y, &k1, h, t1);
+        let (errs, finite) = judged(&error, &y, &y1, opts);
+        let powers = ControllerPowers::of_lanes(errs);
         let mut restarting = [false; L];
         for l in 0..L {
             let Some(plan) = plans[l] else {
@@ -237,9 +248,9 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
             };
             let clock = &mut clocks[l];
             clock.stats.rhs_evals += 6;
-            let err = dopri5::scaled_rms(N, |s| (error[s].0[l], y[s].0[l], y1[s].0[l]), opts);
-            let finite = y1.iter().all(|v| v.0[l].is_finite());
-            let verdict = clock.judge(plan, err, finite, || y.iter().all(|v| v.0[l].is_finite()));
+            let verdict = clock.judge(plan, errs[l], powers[l], finite[l], || {
+                y.iter().all(|v| v.0[l].is_finite())
+            });
             match verdict {
                 Err(e) => finish(&mut progress[l], &mut y, &y0, l, Err(e)),
                 Ok(Verdict::Rejected) => {}

@@ -41,6 +41,7 @@ pub mod model;
 pub mod modes;
 pub mod ode;
 pub mod params;
+mod powers;
 pub mod profile_road;
 pub mod random_road;
 pub mod rk4;

@@ -21,7 +21,7 @@ use crate::metrics::rms_from_integral;
 use crate::model::{dof, Arms, HalfCar, State};
 use crate::ode::OdeSystem;
 use crate::rk4;
-use crate::road::{RecentRoad, RoadAt, RoadInput};
+use crate::road::{RecentRoad, RoadAt, RoadSignal};
 use crate::simulate::{simulate, Case, CaseRecorder, Method, Outcome, SEAT_ACCELERATION};
 use crate::Error;
 
@@ -75,20 +75,17 @@ impl<const L: usize, const N: usize> OdeSystem<N> for LockstepRide<'_, '_, L> {
 
 /// The half-car of every lane, each lane at its own instant, with `∫ ÿ_S² dt` as a 15th state:
 /// [`simulate`]'s Dormand–Prince ride in lanes.
-struct ClockedRide<'a, 'r, const L: usize> {
+struct ClockedRide<'a, const L: usize> {
     car: &'a HalfCar,
     arms: Arms<Lanes<L>>,
-    /// One road memory per lane, since each lane asks for its own instants.
-    roads: &'a [RecentRoad<'r>; L],
+    /// The road, asked for every lane's own instant at once.
+    road: &'a RoadSignal,
 }
 
-impl<const L: usize> LaneSystem<L, 15> for ClockedRide<'_, '_, L> {
+impl<const L: usize> LaneSystem<L, 15> for ClockedRide<'_, L> {
     #[inline(always)]
     fn rhs(&self, t: Lanes<L>, y: &Block<L, 15>) -> Block<L, 15> {
-        let mut road = RoadInput::default().splat::<Lanes<L>>();
-        for (l, memory) in self.roads.iter().enumerate() {
-            road.set_lane(l, &memory.at(t.0[l]));
-        }
+        let road = self.road.at_lanes(t);
         // Without unbalance the forces are zero at every instant: no need to ask lane by lane.
         let unbalance = if self.car.has_unbalance() {
             t.map2(|t| self.car.unbalance_forces(t))
@@ -256,11 +253,10 @@ impl<const L: usize> GroupKernel for ClockedGroup<L> {
             return cases.iter().map(simulate).collect();
         };
         let signal = cases[0].road_signal();
-        let roads: [RecentRoad; L] = std::array::from_fn(|_| RecentRoad::new(&signal));
         let system = ClockedRide::<L> {
             car: &cars[0],
             arms,
-            roads: &roads,
+            road: &signal,
         };
         let y0: Block<L, 15> = std::array::from_fn(|s| {
             Lanes(std::array::from_fn(
@@ -287,7 +283,7 @@ impl<const L: usize> GroupKernel for ClockedGroup<L> {
             |l, t, y, dy| {
                 let x = State::from_fn(|i, _| y[i]);
                 let dx = State::from_fn(|i, _| dy[i]);
-                recorders[l].add(&cars[l], t, &x, &dx, &roads[l].at(t));
+                recorders[l].add(&cars[l], t, &x, &dx, &signal.at(t));
             },
         );
         let mut l = 0;

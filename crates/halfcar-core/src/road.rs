@@ -400,6 +400,69 @@ impl RoadSignal {
         }
     }
 
+    /// [`RoadSignal::at`] in every lane, each lane at its own instant: bit for bit the scalar
+    /// answers, a sinusoid's phases in one packed `sin_cos` for all lanes.
+    #[inline(always)]
+    pub fn at_lanes<const L: usize>(&self, t: Lanes<L>) -> RoadInput<Lanes<L>> {
+        let k = Lanes::<L>::splat;
+        let (cos_lag, sin_lag) = self.lag;
+        let mut input = RoadInput::default().splat::<Lanes<L>>();
+        match &self.shape {
+            &Shape::Sine { amplitude, omega } => {
+                let (s, c) = trig::sin_cos_lanes(k(omega) * t);
+                let (s_rear, c_rear) = (
+                    s * k(cos_lag) - c * k(sin_lag),
+                    c * k(cos_lag) + s * k(sin_lag),
+                );
+                input = RoadInput {
+                    front: k(amplitude) * s,
+                    front_rate: k(amplitude) * k(omega) * c,
+                    rear: k(amplitude) * s_rear,
+                    rear_rate: k(amplitude) * k(omega) * c_rear,
+                };
+            }
+            &Shape::SineSquared {
+                half_height,
+                omega,
+                t_end,
+            } => {
+                let on = |t: f64| (0.0..t_end).contains(&t);
+                if !t.0.iter().any(|&t| on(t) || on(t - self.delay_s)) {
+                    return input;
+                }
+                let (s, c) = trig::sin_cos_lanes(k(omega) * t);
+                let (s_rear, c_rear) = (
+                    s * k(cos_lag) - c * k(sin_lag),
+                    c * k(cos_lag) + s * k(sin_lag),
+                );
+                // The scalar arithmetic of `at`, lane by lane, where each axle is on the obstacles.
+                for l in 0..L {
+                    if on(t.0[l]) {
+                        input.front.0[l] = half_height * (1.0 - c.0[l]);
+                        input.front_rate.0[l] = half_height * omega * s.0[l];
+                    }
+                    if on(t.0[l] - self.delay_s) {
+                        input.rear.0[l] = half_height * (1.0 - c_rear.0[l]);
+                        input.rear_rate.0[l] = half_height * omega * s_rear.0[l];
+                    }
+                }
+            }
+            Shape::Profile { .. } | Shape::Table { .. } => return self.at_each_lane(t),
+        }
+        input
+    }
+
+    /// [`RoadSignal::at`] lane by lane, for the roads given by table: one call out of the packed
+    /// kernels, so that each of them does not carry a copy of every road's scalar code per lane.
+    #[inline(never)]
+    fn at_each_lane<const L: usize>(&self, t: Lanes<L>) -> RoadInput<Lanes<L>> {
+        let mut input = RoadInput::default().splat::<Lanes<L>>();
+        for l in 0..L {
+            input.set_lane(l, &self.at(t.0[l]));
+        }
+        input
+    }
+
     /// Both axles' inputs at `t` for a road given as height and slope against distance `x`, driven
     /// at `speed`: `u(t) = h(V t)`, `u̇(t) = V h'(V t)`, the rear `τ` later.
     #[inline(always)]
@@ -450,6 +513,33 @@ mod tests {
             assert_eq!(recent.at(t), signal.at(t), "t = {t}");
         }
         assert_eq!(recent.at(-0.0), signal.at(-0.0));
+    }
+
+    #[test]
+    fn every_lane_of_a_lane_road_is_the_scalar_road_bit_for_bit() {
+        let roads = [
+            Road::default(),
+            Road::Sine(SineRoad::default()),
+            Road::Iso8608(Iso8608Road::default()),
+        ];
+        for road in &roads {
+            let signal = RoadSignal::new(road, 50.0 / 3.6, 2.7);
+            // Instants before, on and after the obstacles, for either axle.
+            for start in [-0.3, 0.0, 0.05, 4.8, 9.0, 10.3, 40.0] {
+                let t = Lanes(std::array::from_fn::<f64, 8, _>(|l| {
+                    start + 0.061 * l as f64
+                }));
+                let lanes = signal.at_lanes(t);
+                for l in 0..8 {
+                    let one = signal.at(t.0[l]);
+                    let got = [lanes.front, lanes.front_rate, lanes.rear, lanes.rear_rate]
+                        .map(|v| v.0[l].to_bits());
+                    let want =
+                        [one.front, one.front_rate, one.rear, one.rear_rate].map(f64::to_bits);
+                    assert_eq!(got, want, "{road:?} at t = {}", t.0[l]);
+                }
+            }
+        }
     }
 
     #[test]

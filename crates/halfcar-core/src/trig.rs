@@ -9,6 +9,8 @@
 
 use std::f64::consts::FRAC_2_PI;
 
+use crate::lanes::{Lanes, Real};
+
 /// π/2 split in three: the first two parts carry 33 significant bits each, so that `n · part` is
 /// exact for `|n| < 2²⁰`; the third is the rest of π/2 rounded to double.
 const PI_2_HIGH: f64 = 1.570_796_326_734_125_6;
@@ -29,12 +31,47 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
         return x.sin_cos();
     }
     // x = n π/2 + r with |r| ≤ π/4 (to rounding).
-    let n = (x * FRAC_2_PI + ROUNDER) - ROUNDER;
+    let shifted = x * FRAC_2_PI + ROUNDER;
+    let n = shifted - ROUNDER;
     let r = ((x - n * PI_2_HIGH) - n * PI_2_MID) - n * PI_2_LOW;
     let (s, c) = quarter_sin_cos(r);
-    // Quadrant q = n mod 4: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s). Chosen by bit
-    // operations, since the quadrant of a road's phase is as unpredictable as a coin.
-    let q = (n as i64 as u64) & 3;
+    in_quadrant(shifted, s, c)
+}
+
+/// [`sin_cos`] in every lane: the same operations, so each lane's result is bit for bit the
+/// scalar one's; the packed arithmetic serves several cases' road phases in one pass.
+#[inline(always)]
+pub fn sin_cos_lanes<const L: usize>(x: Lanes<L>) -> (Lanes<L>, Lanes<L>) {
+    if !x.0.iter().all(|v| v.abs() <= REDUCTION_LIMIT) {
+        return sin_cos_each_lane(x);
+    }
+    let shifted = x * Lanes::splat(FRAC_2_PI) + Lanes::splat(ROUNDER);
+    let n = shifted - Lanes::splat(ROUNDER);
+    let r = ((x - n * Lanes::splat(PI_2_HIGH)) - n * Lanes::splat(PI_2_MID))
+        - n * Lanes::splat(PI_2_LOW);
+    let (s, c) = quarter_sin_cos(r);
+    let mut sin = [0.0; L];
+    let mut cos = [0.0; L];
+    for l in 0..L {
+        (sin[l], cos[l]) = in_quadrant(shifted.0[l], s.0[l], c.0[l]);
+    }
+    (Lanes(sin), Lanes(cos))
+}
+
+/// [`sin_cos`] lane by lane: the rare phases beyond the reduction, kept out of the packed kernels.
+#[cold]
+#[inline(never)]
+fn sin_cos_each_lane<const L: usize>(x: Lanes<L>) -> (Lanes<L>, Lanes<L>) {
+    x.map2(sin_cos)
+}
+
+/// `(sin x, cos x)` from `(sin r, cos r)`, `x = n π/2 + r`, with `shifted = x · 2/π + 1.5 · 2⁵²`,
+/// whose last two mantissa bits are `n mod 4` (the offset `1.5 · 2⁵²` is a multiple of 4 in units
+/// of the last place). Quadrant q: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s), chosen by bit
+/// operations, since the quadrant of a road's phase is as unpredictable as a coin.
+#[inline(always)]
+fn in_quadrant(shifted: f64, s: f64, c: f64) -> (f64, f64) {
+    let q = shifted.to_bits() & 3;
     let odd = q & 1 == 1;
     let (a, b) = if odd { (c, s) } else { (s, c) };
     let sin_sign = (q & 2) << 62;
@@ -54,29 +91,30 @@ pub fn sin(x: f64) -> f64 {
 /// `(sin r, cos r)` for `|r| ≤ π/4` by Taylor polynomials through `r¹⁷` and `r¹⁸`: their
 /// truncation, `(π/4)¹⁹/19! < 2·10⁻¹⁹` and `(π/4)²⁰/20! < 10⁻²⁰`, is far below half an ulp.
 #[inline(always)]
-fn quarter_sin_cos(r: f64) -> (f64, f64) {
+fn quarter_sin_cos<T: Real>(r: T) -> (T, T) {
+    let k = T::splat;
     let z = r * r;
     let sin_tail = z
-        * (-1.0 / 6.0
-            + z * (1.0 / 120.0
-                + z * (-1.0 / 5040.0
-                    + z * (1.0 / 362_880.0
-                        + z * (-1.0 / 39_916_800.0
-                            + z * (1.0 / 6_227_020_800.0
-                                + z * (-1.0 / 1_307_674_368_000.0
-                                    + z * (1.0 / 355_687_428_096_000.0))))))));
+        * (k(-1.0 / 6.0)
+            + z * (k(1.0 / 120.0)
+                + z * (k(-1.0 / 5040.0)
+                    + z * (k(1.0 / 362_880.0)
+                        + z * (k(-1.0 / 39_916_800.0)
+                            + z * (k(1.0 / 6_227_020_800.0)
+                                + z * (k(-1.0 / 1_307_674_368_000.0)
+                                    + z * k(1.0 / 355_687_428_096_000.0))))))));
     let cos_tail = z
         * z
-        * (1.0 / 24.0
-            + z * (-1.0 / 720.0
-                + z * (1.0 / 40_320.0
-                    + z * (-1.0 / 3_628_800.0
-                        + z * (1.0 / 479_001_600.0
-                            + z * (-1.0 / 87_178_291_200.0
-                                + z * (1.0 / 20_922_789_888_000.0
-                                    + z * (-1.0 / 6_402_373_705_728_000.0))))))));
+        * (k(1.0 / 24.0)
+            + z * (k(-1.0 / 720.0)
+                + z * (k(1.0 / 40_320.0)
+                    + z * (k(-1.0 / 3_628_800.0)
+                        + z * (k(1.0 / 479_001_600.0)
+                            + z * (k(-1.0 / 87_178_291_200.0)
+                                + z * (k(1.0 / 20_922_789_888_000.0)
+                                    + z * k(-1.0 / 6_402_373_705_728_000.0))))))));
     // The leading terms are added last so that their rounding is the only one at full scale.
-    (r + r * sin_tail, (1.0 - 0.5 * z) + cos_tail)
+    (r + r * sin_tail, (k(1.0) - k(0.5) * z) + cos_tail)
 }
 
 #[cfg(test)]
@@ -136,5 +174,28 @@ mod tests {
             assert_eq!(sin_cos(x), x.sin_cos());
         }
         assert!(sin_cos(f64::NAN).0.is_nan() && sin_cos(f64::INFINITY).1.is_nan());
+    }
+
+    #[test]
+    fn lanes_give_the_scalar_bits_and_fall_back_together() {
+        for start in [-3000.0, -1.0, 0.0, 7.5, 999_999.0] {
+            let x = Lanes(std::array::from_fn::<f64, 8, _>(|l| {
+                start + 0.377 * l as f64
+            }));
+            let (s, c) = sin_cos_lanes(x);
+            for l in 0..8 {
+                let (s1, c1) = sin_cos(x.0[l]);
+                assert_eq!(
+                    (s.0[l].to_bits(), c.0[l].to_bits()),
+                    (s1.to_bits(), c1.to_bits())
+                );
+            }
+        }
+        // One lane beyond the reduction (or NaN) sends all to the scalar path, each still exact.
+        let x = Lanes([0.3, 2.0e6, f64::NAN, -4.0]);
+        let (s, c) = sin_cos_lanes(x);
+        assert_eq!(s.0[1], 2.0e6_f64.sin());
+        assert!(s.0[2].is_nan() && c.0[2].is_nan());
+        assert_eq!((s.0[3], c.0[3]), sin_cos(-4.0));
     }
 }
