@@ -1,7 +1,8 @@
 //! The continuous optimum: the grid's best battery position refined by Brent's method on the
-//! interval between its neighbours, each scenario in parallel.
+//! interval between its neighbours (their three simulated values seeding its first parabola),
+//! each scenario in parallel.
 
-use halfcar_core::brent::minimize;
+use halfcar_core::brent::{minimize, minimize_bracketed, minimize_from_edge};
 use halfcar_core::grid::argmin;
 use halfcar_core::simulate;
 use rayon::prelude::*;
@@ -56,20 +57,37 @@ fn refine_lines(study: &Study, rms: &[Option<f64>]) -> Vec<Option<Refined>> {
             }
             let values: Vec<Option<f64>> = points.iter().map(|&(_, flat)| rms[flat]).collect();
             let (best, best_rms) = argmin(&values)?;
-            let low = points[best.saturating_sub(1)].0;
-            let high = points[(best + 1).min(points.len() - 1)].0;
             let template = study.case(points[best].1);
-            let found = minimize(
-                |x| {
-                    let mut case = template.clone();
-                    case.vehicle.battery.position_m = x;
-                    simulate(&case).ok().map(|o| o.metrics.seat_acc_rms_m_s2)
-                },
-                low,
-                high,
-                POSITION_TOLERANCE_M,
-                MAX_EVALUATIONS,
+            let rms_at = |x: f64| {
+                let mut case = template.clone();
+                case.vehicle.battery.position_m = x;
+                simulate(&case).ok().map(|o| o.metrics.seat_acc_rms_m_s2)
+            };
+            let neighbour = |i: usize| Some((points[i].0, values[i]?));
+            let at_best = (points[best].0, best_rms);
+            let (before, after) = (
+                best.checked_sub(1).and_then(neighbour),
+                points.get(best + 1).and_then(|_| neighbour(best + 1)),
             );
+            let (tol, budget) = (POSITION_TOLERANCE_M, MAX_EVALUATIONS);
+            let found = match (before, after, best == 0 || best + 1 == points.len()) {
+                // The grid's three points around its best seed Brent's first parabola.
+                (Some(low), Some(high), _) => {
+                    Some(minimize_bracketed(rms_at, low, at_best, high, tol, budget))
+                }
+                // At the end of the grid one evaluation tells whether the minimum is at the end.
+                (Some(other), None, true) | (None, Some(other), true) => {
+                    Some(minimize_from_edge(rms_at, at_best, other, tol, budget))
+                }
+                // Beside a failed case the search starts afresh.
+                _ => minimize(
+                    rms_at,
+                    points[best.saturating_sub(1)].0,
+                    points[(best + 1).min(points.len() - 1)].0,
+                    tol,
+                    budget,
+                ),
+            };
             Some(match found {
                 Some(m) if m.value < best_rms => Refined {
                     position_m: m.x,

@@ -30,6 +30,21 @@ pub fn lane<const L: usize, const N: usize>(block: &Block<L, N>, l: usize) -> [f
     out
 }
 
+/// Copies the lanes of `from` whose `mask` is all ones into `to`, the others kept: bit for bit,
+/// every lane at once.
+#[inline(always)]
+fn take_lanes<const L: usize, const N: usize>(
+    to: &mut Block<L, N>,
+    from: &Block<L, N>,
+    mask: &[u64; L],
+) {
+    for (t, f) in to.iter_mut().zip(from) {
+        for ((t, f), m) in t.0.iter_mut().zip(f.0).zip(mask) {
+            *t = f64::from_bits((f.to_bits() & m) | (t.to_bits() & !m));
+        }
+    }
+}
+
 /// Copies lane `l` of `from` into `to`.
 #[inline(always)]
 fn copy_lane<const L: usize, const N: usize>(to: &mut Block<L, N>, from: &Block<L, N>, l: usize) {
@@ -56,30 +71,34 @@ fn weighted<const L: usize, const N: usize, const J: usize>(
     out
 }
 
-/// The nonzero `a_ij` of stages 2 to 7, as `(j, a_ij)` (stage 7's are the weights `b_j`).
-const STAGE_TERMS: [&[(usize, f64)]; 6] = [
-    &[(0, A[1][0])],
-    &[(0, A[2][0]), (1, A[2][1])],
-    &[(0, A[3][0]), (1, A[3][1]), (2, A[3][2])],
-    &[(0, A[4][0]), (1, A[4][1]), (2, A[4][2]), (3, A[4][3])],
-    &[
-        (0, A[5][0]),
-        (1, A[5][1]),
-        (2, A[5][2]),
-        (3, A[5][3]),
-        (4, A[5][4]),
-    ],
-    &[
-        (0, A[6][0]),
-        (2, A[6][2]),
-        (3, A[6][3]),
-        (4, A[6][4]),
-        (5, A[6][5]),
-    ],
-];
+/// `y + (Σ_j k_j a_j) h` into `out`: a stage's argument, summed as [`dopri5::step`] sums it.
+#[inline(always)]
+fn offset<const L: usize, const N: usize, const J: usize>(
+    out: &mut Block<L, N>,
+    y: &Block<L, N>,
+    h: Lanes<L>,
+    terms: [(&Block<L, N>, f64); J],
+) {
+    for (s, o) in out.iter_mut().enumerate() {
+        let mut sum = terms[0].0[s] * Lanes::splat(terms[0].1);
+        for (k, a) in &terms[1..] {
+            sum = sum + k[s] * Lanes::splat(*a);
+        }
+        *o = y[s] + sum * h;
+    }
+}
 
-/// One Dormand–Prince trial in every lane: the solution at `t1`, its derivative (FSAL) and the
-/// local error estimate — lane by lane the operations of [`dopri5::step`].
+/// The stages of one Dormand–Prince trial in every lane, kept from trial to trial so that none of
+/// them is copied: `k[0]` is the derivative at the lanes' current states (FSAL), `k[6]` the one at
+/// the trial's end and `end` the trial's solution.
+struct Stages<const L: usize, const N: usize> {
+    k: [Block<L, N>; 7],
+    end: Block<L, N>,
+}
+
+/// One Dormand–Prince trial in every lane from `y` (whose derivative is `stages.k[0]`) over `h`
+/// to `t1`: fills `stages` and returns the local error estimate — lane by lane the operations of
+/// [`dopri5::step`].
 ///
 /// The stages go round a loop rather than being written out, so that the (large) derivative is
 /// compiled once per kernel rather than once per stage; the sums are the scalar step's, term by
@@ -89,28 +108,64 @@ fn step<const L: usize, const N: usize, S: LaneSystem<L, N>>(
     system: &S,
     t: Lanes<L>,
     y: &Block<L, N>,
-    k1: &Block<L, N>,
     h: Lanes<L>,
     t1: Lanes<L>,
-) -> [Block<L, N>; 3] {
-    let mut k = [*k1; 7];
-    let mut argument = *y;
-    for (stage, terms) in STAGE_TERMS.iter().enumerate() {
-        let stage = stage + 1;
-        if stage == 1 {
-            // y + k1 (h a21), as the scalar step writes it.
-            for ((a, y), k1) in argument.iter_mut().zip(y).zip(k1) {
-                *a = *y + *k1 * (h * Lanes::splat(terms[0].1));
-            }
-        } else {
-            for (s, a) in argument.iter_mut().enumerate() {
-                let (j, c) = terms[0];
-                let mut sum = k[j][s] * Lanes::splat(c);
-                for &(j, c) in &terms[1..] {
-                    sum = sum + k[j][s] * Lanes::splat(c);
+    stages: &mut Stages<L, N>,
+) -> Block<L, N> {
+    let Stages { k, end: argument } = stages;
+    for stage in 1..7 {
+        // Each stage's sum written out (a fixed number of terms, unrolled), the derivative after
+        // the `match` so that it is still compiled once.
+        match stage {
+            1 => {
+                // y + k1 (h a21), as the scalar step writes it.
+                for ((a, y), k1) in argument.iter_mut().zip(y).zip(&k[0]) {
+                    *a = *y + *k1 * (h * Lanes::splat(A[1][0]));
                 }
-                *a = y[s] + sum * h;
             }
+            2 => offset(argument, y, h, [(&k[0], A[2][0]), (&k[1], A[2][1])]),
+            3 => offset(
+                argument,
+                y,
+                h,
+                [(&k[0], A[3][0]), (&k[1], A[3][1]), (&k[2], A[3][2])],
+            ),
+            4 => offset(
+                argument,
+                y,
+                h,
+                [
+                    (&k[0], A[4][0]),
+                    (&k[1], A[4][1]),
+                    (&k[2], A[4][2]),
+                    (&k[3], A[4][3]),
+                ],
+            ),
+            5 => offset(
+                argument,
+                y,
+                h,
+                [
+                    (&k[0], A[5][0]),
+                    (&k[1], A[5][1]),
+                    (&k[2], A[5][2]),
+                    (&k[3], A[5][3]),
+                    (&k[4], A[5][4]),
+                ],
+            ),
+            // Stage 7's coefficients are the weights b_j (b_2 = 0).
+            _ => offset(
+                argument,
+                y,
+                h,
+                [
+                    (&k[0], A[6][0]),
+                    (&k[2], A[6][2]),
+                    (&k[3], A[6][3]),
+                    (&k[4], A[6][4]),
+                    (&k[5], A[6][5]),
+                ],
+            ),
         }
         // Stages 6 and 7 are at the step's end, exactly where it lands.
         let at = if stage >= 5 {
@@ -118,9 +173,9 @@ fn step<const L: usize, const N: usize, S: LaneSystem<L, N>>(
         } else {
             t + Lanes::splat(C[stage]) * h
         };
-        k[stage] = system.rhs(at, &argument);
+        k[stage] = system.rhs(at, argument);
     }
-    let error = weighted(
+    weighted(
         h,
         [
             (&k[0], E[0]),
@@ -130,8 +185,7 @@ fn step<const L: usize, const N: usize, S: LaneSystem<L, N>>(
             (&k[5], E[5]),
             (&k[6], E[6]),
         ],
-    );
-    [argument, k[6], error]
+    )
 }
 
 /// Every lane's [`dopri5::scaled_rms`] of the trial's error estimate — each lane's sum in the
@@ -164,8 +218,10 @@ enum Progress {
 }
 
 /// [`dopri5::integrate`] of `L` cases at once, each from its lane of `y0` at `t0` to `t_end` over
-/// the same breakpoints and options. `observe(l, t, y, f)` is called for lane `l` at `t0` and after
-/// each of its accepted steps. Returns each lane's final state and work, or its error — exactly
+/// the same breakpoints and options. `observe(seen, t, y, f)` is called at `t0` with every lane
+/// seen, and after each trial with the lanes `seen` that have just accepted a step: for those
+/// lanes, `t`, `y` and `f` hold their new time, state and derivative (the other lanes hold values
+/// to be ignored). A lane is seen exactly where [`dopri5::integrate`] observes its case alone. Returns each lane's final state and work, or its error — exactly
 /// what [`dopri5::integrate`] returns for that case alone.
 #[allow(clippy::type_complexity)]
 #[inline(always)]
@@ -176,15 +232,16 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
     t_end: f64,
     breakpoints: &[f64],
     opts: &Dopri5Options,
-    mut observe: impl FnMut(usize, f64, &[f64; N], &[f64; N]),
+    mut observe: impl FnMut(&[bool; L], Lanes<L>, &Block<L, N>, &Block<L, N>),
 ) -> [Result<([f64; N], Stats), Error>; L] {
     let ends: Vec<f64> = dopri5::segment_ends(t0, t_end, breakpoints).collect();
     let span = t_end - t0;
     let mut y = y0;
-    let mut k1 = system.rhs(Lanes::splat(t0), &y);
-    for l in 0..L {
-        observe(l, t0, &lane(&y, l), &lane(&k1, l));
-    }
+    let mut stages = Stages {
+        k: [system.rhs(Lanes::splat(t0), &y); 7],
+        end: y,
+    };
+    observe(&[true; L], Lanes::splat(t0), &y, &stages.k[0]);
     let mut spent = Stats {
         rhs_evals: 1,
         ..Stats::default()
@@ -194,17 +251,17 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
         None => {
             // Hairer's heuristic in every lane, its probe evaluations done together.
             let probes: [(f64, f64); L] = std::array::from_fn(|l| {
-                dopri5::probe_step(&lane(&y, l), &lane(&k1, l), span, opts)
+                dopri5::probe_step(&lane(&y, l), &lane(&stages.k[0], l), span, opts)
             });
             let h0 = Lanes(probes.map(|p| p.0));
-            let probe_y: Block<L, N> = std::array::from_fn(|s| y[s] + k1[s] * h0);
+            let probe_y: Block<L, N> = std::array::from_fn(|s| y[s] + stages.k[0][s] * h0);
             let f1 = system.rhs(Lanes::splat(t0) + h0, &probe_y);
             spent.rhs_evals += 1;
             std::array::from_fn(|l| {
                 dopri5::initial_step_from_probe(
                     probes[l],
                     &lane(&y, l),
-                    &lane(&k1, l),
+                    &lane(&stages.k[0], l),
                     &lane(&f1, l),
                     span,
                     opts,
@@ -238,10 +295,11 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
         if plans.iter().all(Option::is_none) {
             break;
         }
-        let [y1, k7, error] = step(system, t, &y, &k1, h, t1);
-        let (errs, finite) = judged(&error, &y, &y1, opts);
+        let error = step(system, t, &y, h, t1, &mut stages);
+        let (errs, finite) = judged(&error, &y, &stages.end, opts);
         let powers = ControllerPowers::of_lanes(errs);
         let mut restarting = [false; L];
+        let mut accepted = [false; L];
         for l in 0..L {
             let Some(plan) = plans[l] else {
                 continue;
@@ -255,9 +313,7 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
                 Err(e) => finish(&mut progress[l], &mut y, &y0, l, Err(e)),
                 Ok(Verdict::Rejected) => {}
                 Ok(Verdict::Accepted) => {
-                    copy_lane(&mut y, &y1, l);
-                    copy_lane(&mut k1, &k7, l);
-                    observe(l, clock.t, &lane(&y, l), &lane(&k1, l));
+                    accepted[l] = true;
                     if plan.last {
                         let Progress::Running { segment } = progress[l] else {
                             unreachable!("only running lanes have a plan")
@@ -276,13 +332,23 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
                 }
             }
         }
+        if accepted.contains(&true) {
+            // The accepted lanes move to their trial's end (FSAL: its last stage is their f).
+            let mask = accepted.map(|a| if a { u64::MAX } else { 0 });
+            let Stages { k, end } = &mut stages;
+            take_lanes(&mut y, end, &mask);
+            let [k1, .., k7] = k;
+            take_lanes(k1, k7, &mask);
+            let t_now = Lanes(std::array::from_fn(|l| clocks[l].t));
+            observe(&accepted, t_now, &y, &stages.k[0]);
+        }
         if restarting.contains(&true) {
             // A breakpoint restarts the method with a fresh f (the input may have a kink there):
             // one evaluation serves every lane that has just landed on one.
             let t_now = Lanes(std::array::from_fn(|l| clocks[l].t));
             let fresh = system.rhs(t_now, &y);
             for l in (0..L).filter(|&l| restarting[l]) {
-                copy_lane(&mut k1, &fresh, l);
+                copy_lane(&mut stages.k[0], &fresh, l);
                 clocks[l].stats.rhs_evals += 1;
             }
         }

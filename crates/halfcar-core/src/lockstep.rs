@@ -273,6 +273,7 @@ impl<const L: usize> GroupKernel for ClockedGroup<L> {
             initial_step: None,
         };
         let duration = signal.duration_s();
+        let pitch = dof::VELOCITY + dof::PITCH;
         let integrated = lane_dopri5::integrate(
             &system,
             0.0,
@@ -280,10 +281,21 @@ impl<const L: usize> GroupKernel for ClockedGroup<L> {
             duration,
             &signal.breakpoints(),
             &options,
-            |l, t, y, dy| {
-                let x = State::from_fn(|i, _| y[i]);
-                let dx = State::from_fn(|i, _| dy[i]);
-                recorders[l].add(&cars[l], t, &x, &dx, &signal.at(t));
+            |seen, t, y, dy| {
+                // The observers' deflections and tyre forces for every lane at once, each over the
+                // road at its own instant: for a seen lane, exactly what its case alone records.
+                let x: &[Lanes<L>; 14] = y[..14].try_into().expect("fourteen states");
+                let (travel, tires) =
+                    cars[0].suspension_and_tires_of(&system.arms, x, &signal.at_lanes(t));
+                for l in (0..L).filter(|&l| seen[l]) {
+                    recorders[l].add_point(
+                        t.0[l],
+                        dy[SEAT_ACCELERATION].0[l],
+                        dy[pitch].0[l],
+                        [travel[0].0[l], travel[1].0[l]],
+                        [tires[0].0[l], tires[1].0[l]],
+                    );
+                }
             },
         );
         let mut l = 0;
