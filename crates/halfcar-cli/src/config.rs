@@ -3,12 +3,14 @@
 use std::collections::BTreeMap;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
 use halfcar_core::grid::Grid;
 use halfcar_core::profile_road::Stations;
 use halfcar_core::sweep::CaseSource;
 use halfcar_core::{Case, Error as CoreError, ProfileRoad, Road};
+use rayon::prelude::*;
 use serde::Deserialize;
 
 use crate::error::ConfigError;
@@ -291,15 +293,26 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         first: Case::default(),
         comfort: false,
     };
-    // Every case is built and validated now, so that a bad one is reported before anything runs;
-    // only the first is kept.
-    for flat in 0..study.grid.len() {
-        let case = study.build(flat)?;
-        study.comfort |= case.metrics.iso2631;
-        if flat == 0 {
-            study.first = case;
-        }
+    // Every case is built and validated now, so that a bad one is reported before anything runs —
+    // in parallel, the error reported being the first in sweep order whatever the threads; only
+    // the first case is kept.
+    study.first = study.build(0)?;
+    let comfort = AtomicBool::new(study.first.metrics.iso2631);
+    let first_error = (1..study.grid.len())
+        .into_par_iter()
+        .find_map_first(|flat| match study.build(flat) {
+            Ok(case) => {
+                if case.metrics.iso2631 {
+                    comfort.store(true, Ordering::Relaxed);
+                }
+                None
+            }
+            Err(e) => Some(e),
+        });
+    if let Some(e) = first_error {
+        return Err(e);
     }
+    study.comfort = comfort.into_inner();
     Ok(study)
 }
 
