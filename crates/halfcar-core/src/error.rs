@@ -1,5 +1,7 @@
 //! The one error type of `halfcar-core`.
 
+use crate::Status;
+
 /// Everything that can go wrong in the core: an invalid parameter, or a case that fails numerically.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -108,18 +110,18 @@ impl Error {
         }
     }
 
-    /// Short machine-readable name of a failure, as written to the `status` column.
-    pub fn status(&self) -> &'static str {
+    /// The kind of failure, as written to the `status` column.
+    pub fn status(&self) -> Status {
         match self {
             Error::InvalidParameter { .. }
             | Error::InvalidChoice { .. }
             | Error::InvalidProfile { .. }
             | Error::SofteningSpring { .. }
-            | Error::StepTooCoarse { .. } => "invalid",
-            Error::EquilibriumNotConverged { .. } => "no_equilibrium",
-            Error::Diverged { .. } => "diverged",
-            Error::MaxSteps { .. } => "max_steps",
-            Error::StepSizeUnderflow { .. } => "step_underflow",
+            | Error::StepTooCoarse { .. } => Status::Invalid,
+            Error::EquilibriumNotConverged { .. } => Status::NoEquilibrium,
+            Error::Diverged { .. } => Status::Diverged,
+            Error::MaxSteps { .. } => Status::MaxSteps,
+            Error::StepSizeUnderflow { .. } => Status::StepUnderflow,
         }
     }
 }

@@ -28,28 +28,26 @@
 pub mod body;
 pub mod brent;
 pub mod comfort;
-pub mod dopri5;
 pub mod element;
 pub mod equilibrium;
 mod error;
 pub mod grid;
-mod lane_dopri5;
 pub mod lanes;
-pub mod lockstep;
 pub mod metrics;
 pub mod model;
 pub mod modes;
 pub mod ode;
 pub mod params;
-mod powers;
-pub mod profile_road;
-pub mod random_road;
-pub mod rk4;
 pub mod road;
 pub mod simulate;
+mod status;
 pub mod sweep;
-pub mod trig;
 mod validate;
+
+// The short public paths of the modules that live in the concept folders.
+pub use lanes::{lockstep, trig};
+pub use ode::{dopri5, rk4};
+pub use road::{profile as profile_road, random as random_road};
 
 pub use body::BodyProperties;
 pub use element::{Damper, Spring, SpringDamper};
@@ -63,3 +61,4 @@ pub use road::{Iso8608Road, ProfileRoad, Road, RoadInput, RoadSignal, SineRoad, 
 pub use simulate::{
     simulate, simulate_with_history, Case, History, Method, MetricOptions, Outcome, Solver,
 };
+pub use status::Status;

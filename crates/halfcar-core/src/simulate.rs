@@ -5,13 +5,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::body::BodyProperties;
 use crate::comfort::{self, ComfortMetrics, RunningRms, WkFilter};
-use crate::dopri5::{self, Dopri5Options};
 use crate::equilibrium::{self, Equilibrium};
 use crate::metrics::{rms_from_integral, ChassisRecorder, Metrics, SampledRms};
 use crate::model::{dof, HalfCar, ModelOptions, State};
+use crate::ode::dopri5::{self, Dopri5Options};
+use crate::ode::rk4;
 use crate::ode::{OdeSystem, Stats};
 use crate::params::Vehicle;
-use crate::rk4;
 use crate::road::{RecentRoad, Road, RoadAt, RoadInput, RoadSignal};
 use crate::validate::{join, positive};
 use crate::Error;

@@ -7,7 +7,7 @@ use std::sync::OnceLock;
 
 use rayon::iter::{ParallelBridge, ParallelIterator};
 
-use crate::lockstep::{can_run_together, simulate_lockstep, LANES, WIDE_LANES};
+use crate::lanes::lockstep::{can_run_together, simulate_lockstep, LANES, WIDE_LANES};
 use crate::simulate::{simulate, Case, Outcome};
 use crate::Error;
 

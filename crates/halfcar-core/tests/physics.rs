@@ -177,7 +177,7 @@ fn harsh_sine_case(method: Method, step_s: f64) -> Case {
 fn rk4_at_a_tenth_of_a_millisecond_diverges_on_the_harshest_sinusoid_and_says_so() {
     let err = simulate(&harsh_sine_case(Method::Rk4, 1e-4)).unwrap_err();
     assert!(matches!(err, Error::Diverged { .. }), "{err:?}");
-    assert_eq!(err.status(), "diverged");
+    assert_eq!(err.status(), halfcar_core::Status::Diverged);
 }
 
 #[test]

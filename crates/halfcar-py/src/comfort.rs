@@ -1,7 +1,7 @@
 //! ISO 2631-1 on any sampled signal: the core's Wk weighting and metrics.
 
 use halfcar_core::comfort::{metrics_of_weighted, weight_samples};
-use numpy::PyArray1;
+use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -19,11 +19,12 @@ fn check_rate(fs: f64) -> PyResult<()> {
 #[pyfunction]
 pub fn weighting_wk<'py>(
     py: Python<'py>,
-    signal: Vec<f64>,
+    signal: PyReadonlyArray1<'py, f64>,
     fs: f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     check_rate(fs)?;
-    let weighted = py.detach(|| weight_samples(&signal, fs));
+    let signal = signal.as_slice()?;
+    let weighted = py.detach(|| weight_samples(signal, fs));
     Ok(PyArray1::from_vec(py, weighted))
 }
 
@@ -31,11 +32,12 @@ pub fn weighting_wk<'py>(
 #[pyfunction]
 pub fn comfort_metrics<'py>(
     py: Python<'py>,
-    signal: Vec<f64>,
+    signal: PyReadonlyArray1<'py, f64>,
     fs: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     check_rate(fs)?;
-    let m = py.detach(|| metrics_of_weighted(&weight_samples(&signal, fs), fs));
+    let signal = signal.as_slice()?;
+    let m = py.detach(|| metrics_of_weighted(&weight_samples(signal, fs), fs));
     let out = PyDict::new(py);
     out.set_item("wk_rms_m_s2", m.wk_rms_m_s2)?;
     out.set_item("vdv_m_s1_75", m.vdv_m_s1_75)?;

@@ -1,8 +1,8 @@
 //! Conversions between Python objects and the loader's and tables' types.
 
-use halfcar_cli::node::{Key, Node, Value};
-use halfcar_cli::table::{Cell, Table};
-use halfcar_cli::ConfigError;
+use halfcar_study::config::node::{Key, Node, Value};
+use halfcar_study::table::{Cell, Table};
+use halfcar_study::ConfigError;
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};

@@ -1,40 +1,85 @@
-//! Raising the package's own exceptions (defined in `halfcar/_errors.py`, so that `ConfigError` can
-//! be both a `HalfcarError` and a `ValueError`).
+//! Every error of the native module turns into the package's own exceptions (defined in
+//! `halfcar/_errors.py`, so that `ConfigError` can be both a `HalfcarError` and a `ValueError`) by
+//! `From`, so that call sites use `?`.
 
-use halfcar_cli::ConfigError;
+use halfcar_study::sweep::NoWorkers;
+use halfcar_study::ConfigError;
 use pyo3::prelude::*;
 
-fn class<'py>(py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
-    py.import("halfcar._errors")?.getattr(name)
+/// What can go wrong in a call of the native module.
+#[derive(Debug)]
+pub enum Error {
+    /// A configuration that cannot run, with its key and position.
+    Config(ConfigError),
+    /// A configuration that is valid but not what the call needs.
+    Unsuitable(String),
+    /// A single case that failed numerically.
+    Simulation(halfcar_core::Error),
+    /// Arguments out of range (an index, a length).
+    Argument(String),
+    /// The worker threads could not be started.
+    Workers(NoWorkers),
+    /// A Python exception (KeyboardInterrupt, an error in a callback), passed on as it is.
+    Python(PyErr),
 }
 
-fn into_error(made: PyResult<Bound<'_, PyAny>>) -> PyErr {
+impl From<ConfigError> for Error {
+    fn from(e: ConfigError) -> Self {
+        Error::Config(e)
+    }
+}
+
+impl From<halfcar_core::Error> for Error {
+    fn from(e: halfcar_core::Error) -> Self {
+        Error::Simulation(e)
+    }
+}
+
+impl From<NoWorkers> for Error {
+    fn from(e: NoWorkers) -> Self {
+        Error::Workers(e)
+    }
+}
+
+impl From<PyErr> for Error {
+    fn from(e: PyErr) -> Self {
+        Error::Python(e)
+    }
+}
+
+impl From<Error> for PyErr {
+    fn from(error: Error) -> PyErr {
+        Python::attach(|py| match error {
+            Error::Config(e) => {
+                let (line, column) = match e.location {
+                    Some(l) => (Some(l.line), Some(l.column)),
+                    None => (None, None),
+                };
+                let path = (!e.path.is_empty()).then(|| e.path.clone());
+                raise(py, "ConfigError", (e.to_string(), path, line, column))
+            }
+            Error::Unsuitable(message) => raise(py, "ConfigError", (message,)),
+            Error::Simulation(e) => {
+                raise(py, "SimulationError", (e.to_string(), e.status().as_str()))
+            }
+            Error::Argument(message) => pyo3::exceptions::PyValueError::new_err(message),
+            Error::Workers(e) => pyo3::exceptions::PyRuntimeError::new_err(e.to_string()),
+            Error::Python(e) => e,
+        })
+    }
+}
+
+/// An instance of the package's exception `name`, made with `args`.
+fn raise<'py, A>(py: Python<'py>, name: &str, args: A) -> PyErr
+where
+    A: pyo3::call::PyCallArgs<'py>,
+{
+    let made = py
+        .import("halfcar._errors")
+        .and_then(|m| m.getattr(name))
+        .and_then(|class| class.call1(args));
     match made {
         Ok(instance) => PyErr::from_value(instance),
         Err(e) => e,
     }
-}
-
-/// `halfcar.ConfigError(message, path, line, column)`.
-pub fn config_error(py: Python<'_>, error: &ConfigError) -> PyErr {
-    let (line, column) = match error.location {
-        Some(l) => (Some(l.line), Some(l.column)),
-        None => (None, None),
-    };
-    let path = (!error.path.is_empty()).then(|| error.path.clone());
-    into_error(
-        class(py, "ConfigError").and_then(|c| c.call1((error.to_string(), path, line, column))),
-    )
-}
-
-/// `halfcar.ConfigError(message)`, for a configuration that is valid but not what the call needs.
-pub fn config_message(py: Python<'_>, message: String) -> PyErr {
-    into_error(class(py, "ConfigError").and_then(|c| c.call1((message,))))
-}
-
-/// `halfcar.SimulationError(message, status)`, for a single case that failed numerically.
-pub fn simulation_error(py: Python<'_>, error: &halfcar_core::Error) -> PyErr {
-    into_error(
-        class(py, "SimulationError").and_then(|c| c.call1((error.to_string(), error.status()))),
-    )
 }

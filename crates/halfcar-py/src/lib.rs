@@ -1,11 +1,13 @@
 //! `halfcar._halfcar`: the native half of the Python package. It converts arguments, calls the
-//! command line's loader and `halfcar-core` with the GIL released, and converts the results; every
-//! number comes from the core.
+//! study layer (`halfcar-study`) and `halfcar-core` with the GIL released, and converts the
+//! results; every number comes from the core.
 
 use pyo3::prelude::*;
 
+mod columns;
 mod comfort;
 mod convert;
+mod equilibrium;
 mod errors;
 mod study;
 
@@ -17,6 +19,12 @@ mod _halfcar {
 
     #[pymodule_export]
     use super::comfort::{comfort_metrics, weighting_wk};
+
+    #[pymodule_export]
+    use super::columns::column_names;
+
+    #[pymodule_export]
+    use super::equilibrium::Equilibrium;
 
     use pyo3::prelude::*;
 

@@ -1,0 +1,82 @@
+//! The command line's definition: subcommands, flags and their help text.
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand};
+
+/// Ride comfort of an electric vehicle with in-wheel motors, and where its battery should sit.
+#[derive(Debug, Parser)]
+#[command(name = "halfcar", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    /// What to do.
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run every case of a configuration and write results.csv, optimum.csv, run.json, ...
+    Run {
+        /// The YAML configuration to run.
+        #[arg(long, short, value_name = "FILE")]
+        config: PathBuf,
+        /// Output directory (overrides the configuration's output.dir).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Worker threads (default: all cores). Results do not depend on it.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+        threads: Option<u16>,
+        /// Print nothing but errors (no progress bar, no summary).
+        #[arg(long, short)]
+        quiet: bool,
+        /// Continue an interrupted run from the output directory's results.partial.csv.
+        #[arg(long)]
+        resume: bool,
+    },
+    /// Print the static equilibrium of a single-case configuration.
+    Equilibrium {
+        /// The YAML configuration (one case).
+        #[arg(long, short, value_name = "FILE")]
+        config: PathBuf,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Natural frequencies, damping ratios and dominant coordinates of the model linearised at its
+    /// static equilibrium; a swept configuration writes modes.csv (one row per case and mode).
+    Modes {
+        /// The YAML configuration.
+        #[arg(long, short, value_name = "FILE")]
+        config: PathBuf,
+        /// Print JSON instead of a table (single case).
+        #[arg(long)]
+        json: bool,
+        /// Output directory for modes.csv (overrides the configuration's output.dir).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// Validate a configuration and print how many cases it expands to; run nothing.
+    Check {
+        /// The YAML configuration to check.
+        #[arg(long, short, value_name = "FILE")]
+        config: PathBuf,
+    },
+    /// Print a shell completion script (e.g. `halfcar completions bash > ~/.local/share/bash-completion/completions/halfcar`).
+    Completions {
+        /// The shell to complete for.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    use super::Cli;
+
+    #[test]
+    fn the_command_line_definition_is_consistent() {
+        Cli::command().debug_assert();
+    }
+}

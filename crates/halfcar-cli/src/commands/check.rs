@@ -1,0 +1,29 @@
+//! `halfcar check`: validate a configuration and say how many cases it expands to.
+
+use std::path::Path;
+
+use halfcar_study::Study;
+
+use crate::commands::{exit, Failure};
+
+/// Checks the configuration at `config`; prints its case count and the sweep's shape.
+pub fn check(config: &Path) -> Result<u8, Failure> {
+    let study = Study::from_file(config)?;
+    let shape: Vec<String> = study
+        .axes()
+        .iter()
+        .map(|a| format!("{} ({})", a.key, a.values.len()))
+        .collect();
+    println!(
+        "{}: ok, {} case{}{}",
+        study.source_name,
+        study.case_count(),
+        if study.case_count() == 1 { "" } else { "s" },
+        if shape.is_empty() {
+            String::new()
+        } else {
+            format!(": {}", shape.join(" × "))
+        }
+    );
+    Ok(exit::OK)
+}

@@ -1,0 +1,68 @@
+//! One file per subcommand; each returns the exit status or a [`Failure`].
+
+pub mod check;
+pub mod equilibrium;
+pub mod modes;
+pub mod run;
+
+use halfcar_study::{ConfigError, Study};
+
+/// Exit statuses of the interface contract.
+pub mod exit {
+    /// Success.
+    pub const OK: u8 = 0;
+    /// Interrupted: the cases done so far are kept for `--resume`.
+    pub const INTERRUPTED: u8 = 130;
+    /// The run finished, but some cases failed numerically.
+    pub const FAILED_CASES: u8 = 3;
+    /// Bad usage or configuration; nothing was written.
+    pub const BAD_INPUT: u8 = 2;
+    /// Anything else (I/O).
+    pub const OTHER: u8 = 1;
+}
+
+/// Why a command did not finish.
+#[derive(Debug)]
+pub enum Failure {
+    /// The user's input is wrong: the message says where and what would be valid.
+    BadInput(String),
+    /// Anything else, with its context.
+    Other(anyhow::Error),
+}
+
+impl From<ConfigError> for Failure {
+    fn from(e: ConfigError) -> Self {
+        Failure::BadInput(e.to_string())
+    }
+}
+
+impl From<anyhow::Error> for Failure {
+    fn from(e: anyhow::Error) -> Self {
+        Failure::Other(e)
+    }
+}
+
+impl From<halfcar_core::Error> for Failure {
+    fn from(e: halfcar_core::Error) -> Self {
+        Failure::Other(anyhow::Error::new(e))
+    }
+}
+
+impl From<serde_json::Error> for Failure {
+    fn from(e: serde_json::Error) -> Self {
+        Failure::Other(anyhow::Error::new(e))
+    }
+}
+
+/// The single case of `study`, or a refusal naming what it sweeps.
+pub fn single_case<'a>(study: &'a Study, command: &str) -> Result<&'a halfcar_core::Case, Failure> {
+    if study.case_count() != 1 {
+        return Err(Failure::BadInput(format!(
+            "{}: `{command}` needs a single case, but this configuration sweeps {} cases over {}; give single values",
+            study.source_name,
+            study.case_count(),
+            study.axis_keys().join(", ")
+        )));
+    }
+    Ok(study.first_case())
+}

@@ -1,0 +1,53 @@
+//! `halfcar modes`: the modes of the model linearised at its static equilibrium.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use halfcar_study::{table, Study};
+
+use crate::commands::{exit, Failure};
+use crate::output::write;
+
+/// Prints the modes of a single case (as JSON or a table), or writes `modes.csv` of a sweep into
+/// `out` (or the configuration's `output.dir`).
+pub fn modes(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result<u8, Failure> {
+    let study = Study::from_file(config)?;
+    if study.case_count() == 1 {
+        let modes = halfcar_core::modes::modes(&study.first_case().model())?;
+        if as_json {
+            let json = serde_json::json!({ "modes": modes });
+            println!("{}", serde_json::to_string_pretty(&json)?);
+        } else {
+            println!(
+                "{:>4} {:>14} {:>14}  dominant",
+                "mode", "frequency (Hz)", "damping ratio"
+            );
+            for (i, m) in modes.iter().enumerate() {
+                println!(
+                    "{:>4} {:>14.4} {:>14.4}  {}",
+                    i + 1,
+                    m.frequency_hz,
+                    m.damping_ratio,
+                    m.dominant
+                );
+            }
+        }
+        return Ok(exit::OK);
+    }
+    let dir = out.unwrap_or_else(|| study.output.dir.clone());
+    write::prepare_dir(&dir).map_err(|e| {
+        Failure::BadInput(format!(
+            "cannot write to the output directory {}: {e}; choose a writable directory",
+            dir.display()
+        ))
+    })?;
+    let table = table::modes(&study);
+    let path = dir.join("modes.csv");
+    write::csv(&path, &table).with_context(|| format!("cannot write {}", path.display()))?;
+    eprintln!(
+        "halfcar: modes of {} cases in {}",
+        study.case_count(),
+        path.display()
+    );
+    Ok(exit::OK)
+}

@@ -1,0 +1,193 @@
+//! `halfcar run`: every case not yet done, watched for progress and interruption, its rows
+//! streamed to disk and checkpointed as it goes; then the output files.
+
+use std::io;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use anyhow::Context;
+use halfcar_core::sweep::Control;
+use halfcar_study::summary::Summary;
+use halfcar_study::sweep::{self, single_with_history, Watch};
+use halfcar_study::table::{self, Table};
+use halfcar_study::Study;
+
+use crate::commands::{exit, Failure};
+use crate::output::partial::{self, Partial, Stream};
+use crate::output::report::Report;
+use crate::output::{figures, progress, run_json, summary, write};
+
+/// How often a checkpoint vouches for the rows written so far.
+const CHECKPOINT_EVERY: Duration = Duration::from_secs(10);
+
+/// The options of `halfcar run`.
+pub struct RunOptions {
+    /// The configuration file.
+    pub config: PathBuf,
+    /// The output directory given on the command line.
+    pub out: Option<PathBuf>,
+    /// Worker threads.
+    pub threads: Option<usize>,
+    /// Print nothing but errors.
+    pub quiet: bool,
+    /// Continue an interrupted run.
+    pub resume: bool,
+}
+
+/// Runs the study of `options.config`; returns the exit status.
+pub fn run(options: RunOptions) -> Result<u8, Failure> {
+    let study = Study::from_file(&options.config)?;
+    let (dir, key) = match &options.out {
+        Some(dir) => (dir.clone(), "--out"),
+        None => (study.output.dir.clone(), "output.dir"),
+    };
+    let previous = if options.resume {
+        partial::load(&dir, &study).map_err(|e| Failure::BadInput(e.to_string()))?
+    } else {
+        Partial::default()
+    };
+    write::prepare_dir(&dir).map_err(|e| {
+        Failure::BadInput(format!(
+            "{}: `{key}`: cannot write to the output directory {}: {e}; choose a writable directory",
+            study.source_name,
+            dir.display()
+        ))
+    })?;
+
+    // Ctrl-C (or SIGTERM) starts no further case; a second one stops at once.
+    let control = Arc::new(Control::new());
+    let handler = Arc::clone(&control);
+    let _ = ctrlc::set_handler(move || {
+        if handler.is_cancelled() {
+            std::process::exit(i32::from(exit::INTERRUPTED));
+        }
+        handler.cancel();
+    });
+    let report = sweep_to_disk(
+        &study,
+        &dir,
+        options.threads,
+        &control,
+        previous,
+        options.quiet,
+    )
+    .with_context(|| {
+        format!(
+            "cannot run the study and keep its rows in {}",
+            dir.join(partial::RESULTS).display()
+        )
+    })?;
+    if !report.is_complete(&study) {
+        eprintln!(
+            "halfcar: interrupted after {} of {} cases; they are kept in {}. Continue with: halfcar run --config {}{} --resume",
+            report.done(),
+            study.case_count(),
+            dir.join(partial::RESULTS).display(),
+            options.config.display(),
+            if key == "--out" { format!(" --out {}", dir.display()) } else { String::new() }
+        );
+        return Ok(exit::INTERRUPTED);
+    }
+    let summary = write_outputs(&dir, &study, &report)
+        .with_context(|| format!("cannot write the results to {}", dir.display()))?;
+    partial::discard(&dir);
+    if !options.quiet {
+        summary::print(&study, &report, &summary, &dir);
+    }
+    Ok(if report.failed() > 0 {
+        exit::FAILED_CASES
+    } else {
+        exit::OK
+    })
+}
+
+/// Runs every case of `study` after the `previous.done` already run, streaming each row to
+/// [`partial::RESULTS`] in `dir` in case order and keeping none in memory, with a checkpoint every
+/// [`CHECKPOINT_EVERY`]. Cancelling `control` starts no further case; the report then vouches for
+/// the cases finished so far, always the first ones.
+fn sweep_to_disk(
+    study: &Study,
+    dir: &Path,
+    threads: Option<usize>,
+    control: &Control,
+    previous: Partial,
+    quiet: bool,
+) -> io::Result<Report> {
+    let start = Instant::now();
+    let total = study.case_count();
+    let resumed = previous.done;
+    let mut failures = previous.failures.clone();
+    let mut stream = Stream::open(dir, study, &previous)?;
+    let mut history = None;
+    let used_threads;
+    if total == 1 && study.output.time_history && resumed == 0 {
+        let (finished, h) = single_with_history(study);
+        history = h;
+        failures.extend(finished.failure);
+        stream.push(0, &finished.row)?;
+        used_threads = 1;
+    } else {
+        let bar = progress::bar(total, quiet);
+        let mut last_checkpoint = Instant::now();
+        let mut sink = |finished: sweep::Finished| -> io::Result<()> {
+            failures.extend(finished.failure);
+            stream.push(finished.case, &finished.row)?;
+            if last_checkpoint.elapsed() >= CHECKPOINT_EVERY {
+                failures.sort_by_key(|f| f.case);
+                // A failed checkpoint keeps the previous one valid; the final one reports.
+                let _ = stream.checkpoint(&failures);
+                last_checkpoint = Instant::now();
+            }
+            Ok(())
+        };
+        let mut poll = |done: usize, _total: usize| -> io::Result<()> {
+            if let Some(bar) = &bar {
+                bar.set_position((resumed + done) as u64);
+            }
+            Ok(())
+        };
+        let watch = Watch {
+            poll: &mut poll,
+            sink: &mut sink,
+        };
+        let swept = sweep::sweep(study, resumed..total, threads, control, watch)?;
+        used_threads = swept.threads;
+        if let Some(bar) = &bar {
+            bar.finish_and_clear();
+        }
+    }
+    failures.sort_by_key(|f| f.case);
+    let checkpoint = stream.checkpoint(&failures)?;
+    Ok(Report {
+        checkpoint,
+        failures,
+        history,
+        wall_time: start.elapsed(),
+        threads: used_threads,
+        resumed,
+    })
+}
+
+/// Writes every output of a complete `report` into `dir`, each file atomically: `results.csv` from
+/// the streamed rows, then the summaries (computed here, once), figures and `run.json`. Returns
+/// the summary.
+fn write_outputs(dir: &Path, study: &Study, report: &Report) -> io::Result<Summary> {
+    let rms = partial::write_results(dir, study, &report.checkpoint)?;
+    let summary = Summary::of(study, &rms, Some(report.threads));
+    let csv = |name: &str, table: &Table| write::csv(&dir.join(name), table);
+    if let Some(t) = &summary.optimum {
+        csv("optimum.csv", t)?;
+    }
+    if let Some(t) = &summary.position_mean {
+        csv("position_mean.csv", t)?;
+    }
+    if let Some(h) = &report.history {
+        csv("history.csv", &table::history(h))?;
+    }
+    if study.output.figures {
+        figures::draw(dir, study, &rms, &summary, report.history.as_ref())?;
+    }
+    write::json(&dir.join("run.json"), &run_json::describe(study, report))?;
+    Ok(summary)
+}

@@ -1,0 +1,9 @@
+//! The command line's output side: the files of a run and what a person reads on the terminal.
+
+pub mod figures;
+pub mod partial;
+pub mod progress;
+pub mod report;
+pub mod run_json;
+pub mod summary;
+pub mod write;

@@ -1,0 +1,46 @@
+//! `run.json`: what was run, how, by which version, and what failed.
+
+use serde_json::{json, Value};
+
+use halfcar_study::keys::SEAT_OFFSET_KEY;
+use halfcar_study::Study;
+
+use crate::output::report::Report;
+
+/// The run's description: the fully resolved configuration, the seat-offset mode, the solver, the
+/// program version, the case count, the wall time, and one line per failed case.
+pub fn describe(study: &Study, report: &Report) -> Value {
+    let resolved = study.resolved();
+    let seat_offset = match study.axis(SEAT_OFFSET_KEY) {
+        Some(a) => json!(study.axes()[a].labels),
+        None => json!(study.first_case().model.seat_offset.as_str()),
+    };
+    let failures: Vec<Value> = report
+        .failures
+        .iter()
+        .map(|f| {
+            let labels: serde_json::Map<String, Value> = study
+                .axes()
+                .iter()
+                .zip(study.labels(f.case))
+                .map(|(a, l)| (a.key.clone(), json!(l)))
+                .collect();
+            json!({ "case": f.case, "values": labels, "status": f.status.as_str(), "reason": f.reason })
+        })
+        .collect();
+    json!({
+        "program": "halfcar",
+        "version": env!("CARGO_PKG_VERSION"),
+        "config": study.source_name,
+        "seat_offset": seat_offset,
+        "solver": resolved.get("solver").cloned().unwrap_or_default(),
+        "sweep": study.axes().iter().map(|a| json!({ "key": a.key, "values": a.labels })).collect::<Vec<_>>(),
+        "case_count": study.case_count(),
+        "failed_count": report.failed(),
+        "threads": report.threads,
+        "resumed_cases": report.resumed,
+        "wall_time_s": report.wall_time.as_secs_f64(),
+        "failures": failures,
+        "resolved": resolved,
+    })
+}

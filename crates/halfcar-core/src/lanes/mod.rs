@@ -1,0 +1,130 @@
+//! Several cases' numbers side by side, so that one pass of the equations advances them all.
+//!
+//! The derivative is written once, over any [`Real`]: `f64` for one case, [`Lanes`] for several
+//! cases stepped in lock-step. A lane sees exactly the operations, in exactly the order, that the
+//! `f64` version performs, so each lane's result is bit for bit the single case's; the compiler
+//! turns the per-lane loops into packed instructions.
+
+pub mod lockstep;
+pub(crate) mod powers;
+pub mod trig;
+
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// `1.5 · 2⁵²`: adding and subtracting it rounds a double below 2⁵¹ to the nearest integer (the
+/// argument reductions of [`trig`] and of the powers).
+pub(crate) const ROUNDER: f64 = 6_755_399_441_055_744.0;
+
+/// A number the model's equations can be evaluated on.
+pub trait Real:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
+    /// The same value in every lane.
+    fn splat(value: f64) -> Self;
+    /// `min(x, 0)` in every lane.
+    fn min_zero(self) -> Self;
+    /// Whether every lane's magnitude is at most `bound`.
+    fn all_within(self, bound: f64) -> bool;
+    /// `f` applied lane by lane.
+    fn map2(self, f: impl Fn(f64) -> (f64, f64)) -> (Self, Self);
+}
+
+impl Real for f64 {
+    #[inline(always)]
+    fn splat(value: f64) -> Self {
+        value
+    }
+
+    #[inline(always)]
+    fn min_zero(self) -> Self {
+        self.min(0.0)
+    }
+
+    #[inline(always)]
+    fn all_within(self, bound: f64) -> bool {
+        self.abs() <= bound
+    }
+
+    #[inline(always)]
+    fn map2(self, f: impl Fn(f64) -> (f64, f64)) -> (Self, Self) {
+        f(self)
+    }
+}
+
+/// `L` numbers, one per case, operated on lane by lane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Lanes<const L: usize>(pub [f64; L]);
+
+macro_rules! lane_op {
+    ($trait:ident, $method:ident, $op:tt) => {
+        #[allow(clippy::assign_op_pattern)]
+        impl<const L: usize> $trait for Lanes<L> {
+            type Output = Self;
+            #[inline(always)]
+            fn $method(self, rhs: Self) -> Self {
+                let mut out = self.0;
+                for (o, r) in out.iter_mut().zip(rhs.0) {
+                    *o = *o $op r;
+                }
+                Lanes(out)
+            }
+        }
+    };
+}
+
+lane_op!(Add, add, +);
+lane_op!(Sub, sub, -);
+lane_op!(Mul, mul, *);
+
+impl<const L: usize> Neg for Lanes<L> {
+    type Output = Self;
+    #[inline(always)]
+    fn neg(self) -> Self {
+        Lanes(self.0.map(|v| -v))
+    }
+}
+
+impl<const L: usize> Real for Lanes<L> {
+    #[inline(always)]
+    fn splat(value: f64) -> Self {
+        Lanes([value; L])
+    }
+
+    #[inline(always)]
+    fn min_zero(self) -> Self {
+        Lanes(self.0.map(|v| v.min(0.0)))
+    }
+
+    #[inline(always)]
+    fn all_within(self, bound: f64) -> bool {
+        self.0.iter().all(|v| v.abs() <= bound)
+    }
+
+    #[inline(always)]
+    fn map2(self, f: impl Fn(f64) -> (f64, f64)) -> (Self, Self) {
+        let mut a = [0.0; L];
+        let mut b = [0.0; L];
+        for l in 0..L {
+            (a[l], b[l]) = f(self.0[l]);
+        }
+        (Lanes(a), Lanes(b))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_lane_computes_what_f64_computes() {
+        let a = Lanes([1.5, -2.0, 0.1, 7.0]);
+        let b = Lanes([0.3, 4.0, -0.2, 1e-3]);
+        let c = (a * b - a + (-b)).min_zero();
+        for l in 0..4 {
+            let (x, y) = (a.0[l], b.0[l]);
+            assert_eq!(c.0[l], (x * y - x + (-y)).min(0.0));
+        }
+        assert!(a.all_within(7.0) && !a.all_within(6.9));
+        assert_eq!(Lanes::<3>::splat(2.0), Lanes([2.0; 3]));
+    }
+}

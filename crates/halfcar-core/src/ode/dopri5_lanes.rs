@@ -1,0 +1,382 @@
+//! Dormand–Prince 5(4) on several cases at once, each lane on its own clock.
+//!
+//! One pass of the equations evaluates a stage for every lane ([`Lanes`]), but each lane keeps
+//! its own time, step size, controller memory and budget ([`Clock`]): a lane accepts, rejects,
+//! lands on a breakpoint or finishes when its own case would, so its numbers are exactly those of
+//! [`dopri5::integrate`] on its case alone, whatever its neighbours do. A lane that has finished
+//! idles with a zero step until the last one is done.
+
+use crate::lanes::{Lanes, Real};
+use crate::ode::dopri5::{self, Clock, ControllerPowers, Dopri5Options, Plan, Verdict, A, C, E};
+use crate::ode::Stats;
+use crate::Error;
+
+/// `N` states of `L` lanes: `block[s]` holds state `s` of every lane.
+pub type Block<const L: usize, const N: usize> = [Lanes<L>; N];
+
+/// A first-order system of dimension `N` evaluated for `L` lanes, each at its own time.
+pub trait LaneSystem<const L: usize, const N: usize> {
+    /// `f(t_l, y_l)` in every lane `l`.
+    fn rhs(&self, t: Lanes<L>, y: &Block<L, N>) -> Block<L, N>;
+}
+
+/// Lane `l` of `block`.
+#[inline(always)]
+pub fn lane<const L: usize, const N: usize>(block: &Block<L, N>, l: usize) -> [f64; N] {
+    let mut out = [0.0; N];
+    for (o, b) in out.iter_mut().zip(block) {
+        *o = b.0[l];
+    }
+    out
+}
+
+/// Copies the lanes of `from` whose `mask` is all ones into `to`, the others kept: bit for bit,
+/// every lane at once.
+#[inline(always)]
+fn take_lanes<const L: usize, const N: usize>(
+    to: &mut Block<L, N>,
+    from: &Block<L, N>,
+    mask: &[u64; L],
+) {
+    for (t, f) in to.iter_mut().zip(from) {
+        for ((t, f), m) in t.0.iter_mut().zip(f.0).zip(mask) {
+            *t = f64::from_bits((f.to_bits() & m) | (t.to_bits() & !m));
+        }
+    }
+}
+
+/// Copies lane `l` of `from` into `to`.
+#[inline(always)]
+fn copy_lane<const L: usize, const N: usize>(to: &mut Block<L, N>, from: &Block<L, N>, l: usize) {
+    for (t, f) in to.iter_mut().zip(from) {
+        t.0[l] = f.0[l];
+    }
+}
+
+/// `(Σ_j k_j a_j) h`, summed left to right as [`dopri5::step`] sums its vectors.
+#[inline(always)]
+fn weighted<const L: usize, const N: usize, const J: usize>(
+    h: Lanes<L>,
+    terms: [(&Block<L, N>, f64); J],
+) -> Block<L, N> {
+    // Loops rather than `array::from_fn`, whose closure the compiler does not always inline here.
+    let mut out = [Lanes::splat(0.0); N];
+    for (s, o) in out.iter_mut().enumerate() {
+        let mut sum = terms[0].0[s] * Lanes::splat(terms[0].1);
+        for (k, a) in &terms[1..] {
+            sum = sum + k[s] * Lanes::splat(*a);
+        }
+        *o = sum * h;
+    }
+    out
+}
+
+/// `y + (Σ_j k_j a_j) h` into `out`: a stage's argument, summed as [`dopri5::step`] sums it.
+#[inline(always)]
+fn offset<const L: usize, const N: usize, const J: usize>(
+    out: &mut Block<L, N>,
+    y: &Block<L, N>,
+    h: Lanes<L>,
+    terms: [(&Block<L, N>, f64); J],
+) {
+    for (s, o) in out.iter_mut().enumerate() {
+        let mut sum = terms[0].0[s] * Lanes::splat(terms[0].1);
+        for (k, a) in &terms[1..] {
+            sum = sum + k[s] * Lanes::splat(*a);
+        }
+        *o = y[s] + sum * h;
+    }
+}
+
+/// The stages of one Dormand–Prince trial in every lane, kept from trial to trial so that none of
+/// them is copied: `k[0]` is the derivative at the lanes' current states (FSAL), `k[6]` the one at
+/// the trial's end and `end` the trial's solution.
+struct Stages<const L: usize, const N: usize> {
+    k: [Block<L, N>; 7],
+    end: Block<L, N>,
+}
+
+/// One Dormand–Prince trial in every lane from `y` (whose derivative is `stages.k[0]`) over `h`
+/// to `t1`: fills `stages` and returns the local error estimate — lane by lane the operations of
+/// [`dopri5::step`].
+///
+/// The stages go round a loop rather than being written out, so that the (large) derivative is
+/// compiled once per kernel rather than once per stage; the sums are the scalar step's, term by
+/// term in the same order.
+#[inline(always)]
+fn step<const L: usize, const N: usize, S: LaneSystem<L, N>>(
+    system: &S,
+    t: Lanes<L>,
+    y: &Block<L, N>,
+    h: Lanes<L>,
+    t1: Lanes<L>,
+    stages: &mut Stages<L, N>,
+) -> Block<L, N> {
+    let Stages { k, end: argument } = stages;
+    for stage in 1..7 {
+        // Each stage's sum written out (a fixed number of terms, unrolled), the derivative after
+        // the `match` so that it is still compiled once.
+        match stage {
+            1 => {
+                // y + k1 (h a21), as the scalar step writes it.
+                for ((a, y), k1) in argument.iter_mut().zip(y).zip(&k[0]) {
+                    *a = *y + *k1 * (h * Lanes::splat(A[1][0]));
+                }
+            }
+            2 => offset(argument, y, h, [(&k[0], A[2][0]), (&k[1], A[2][1])]),
+            3 => offset(
+                argument,
+                y,
+                h,
+                [(&k[0], A[3][0]), (&k[1], A[3][1]), (&k[2], A[3][2])],
+            ),
+            4 => offset(
+                argument,
+                y,
+                h,
+                [
+                    (&k[0], A[4][0]),
+                    (&k[1], A[4][1]),
+                    (&k[2], A[4][2]),
+                    (&k[3], A[4][3]),
+                ],
+            ),
+            5 => offset(
+                argument,
+                y,
+                h,
+                [
+                    (&k[0], A[5][0]),
+                    (&k[1], A[5][1]),
+                    (&k[2], A[5][2]),
+                    (&k[3], A[5][3]),
+                    (&k[4], A[5][4]),
+                ],
+            ),
+            // Stage 7's coefficients are the weights b_j (b_2 = 0).
+            _ => offset(
+                argument,
+                y,
+                h,
+                [
+                    (&k[0], A[6][0]),
+                    (&k[2], A[6][2]),
+                    (&k[3], A[6][3]),
+                    (&k[4], A[6][4]),
+                    (&k[5], A[6][5]),
+                ],
+            ),
+        }
+        // Stages 6 and 7 are at the step's end, exactly where it lands.
+        let at = if stage >= 5 {
+            t1
+        } else {
+            t + Lanes::splat(C[stage]) * h
+        };
+        k[stage] = system.rhs(at, argument);
+    }
+    weighted(
+        h,
+        [
+            (&k[0], E[0]),
+            (&k[2], E[2]),
+            (&k[3], E[3]),
+            (&k[4], E[4]),
+            (&k[5], E[5]),
+            (&k[6], E[6]),
+        ],
+    )
+}
+
+/// Every lane's [`dopri5::scaled_rms`] of the trial's error estimate — each lane's sum in the
+/// scalar order, so the same bits, the lanes side by side — and whether its trial state is finite.
+#[inline(always)]
+fn judged<const L: usize, const N: usize>(
+    error: &Block<L, N>,
+    start: &Block<L, N>,
+    end: &Block<L, N>,
+    opts: &Dopri5Options,
+) -> ([f64; L], [bool; L]) {
+    let mut sum = [0.0; L];
+    let mut finite = [true; L];
+    for s in 0..N {
+        for l in 0..L {
+            sum[l] += dopri5::scaled_square(error[s].0[l], start[s].0[l], end[s].0[l], opts);
+            finite[l] &= end[s].0[l].is_finite();
+        }
+    }
+    (sum.map(|x| (x / N as f64).sqrt()), finite)
+}
+
+/// Where a lane stands.
+#[derive(Clone, Debug, PartialEq)]
+enum Progress {
+    /// Integrating segment `segment`.
+    Running { segment: usize },
+    /// Done: its final state and work, or its error.
+    Finished(Result<Stats, Error>),
+}
+
+/// [`dopri5::integrate`] of `L` cases at once, each from its lane of `y0` at `t0` to `t_end` over
+/// the same breakpoints and options. `observe(seen, t, y, f)` is called at `t0` with every lane
+/// seen, and after each trial with the lanes `seen` that have just accepted a step: for those
+/// lanes, `t`, `y` and `f` hold their new time, state and derivative (the other lanes hold values
+/// to be ignored). A lane is seen exactly where [`dopri5::integrate`] observes its case alone. Returns each lane's final state and work, or its error — exactly
+/// what [`dopri5::integrate`] returns for that case alone.
+#[allow(clippy::type_complexity)]
+#[inline(always)]
+pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
+    system: &S,
+    t0: f64,
+    y0: Block<L, N>,
+    t_end: f64,
+    breakpoints: &[f64],
+    opts: &Dopri5Options,
+    mut observe: impl FnMut(&[bool; L], Lanes<L>, &Block<L, N>, &Block<L, N>),
+) -> [Result<([f64; N], Stats), Error>; L] {
+    let ends: Vec<f64> = dopri5::segment_ends(t0, t_end, breakpoints).collect();
+    let span = t_end - t0;
+    let mut y = y0;
+    let mut stages = Stages {
+        k: [system.rhs(Lanes::splat(t0), &y); 7],
+        end: y,
+    };
+    observe(&[true; L], Lanes::splat(t0), &y, &stages.k[0]);
+    let mut spent = Stats {
+        rhs_evals: 1,
+        ..Stats::default()
+    };
+    let first_steps: [f64; L] = match opts.initial_step {
+        Some(h) => [h.min(span); L],
+        None => {
+            // Hairer's heuristic in every lane, its probe evaluations done together.
+            let probes: [(f64, f64); L] = std::array::from_fn(|l| {
+                dopri5::probe_step(&lane(&y, l), &lane(&stages.k[0], l), span, opts)
+            });
+            let h0 = Lanes(probes.map(|p| p.0));
+            let probe_y: Block<L, N> = std::array::from_fn(|s| y[s] + stages.k[0][s] * h0);
+            let f1 = system.rhs(Lanes::splat(t0) + h0, &probe_y);
+            spent.rhs_evals += 1;
+            std::array::from_fn(|l| {
+                dopri5::initial_step_from_probe(
+                    probes[l],
+                    &lane(&y, l),
+                    &lane(&stages.k[0], l),
+                    &lane(&f1, l),
+                    span,
+                    opts,
+                )
+            })
+        }
+    };
+    let mut clocks: [Clock; L] = std::array::from_fn(|l| Clock::new(t0, first_steps[l], spent));
+    let mut progress: [Progress; L] = std::array::from_fn(|_| Progress::Running { segment: 0 });
+    let mut plans: [Option<Plan>; L] = [None; L];
+    loop {
+        let mut t = Lanes::splat(0.0);
+        let mut h = Lanes::splat(0.0);
+        let mut t1 = Lanes::splat(0.0);
+        for l in 0..L {
+            t.0[l] = clocks[l].t;
+            t1.0[l] = clocks[l].t;
+            plans[l] = None;
+            let Progress::Running { segment } = progress[l] else {
+                continue;
+            };
+            match clocks[l].plan(ends[segment], opts) {
+                Ok(plan) => {
+                    h.0[l] = clocks[l].h;
+                    t1.0[l] = plan.t1;
+                    plans[l] = Some(plan);
+                }
+                Err(e) => finish(&mut progress[l], &mut y, &y0, l, Err(e)),
+            }
+        }
+        if plans.iter().all(Option::is_none) {
+            break;
+        }
+        let error = step(system, t, &y, h, t1, &mut stages);
+        let (errs, finite) = judged(&error, &y, &stages.end, opts);
+        let powers = ControllerPowers::of_lanes(errs);
+        let mut restarting = [false; L];
+        let mut accepted = [false; L];
+        for l in 0..L {
+            let Some(plan) = plans[l] else {
+                continue;
+            };
+            let clock = &mut clocks[l];
+            clock.stats.rhs_evals += 6;
+            let verdict = clock.judge(plan, errs[l], powers[l], finite[l], || {
+                y.iter().all(|v| v.0[l].is_finite())
+            });
+            match verdict {
+                Err(e) => finish(&mut progress[l], &mut y, &y0, l, Err(e)),
+                Ok(Verdict::Rejected) => {}
+                Ok(Verdict::Accepted) => {
+                    accepted[l] = true;
+                    if plan.last {
+                        let Progress::Running { segment } = progress[l] else {
+                            unreachable!("only running lanes have a plan")
+                        };
+                        if segment + 1 == ends.len() {
+                            let stats = clock.stats;
+                            progress[l] = Progress::Finished(Ok(stats));
+                        } else {
+                            progress[l] = Progress::Running {
+                                segment: segment + 1,
+                            };
+                            clock.start_segment();
+                            restarting[l] = true;
+                        }
+                    }
+                }
+            }
+        }
+        if accepted.contains(&true) {
+            // The accepted lanes move to their trial's end (FSAL: its last stage is their f).
+            let mask = accepted.map(|a| if a { u64::MAX } else { 0 });
+            let Stages { k, end } = &mut stages;
+            take_lanes(&mut y, end, &mask);
+            let [k1, .., k7] = k;
+            take_lanes(k1, k7, &mask);
+            let t_now = Lanes(std::array::from_fn(|l| clocks[l].t));
+            observe(&accepted, t_now, &y, &stages.k[0]);
+        }
+        if restarting.contains(&true) {
+            // A breakpoint restarts the method with a fresh f (the input may have a kink there):
+            // one evaluation serves every lane that has just landed on one.
+            let t_now = Lanes(std::array::from_fn(|l| clocks[l].t));
+            let fresh = system.rhs(t_now, &y);
+            for l in (0..L).filter(|&l| restarting[l]) {
+                copy_lane(&mut stages.k[0], &fresh, l);
+                clocks[l].stats.rhs_evals += 1;
+            }
+        }
+    }
+    let mut l = 0;
+    progress.map(|p| {
+        let result = match p {
+            Progress::Finished(Ok(stats)) => Ok((lane(&y, l), stats)),
+            Progress::Finished(Err(e)) => Err(e),
+            Progress::Running { .. } => unreachable!("the loop ends when every lane has finished"),
+        };
+        l += 1;
+        result
+    })
+}
+
+/// Marks lane `l` finished with `result`; a failed lane's state is reset to its start, so that
+/// the idle lane keeps the others' arithmetic on its fast, finite path.
+#[inline(always)]
+fn finish<const L: usize, const N: usize>(
+    progress: &mut Progress,
+    y: &mut Block<L, N>,
+    y0: &Block<L, N>,
+    l: usize,
+    result: Result<Stats, Error>,
+) {
+    if result.is_err() {
+        copy_lane(y, y0, l);
+    }
+    *progress = Progress::Finished(result);
+}

@@ -1,0 +1,46 @@
+//! What the integrators need of a system, and what they report about a run.
+
+pub mod dopri5;
+pub(crate) mod dopri5_lanes;
+pub mod rk4;
+
+use nalgebra::SVector;
+use serde::Serialize;
+
+/// A first-order system `ẏ = f(t, y)` of dimension `N`, evaluated on the stack.
+pub trait OdeSystem<const N: usize> {
+    /// The derivative `f(t, y)`.
+    fn rhs(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N>;
+}
+
+/// Work done by an integration.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub struct Stats {
+    /// Steps attempted (for a fixed-step method: steps taken, breakpoint sub-steps included).
+    pub steps: u64,
+    /// Steps accepted.
+    pub accepted: u64,
+    /// Steps rejected by the error control.
+    pub rejected: u64,
+    /// Right-hand-side evaluations.
+    pub rhs_evals: u64,
+}
+
+/// `true` when every component of `y` is finite.
+#[inline(always)]
+pub(crate) fn all_finite<const N: usize>(y: &SVector<f64, N>) -> bool {
+    y.iter().all(|v| v.is_finite())
+}
+
+/// The breakpoints strictly inside `(t0, t1)`, with those within `eps` of either end dropped.
+pub(crate) fn interior(
+    breakpoints: &[f64],
+    t0: f64,
+    t1: f64,
+    eps: f64,
+) -> impl Iterator<Item = f64> + '_ {
+    breakpoints
+        .iter()
+        .copied()
+        .filter(move |&b| b > t0 + eps && b < t1 - eps)
+}

@@ -1,0 +1,577 @@
+//! Road inputs (spec §6): the profile as configured, and its time signal at each axle for one speed.
+
+pub mod profile;
+pub mod random;
+
+use serde::{Deserialize, Serialize};
+
+use std::sync::Arc;
+
+use crate::lanes::trig;
+use crate::lanes::{Lanes, Real};
+pub use crate::road::profile::ProfileRoad;
+use crate::road::profile::Stations;
+pub use crate::road::random::Iso8608Road;
+use crate::road::random::Table;
+use crate::validate::{finite, join, positive};
+use crate::Error;
+
+/// Spacing of the table a random road is evaluated from, m (35 nodes per shortest ISO 8608 wave).
+const TABLE_SPACING_M: f64 = 0.01;
+
+/// A road profile, as the configuration describes it (`road.kind` selects the variant).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Road {
+    /// `N` back-to-back sine-squared obstacles (speed humps or bumps), then flat road.
+    SineSquared(SineSquaredRoad),
+    /// A sinusoid that continues for the whole road, behind the car too.
+    Sine(SineRoad),
+    /// A random road of an ISO 8608 class.
+    Iso8608(Iso8608Road),
+    /// A measured profile from a CSV file.
+    Profile(ProfileRoad),
+}
+
+/// `u(x) = h sin²(N π x / L_o)` on `0 ≤ x < L_o`, flat after it up to `L` (spec §6).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SineSquaredRoad {
+    /// Label of the road in the results (`road.name`); optional.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Obstacle height `h`, m; finite.
+    pub height_m: f64,
+    /// Number of obstacles `N`; ≥ 1.
+    pub count: u32,
+    /// Length of the section with obstacles `L_o`, m; > 0.
+    pub obstacle_length_m: f64,
+    /// Total road length `L`, m; > 0. The simulation lasts `L / V`.
+    pub length_m: f64,
+}
+
+/// `u(x) = A sin(2π x / λ)` over the whole road (spec §6).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SineRoad {
+    /// Label of the road in the results (`road.name`); optional.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Amplitude `A`, m; finite.
+    pub amplitude_m: f64,
+    /// Wavelength `λ`, m; > 0.
+    pub wavelength_m: f64,
+    /// Road length `L`, m; > 0. The simulation lasts `L / V`.
+    pub length_m: f64,
+}
+
+impl Default for SineSquaredRoad {
+    /// The thesis' speed humps (spec §6): h = 0.12 m, N = 14, L_o = 70 m, L = 140 m.
+    fn default() -> Self {
+        Self {
+            name: None,
+            height_m: 0.12,
+            count: 14,
+            obstacle_length_m: 70.0,
+            length_m: 140.0,
+        }
+    }
+}
+
+impl Default for SineRoad {
+    /// The thesis' sinusoid road length (60 m), with A = 0.01 m, λ = 5 m.
+    fn default() -> Self {
+        Self {
+            name: None,
+            amplitude_m: 0.01,
+            wavelength_m: 5.0,
+            length_m: 60.0,
+        }
+    }
+}
+
+impl Default for Road {
+    /// The thesis' speed humps.
+    fn default() -> Self {
+        Road::SineSquared(SineSquaredRoad::default())
+    }
+}
+
+impl Road {
+    /// Checks the profile's parameters; `path` is the key of the road (`"road"`).
+    pub fn validate(&self, path: &str) -> Result<(), Error> {
+        match self {
+            Road::SineSquared(r) => {
+                finite(&join(path, "height_m"), r.height_m)?;
+                if r.count == 0 {
+                    return Err(Error::InvalidParameter {
+                        path: join(path, "count"),
+                        value: 0.0,
+                        expected: "a whole number >= 1",
+                    });
+                }
+                positive(&join(path, "obstacle_length_m"), r.obstacle_length_m)?;
+                positive(&join(path, "length_m"), r.length_m)
+            }
+            Road::Sine(r) => {
+                finite(&join(path, "amplitude_m"), r.amplitude_m)?;
+                positive(&join(path, "wavelength_m"), r.wavelength_m)?;
+                positive(&join(path, "length_m"), r.length_m)
+            }
+            Road::Iso8608(r) => r.validate(path),
+            Road::Profile(r) => {
+                if r.stations.positions().len() < 2 {
+                    return Err(Error::InvalidProfile {
+                        file: r.file.clone(),
+                        row: 0,
+                        reason: "no stations were loaded from this profile".into(),
+                    });
+                }
+                match r.length_m {
+                    Some(length) => positive(&join(path, "length_m"), length),
+                    None => Ok(()),
+                }
+            }
+        }
+    }
+
+    /// The road's label, if it has one.
+    pub fn name(&self) -> Option<&str> {
+        match self {
+            Road::SineSquared(r) => r.name.as_deref(),
+            Road::Sine(r) => r.name.as_deref(),
+            Road::Iso8608(r) => r.name.as_deref(),
+            Road::Profile(r) => r.name.as_deref(),
+        }
+    }
+
+    /// The largest height the road lifts a tyre by, m (`h` or `|A|`).
+    pub fn height_scale_m(&self) -> f64 {
+        match self {
+            Road::SineSquared(r) => r.height_m.abs(),
+            Road::Sine(r) => r.amplitude_m.abs(),
+            // three standard deviations of the random profile
+            Road::Iso8608(r) => 3.0 * r.variance_m2().sqrt(),
+            Road::Profile(r) => r.stations.height_scale_m(),
+        }
+    }
+
+    /// The length of the road's shortest feature, m: one obstacle (`L_o / N`) or one wavelength.
+    pub fn shortest_feature_m(&self) -> f64 {
+        match self {
+            Road::SineSquared(r) => r.obstacle_length_m / f64::from(r.count.max(1)),
+            Road::Sine(r) => r.wavelength_m,
+            Road::Iso8608(r) => 1.0 / r.band_max_cycles_per_m,
+            // a segment is the finest feature a linear profile has
+            Road::Profile(r) => r.stations.shortest_spacing_m(),
+        }
+    }
+
+    /// Total road length `L`, m.
+    pub fn length_m(&self) -> f64 {
+        match self {
+            Road::SineSquared(r) => r.length_m,
+            Road::Sine(r) => r.length_m,
+            Road::Iso8608(r) => r.length_m,
+            Road::Profile(r) => r.length_m.unwrap_or_else(|| r.stations.length_m()),
+        }
+    }
+}
+
+/// Anything that gives both axles' road input at a time: a [`RoadSignal`], or a [`RecentRoad`]
+/// in front of one.
+pub trait RoadAt {
+    /// Both axles' inputs at time `t`.
+    fn at(&self, t: f64) -> RoadInput;
+}
+
+impl RoadAt for RoadSignal {
+    #[inline(always)]
+    fn at(&self, t: f64) -> RoadInput {
+        RoadSignal::at(self, t)
+    }
+}
+
+/// A [`RoadSignal`] that remembers its last answer. RK4's two middle stages ask for the same
+/// instant, and so do its last stage, the next step's first stage and the observer at a grid
+/// point (Dormand–Prince's last stage, by FSAL, and its observer likewise): one evaluation of the
+/// road serves them all, and its sines are a large part of a derivative's cost. The answer is the
+/// signal's own, bit for bit.
+#[derive(Debug)]
+pub struct RecentRoad<'a> {
+    signal: &'a RoadSignal,
+    last: std::cell::Cell<(f64, RoadInput)>,
+}
+
+impl<'a> RecentRoad<'a> {
+    /// Remembers the answers of `signal`.
+    pub fn new(signal: &'a RoadSignal) -> Self {
+        Self {
+            signal,
+            last: std::cell::Cell::new((f64::NAN, RoadInput::default())),
+        }
+    }
+}
+
+impl RoadAt for RecentRoad<'_> {
+    #[inline(always)]
+    fn at(&self, t: f64) -> RoadInput {
+        let (last_t, last) = self.last.get();
+        // The same bits: -0.0 is not 0.0 here, so the answer is the signal's exactly.
+        if last_t.to_bits() == t.to_bits() {
+            return last;
+        }
+        let input = self.signal.at(t);
+        self.last.set((t, input));
+        input
+    }
+}
+
+/// Road height and its rate under both tyres at one instant (in [`Lanes`], one instant per lane).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RoadInput<T = f64> {
+    /// `u_F`, m.
+    pub front: T,
+    /// `u̇_F`, m/s.
+    pub front_rate: T,
+    /// `u_R`, m.
+    pub rear: T,
+    /// `u̇_R`, m/s.
+    pub rear_rate: T,
+}
+
+impl RoadInput {
+    /// The same input in every lane.
+    #[inline(always)]
+    pub fn splat<T: Real>(&self) -> RoadInput<T> {
+        RoadInput {
+            front: T::splat(self.front),
+            front_rate: T::splat(self.front_rate),
+            rear: T::splat(self.rear),
+            rear_rate: T::splat(self.rear_rate),
+        }
+    }
+}
+
+impl<const L: usize> RoadInput<Lanes<L>> {
+    /// Lane `l`'s input set to `input`.
+    #[inline(always)]
+    pub fn set_lane(&mut self, l: usize, input: &RoadInput) {
+        self.front.0[l] = input.front;
+        self.front_rate.0[l] = input.front_rate;
+        self.rear.0[l] = input.rear;
+        self.rear_rate.0[l] = input.rear_rate;
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Shape {
+    /// `u = h sin²(Ω t / 2) = (h/2)(1 − cos Ω t)` for `0 ≤ t < t_end`.
+    SineSquared {
+        half_height: f64,
+        omega: f64,
+        t_end: f64,
+    },
+    /// `u = A sin(Ω t)` for every `t`.
+    Sine { amplitude: f64, omega: f64 },
+    /// Linear between measured stations: `u = profile(V t)`.
+    Profile { stations: Arc<Stations>, speed: f64 },
+    /// `u = table(V t)`, zero before the road's start.
+    Table {
+        table: Arc<Table>,
+        speed: f64,
+        fade_end_s: f64,
+    },
+}
+
+/// A road driven at a fixed speed: the input of each axle as a function of time (spec §6).
+///
+/// `t = 0` is when the front tyre reaches the start of the road; the rear follows `τ = l / V` later.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RoadSignal {
+    shape: Shape,
+    delay_s: f64,
+    duration_s: f64,
+    /// `(cos Ωτ, sin Ωτ)`: the rear axle's phase lag.
+    lag: (f64, f64),
+}
+
+impl RoadSignal {
+    /// The signal of `road` driven at `speed_m_s` by a vehicle of wheelbase `wheelbase_m`.
+    pub fn new(road: &Road, speed_m_s: f64, wheelbase_m: f64) -> Self {
+        let shape = match road {
+            Road::SineSquared(r) => Shape::SineSquared {
+                half_height: 0.5 * r.height_m,
+                // Ω = 2π N V / L_o (spec §6).
+                omega: 2.0 * std::f64::consts::PI * f64::from(r.count) * speed_m_s
+                    / r.obstacle_length_m,
+                t_end: r.obstacle_length_m / speed_m_s,
+            },
+            Road::Sine(r) => Shape::Sine {
+                amplitude: r.amplitude_m,
+                omega: 2.0 * std::f64::consts::PI * speed_m_s / r.wavelength_m,
+            },
+            Road::Profile(r) => Shape::Profile {
+                stations: Arc::clone(&r.stations),
+                speed: speed_m_s,
+            },
+            Road::Iso8608(r) => Shape::Table {
+                table: Arc::new(r.tabulate(TABLE_SPACING_M)),
+                speed: speed_m_s,
+                fade_end_s: r.fade_in_m / speed_m_s,
+            },
+        };
+        let delay_s = wheelbase_m / speed_m_s;
+        let omega = match shape {
+            Shape::SineSquared { omega, .. } | Shape::Sine { omega, .. } => omega,
+            Shape::Table { .. } | Shape::Profile { .. } => 0.0,
+        };
+        let (sin_lag, cos_lag) = (omega * delay_s).sin_cos();
+        Self {
+            shape,
+            delay_s,
+            duration_s: road.length_m() / speed_m_s,
+            lag: (cos_lag, sin_lag),
+        }
+    }
+
+    /// Simulated time `L / V`, s.
+    pub fn duration_s(&self) -> f64 {
+        self.duration_s
+    }
+
+    /// Rear-axle delay `τ = l / V`, s.
+    pub fn delay_s(&self) -> f64 {
+        self.delay_s
+    }
+
+    /// Both axles' inputs at time `t`.
+    ///
+    /// Both profiles share one frequency, so one `sin_cos` serves both axles: the rear's phase is the
+    /// front's rotated back by `Ω τ` (precomputed), `sin(a − b) = sin a cos b − cos a sin b`.
+    #[inline(always)]
+    pub fn at(&self, t: f64) -> RoadInput {
+        let (cos_lag, sin_lag) = self.lag;
+        match &self.shape {
+            &Shape::SineSquared {
+                half_height,
+                omega,
+                t_end,
+            } => {
+                let t_rear = t - self.delay_s;
+                let front_on = (0.0..t_end).contains(&t);
+                let rear_on = (0.0..t_end).contains(&t_rear);
+                if !front_on && !rear_on {
+                    return RoadInput::default();
+                }
+                let (s, c) = trig::sin_cos(omega * t);
+                let (s_rear, c_rear) = (s * cos_lag - c * sin_lag, c * cos_lag + s * sin_lag);
+                // u = h sin²(Ωt/2) = (h/2)(1 − cos Ωt), u̇ = (hΩ/2) sin Ωt (spec §6).
+                let on = |on: bool, s: f64, c: f64| {
+                    if on {
+                        (half_height * (1.0 - c), half_height * omega * s)
+                    } else {
+                        (0.0, 0.0)
+                    }
+                };
+                let (front, front_rate) = on(front_on, s, c);
+                let (rear, rear_rate) = on(rear_on, s_rear, c_rear);
+                RoadInput {
+                    front,
+                    front_rate,
+                    rear,
+                    rear_rate,
+                }
+            }
+            Shape::Profile { stations, speed } => self.along(t, *speed, |x| stations.at(x)),
+            Shape::Table { table, speed, .. } => self.along(t, *speed, |x| table.at(x)),
+            &Shape::Sine { amplitude, omega } => {
+                let (s, c) = trig::sin_cos(omega * t);
+                let (s_rear, c_rear) = (s * cos_lag - c * sin_lag, c * cos_lag + s * sin_lag);
+                RoadInput {
+                    front: amplitude * s,
+                    front_rate: amplitude * omega * c,
+                    rear: amplitude * s_rear,
+                    rear_rate: amplitude * omega * c_rear,
+                }
+            }
+        }
+    }
+
+    /// [`RoadSignal::at`] in every lane, each lane at its own instant: bit for bit the scalar
+    /// answers, a sinusoid's phases in one packed `sin_cos` for all lanes.
+    #[inline(always)]
+    pub fn at_lanes<const L: usize>(&self, t: Lanes<L>) -> RoadInput<Lanes<L>> {
+        let k = Lanes::<L>::splat;
+        let (cos_lag, sin_lag) = self.lag;
+        let mut input = RoadInput::default().splat::<Lanes<L>>();
+        match &self.shape {
+            &Shape::Sine { amplitude, omega } => {
+                let (s, c) = trig::sin_cos_lanes(k(omega) * t);
+                let (s_rear, c_rear) = (
+                    s * k(cos_lag) - c * k(sin_lag),
+                    c * k(cos_lag) + s * k(sin_lag),
+                );
+                input = RoadInput {
+                    front: k(amplitude) * s,
+                    front_rate: k(amplitude) * k(omega) * c,
+                    rear: k(amplitude) * s_rear,
+                    rear_rate: k(amplitude) * k(omega) * c_rear,
+                };
+            }
+            &Shape::SineSquared {
+                half_height,
+                omega,
+                t_end,
+            } => {
+                let on = |t: f64| (0.0..t_end).contains(&t);
+                if !t.0.iter().any(|&t| on(t) || on(t - self.delay_s)) {
+                    return input;
+                }
+                let (s, c) = trig::sin_cos_lanes(k(omega) * t);
+                let (s_rear, c_rear) = (
+                    s * k(cos_lag) - c * k(sin_lag),
+                    c * k(cos_lag) + s * k(sin_lag),
+                );
+                // The scalar arithmetic of `at`, lane by lane, where each axle is on the obstacles.
+                for l in 0..L {
+                    if on(t.0[l]) {
+                        input.front.0[l] = half_height * (1.0 - c.0[l]);
+                        input.front_rate.0[l] = half_height * omega * s.0[l];
+                    }
+                    if on(t.0[l] - self.delay_s) {
+                        input.rear.0[l] = half_height * (1.0 - c_rear.0[l]);
+                        input.rear_rate.0[l] = half_height * omega * s_rear.0[l];
+                    }
+                }
+            }
+            Shape::Profile { .. } | Shape::Table { .. } => return self.at_each_lane(t),
+        }
+        input
+    }
+
+    /// [`RoadSignal::at`] lane by lane, for the roads given by table: one call out of the packed
+    /// kernels, so that each of them does not carry a copy of every road's scalar code per lane.
+    #[inline(never)]
+    fn at_each_lane<const L: usize>(&self, t: Lanes<L>) -> RoadInput<Lanes<L>> {
+        let mut input = RoadInput::default().splat::<Lanes<L>>();
+        for l in 0..L {
+            input.set_lane(l, &self.at(t.0[l]));
+        }
+        input
+    }
+
+    /// Both axles' inputs at `t` for a road given as height and slope against distance `x`, driven
+    /// at `speed`: `u(t) = h(V t)`, `u̇(t) = V h'(V t)`, the rear `τ` later.
+    #[inline(always)]
+    fn along(&self, t: f64, speed: f64, at: impl Fn(f64) -> (f64, f64)) -> RoadInput {
+        let (front, front_slope) = at(speed * t);
+        let (rear, rear_slope) = at(speed * (t - self.delay_s));
+        RoadInput {
+            front,
+            front_rate: speed * front_slope,
+            rear,
+            rear_rate: speed * rear_slope,
+        }
+    }
+
+    /// Times in `(0, L/V)` where an input's derivative jumps, sorted: the integrators stop exactly there.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        let mut points = match &self.shape {
+            // The rear reaches the obstacles at τ; each axle leaves them at t_end (+ τ).
+            &Shape::SineSquared { t_end, .. } => vec![self.delay_s, t_end, t_end + self.delay_s],
+            Shape::Sine { .. } => Vec::new(),
+            // The rear reaches the road at τ; each axle ends its fade-in at F/V (+ τ).
+            &Shape::Table { fade_end_s, .. } => {
+                vec![self.delay_s, fade_end_s, fade_end_s + self.delay_s]
+            }
+            // every station is a kink of the input, for each axle
+            Shape::Profile { stations, speed } => stations
+                .positions()
+                .iter()
+                .flat_map(|&x| [x / speed, x / speed + self.delay_s])
+                .collect(),
+        };
+        points.retain(|&t| t > 0.0 && t < self.duration_s);
+        points.sort_by(f64::total_cmp);
+        points.dedup();
+        points
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_remembered_road_answers_exactly_as_its_signal_at_any_sequence_of_instants() {
+        let signal = RoadSignal::new(&Road::default(), 60.0 / 3.6, 2.7);
+        let recent = RecentRoad::new(&signal);
+        for &t in &[0.0, 0.0, 0.1, 0.1, 0.05, 0.2, 0.1, 0.2, 0.2, 7.9, 0.0] {
+            assert_eq!(recent.at(t), signal.at(t), "t = {t}");
+        }
+        assert_eq!(recent.at(-0.0), signal.at(-0.0));
+    }
+
+    #[test]
+    fn every_lane_of_a_lane_road_is_the_scalar_road_bit_for_bit() {
+        let roads = [
+            Road::default(),
+            Road::Sine(SineRoad::default()),
+            Road::Iso8608(Iso8608Road::default()),
+        ];
+        for road in &roads {
+            let signal = RoadSignal::new(road, 50.0 / 3.6, 2.7);
+            // Instants before, on and after the obstacles, for either axle.
+            for start in [-0.3, 0.0, 0.05, 4.8, 9.0, 10.3, 40.0] {
+                let t = Lanes(std::array::from_fn::<f64, 8, _>(|l| {
+                    start + 0.061 * l as f64
+                }));
+                let lanes = signal.at_lanes(t);
+                for l in 0..8 {
+                    let one = signal.at(t.0[l]);
+                    let got = [lanes.front, lanes.front_rate, lanes.rear, lanes.rear_rate]
+                        .map(|v| v.0[l].to_bits());
+                    let want =
+                        [one.front, one.front_rate, one.rear, one.rear_rate].map(f64::to_bits);
+                    assert_eq!(got, want, "{road:?} at t = {}", t.0[l]);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn sine_squared_rate_is_the_derivative_of_its_height() {
+        let signal = RoadSignal::new(&Road::default(), 30.0 / 3.6, 2.7);
+        for &t in &[0.01, 0.3, 0.77, 1.9, 5.0] {
+            let h = 1e-7;
+            let a = signal.at(t + h);
+            let b = signal.at(t - h);
+            let input = signal.at(t);
+            assert!(((a.front - b.front) / (2.0 * h) - input.front_rate).abs() < 1e-6);
+            assert!(((a.rear - b.rear) / (2.0 * h) - input.rear_rate).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn rear_follows_the_front_after_the_wheelbase() {
+        let v = 40.0 / 3.6;
+        let signal = RoadSignal::new(&Road::default(), v, 2.7);
+        let tau = 2.7 / v;
+        assert_eq!(signal.at(0.5 * tau).rear, 0.0);
+        let t = 1.234;
+        assert!((signal.at(t + tau).rear - signal.at(t).front).abs() < 1e-12);
+        // the obstacle's crest is h
+        let crest = (70.0 / 14.0 / 2.0) / v;
+        assert!((signal.at(crest).front - 0.12).abs() < 1e-12);
+    }
+
+    #[test]
+    fn breakpoints_are_the_obstacle_ends_and_the_rear_start() {
+        let v = 10.0;
+        let signal = RoadSignal::new(&Road::default(), v, 2.7);
+        assert_eq!(signal.breakpoints(), vec![0.27, 7.0, 7.27]);
+        let sine = RoadSignal::new(&Road::Sine(SineRoad::default()), v, 2.7);
+        assert!(sine.breakpoints().is_empty());
+    }
+}

@@ -1,0 +1,26 @@
+//! The column names of halfcar's tables, handed to the Python side so that it never types them
+//! twice.
+
+use halfcar_core::model::dof;
+use halfcar_study::table::{COMFORT_COLUMNS, HISTORY_ROAD_COLUMNS, METRIC_COLUMNS, MODE_COLUMNS};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+/// `{group: [column, ...]}`: the metric and ISO 2631-1 columns of `results.csv`, the states,
+/// accelerations and road of `history.csv`, and the columns of `modes.csv` after the swept keys.
+#[pyfunction]
+pub fn column_names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let out = PyDict::new(py);
+    out.set_item("metrics", METRIC_COLUMNS.to_vec())?;
+    out.set_item("comfort", COMFORT_COLUMNS.to_vec())?;
+    let states: Vec<&str> = dof::NAMES
+        .iter()
+        .chain(dof::VELOCITY_NAMES.iter())
+        .copied()
+        .collect();
+    out.set_item("states", states)?;
+    out.set_item("accelerations", dof::ACCELERATION_NAMES.to_vec())?;
+    out.set_item("history_road", HISTORY_ROAD_COLUMNS.to_vec())?;
+    out.set_item("modes", MODE_COLUMNS.to_vec())?;
+    Ok(out)
+}

@@ -1,0 +1,177 @@
+//! From a document to a typed value by serde, with serde's complaint turned into one that names the
+//! key, its position, and what would be valid.
+
+use halfcar_core::Error as CoreError;
+
+use crate::config::error::ConfigError;
+use crate::config::node::{Location, Node};
+use crate::config::suggest::nearest;
+
+/// Deserialises `node` (found at dotted `prefix`) into `T`, turning serde's message into one that
+/// names the key, its position, and what would be valid.
+pub(crate) fn deserialize_at<T: serde::de::DeserializeOwned>(
+    node: &Node,
+    prefix: &str,
+) -> Result<T, ConfigError> {
+    deserialize_over(node, prefix, None)
+}
+
+/// As [`deserialize_at`], with `node` laid over the `defaults` document first.
+pub(crate) fn deserialize_over<T: serde::de::DeserializeOwned>(
+    node: &Node,
+    prefix: &str,
+    defaults: Option<serde_json::Value>,
+) -> Result<T, ConfigError> {
+    let json = match defaults {
+        Some(mut base) => {
+            merge(&mut base, node.to_json());
+            base
+        }
+        None => node.to_json(),
+    };
+    serde_path_to_error::deserialize::<_, T>(&json).map_err(|e| {
+        let inner = e.inner().to_string();
+        let relative = e.path().to_string();
+        let relative = if relative == "." {
+            String::new()
+        } else {
+            relative
+        };
+        let segments: Vec<&str> = relative.split('.').filter(|s| !s.is_empty()).collect();
+        let at = node.deepest(&segments);
+        let path = join(prefix, &relative);
+        if let Some(field) = between(&inner, "unknown field `", "`") {
+            // The path ends at the unknown key itself; the key is looked up in its parent.
+            let parent_segments = match segments.split_last() {
+                Some((last, rest)) if *last == field => rest,
+                _ => &segments[..],
+            };
+            let at = node.deepest(parent_segments);
+            let path = join(prefix, &parent_segments.join("."));
+            let expected = expected_names(&inner);
+            let location = at.key(field).and_then(|k| k.location).or(at.location);
+            let expected: Vec<&str> = expected.iter().map(String::as_str).collect();
+            return unknown_key(field, location, &path, &expected);
+        }
+        if let Some(variant) = between(&inner, "unknown variant `", "`") {
+            let valid = expected_names(&inner).join(", ");
+            let (path, location) = match at.get("kind") {
+                Some(kind) => (join(&path, "kind"), kind.location),
+                None => (path, at.location),
+            };
+            let hint = nearest(variant, expected_names(&inner).iter().map(String::as_str))
+                .map(|n| format!(" (did you mean `{n}`?)"))
+                .unwrap_or_default();
+            return ConfigError::new(
+                path,
+                location,
+                format!("unknown value `{variant}`{hint}; valid: {valid}"),
+            );
+        }
+        ConfigError::new(path, at.location, friendly_type_message(&inner))
+    })
+}
+
+fn join(prefix: &str, key: &str) -> String {
+    match (prefix.is_empty(), key.is_empty()) {
+        (true, _) => key.to_owned(),
+        (_, true) => prefix.to_owned(),
+        _ => format!("{prefix}.{key}"),
+    }
+}
+
+fn between<'a>(text: &'a str, start: &str, end: &str) -> Option<&'a str> {
+    let rest = &text[text.find(start)? + start.len()..];
+    Some(&rest[..rest.find(end)?])
+}
+
+/// The names serde lists after "expected one of" (or "expected").
+fn expected_names(message: &str) -> Vec<String> {
+    let Some(pos) = message.find("expected") else {
+        return Vec::new();
+    };
+    message[pos..]
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .map(str::to_owned)
+        .collect()
+}
+
+pub(crate) fn unknown_key(
+    field: &str,
+    location: Option<Location>,
+    parent: &str,
+    valid: &[&str],
+) -> ConfigError {
+    let hint = nearest(field, valid.iter().copied())
+        .map(|n| format!(" (did you mean `{n}`?)"))
+        .unwrap_or_default();
+    let valid = if valid.is_empty() {
+        "this key takes no sub-keys".to_owned()
+    } else {
+        format!("valid keys here: {}", valid.join(", "))
+    };
+    ConfigError::new(
+        join(parent, field),
+        location,
+        format!("unknown key `{field}`{hint}; {valid}"),
+    )
+}
+
+fn friendly_type_message(message: &str) -> String {
+    message
+        .replace("expected f64", "expected a number")
+        .replace("expected u32", "expected a whole number >= 0")
+        .replace("expected u64", "expected a whole number >= 0")
+        .replace("expected a boolean", "expected true or false")
+        .replace("invalid type: ", "wrong type: ")
+}
+
+pub(crate) fn core_error(document: &Node, error: CoreError) -> ConfigError {
+    match error {
+        CoreError::InvalidParameter {
+            path,
+            value,
+            expected,
+        } => {
+            let segments: Vec<&str> = path.split('.').collect();
+            let location = document.deepest(&segments).location.or(document.location);
+            ConfigError::new(
+                path,
+                location,
+                format!("{value} is invalid: it must be {expected}"),
+            )
+        }
+        other => {
+            let path = other.path().unwrap_or_default().to_owned();
+            let segments: Vec<&str> = path.split('.').collect();
+            let location = document.deepest(&segments).location.or(document.location);
+            let message = other.to_string();
+            let message = message
+                .strip_prefix(&format!("{path} = "))
+                .or_else(|| message.strip_prefix(&format!("{path} ")))
+                .unwrap_or(&message)
+                .to_owned();
+            ConfigError::new(path, location, message)
+        }
+    }
+}
+
+/// Lays `over` onto `base` key by key, so that a partly given group keeps the defaults of the keys
+/// it does not give.
+fn merge(base: &mut serde_json::Value, over: serde_json::Value) {
+    match (base, over) {
+        (serde_json::Value::Object(base), serde_json::Value::Object(over)) => {
+            for (key, value) in over {
+                match base.get_mut(&key) {
+                    Some(slot) => merge(slot, value),
+                    None => {
+                        base.insert(key, value);
+                    }
+                }
+            }
+        }
+        (slot, value) => *slot = value,
+    }
+}

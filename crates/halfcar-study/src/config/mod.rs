@@ -1,0 +1,376 @@
+//! From a configuration document to validated cases: the loader the command line and Python share.
+
+mod case;
+mod deserialize;
+pub mod error;
+pub mod expand;
+pub mod node;
+mod profile;
+mod road;
+mod suggest;
+pub mod yaml;
+
+use std::ops::Range;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use halfcar_core::grid::Grid;
+use halfcar_core::sweep::CaseSource;
+use halfcar_core::Case;
+use rayon::prelude::*;
+use serde::Deserialize;
+
+use crate::config::case::deserialize_case;
+use crate::config::deserialize::{core_error, deserialize_at, unknown_key};
+use crate::config::error::ConfigError;
+use crate::config::expand::{find_axes, substitute, Axis};
+use crate::config::node::{Node, Value};
+use crate::config::profile::Profiles;
+
+/// The top-level keys a configuration may have.
+pub const TOP_LEVEL_KEYS: [&str; 7] = [
+    "vehicle",
+    "model",
+    "road",
+    "speed_kmh",
+    "solver",
+    "metrics",
+    "output",
+];
+
+/// Where and what to write (`output:`); not sweepable.
+#[derive(Clone, Debug, PartialEq, Deserialize, serde::Serialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Output {
+    /// Output directory; the command line's `--out` overrides it.
+    pub dir: PathBuf,
+    /// For a single case, also write `history.csv` (and `history.svg`).
+    pub time_history: bool,
+    /// Draw the study's figures as SVG next to the CSV files.
+    pub figures: bool,
+    /// Refine each optimum between the grid's neighbours by Brent's method (a few more
+    /// simulations per scenario) and report it in `optimum.csv`.
+    pub refine_optimum: bool,
+}
+
+impl Default for Output {
+    fn default() -> Self {
+        Self {
+            dir: PathBuf::from("out"),
+            time_history: false,
+            figures: true,
+            refine_optimum: true,
+        }
+    }
+}
+
+/// A validated configuration: its sweep axes, and the document every case is built from when a
+/// sweep reaches it (each was built and validated once on loading), so that a study of a million
+/// cases holds one document, not a million cases.
+#[derive(Clone, Debug)]
+pub struct Study {
+    /// Where the configuration came from (a file name, `<string>` or `<dict>`).
+    pub source_name: String,
+    /// The swept keys, in file order.
+    axes: Vec<Axis>,
+    /// The shape of the sweep, derived from the axes (one length per axis; a single case has none).
+    grid: Grid,
+    /// Output settings.
+    pub output: Output,
+    /// The configuration without `output`, each swept key still holding its list.
+    document: Node,
+    /// The road profiles it names, each read once.
+    profiles: Profiles,
+    /// Case 0, kept for what every case shares (the seat-offset mode when not swept, say).
+    first: Case,
+    /// Whether any case asks for the ISO 2631-1 metrics.
+    comfort: bool,
+}
+
+impl Study {
+    /// Reads and validates the configuration file at `path`.
+    pub fn from_file(path: &Path) -> Result<Study, ConfigError> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            ConfigError::new("", None, format!("cannot read the configuration: {e}"))
+                .in_source(&name)
+        })?;
+        let root = crate::config::yaml::parse(&text).map_err(|e| e.in_source(&name))?;
+        // A road profile's file is found next to the configuration that names it.
+        let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let mut study = resolve(root, &base).map_err(|e| e.in_source(&name))?;
+        study.source_name = name;
+        Ok(study)
+    }
+
+    /// Parses and validates YAML text; `source_name` labels its errors.
+    pub fn from_yaml(text: &str, source_name: &str) -> Result<Study, ConfigError> {
+        let root = crate::config::yaml::parse(text).map_err(|e| e.in_source(source_name))?;
+        Study::from_node(root, source_name)
+    }
+
+    /// Validates a parsed document.
+    pub fn from_node(root: Node, source_name: &str) -> Result<Study, ConfigError> {
+        let mut study = resolve(root, Path::new("")).map_err(|e| e.in_source(source_name))?;
+        study.source_name = source_name.to_owned();
+        Ok(study)
+    }
+
+    /// The swept keys, in file order.
+    pub fn axes(&self) -> &[Axis] {
+        &self.axes
+    }
+
+    /// The keys of the swept axes, in file order.
+    pub fn axis_keys(&self) -> Vec<&str> {
+        self.axes.iter().map(|a| a.key.as_str()).collect()
+    }
+
+    /// The shape of the sweep: one length per axis, the last axis fastest.
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    /// How many cases the sweep runs.
+    pub fn case_count(&self) -> usize {
+        self.grid.len()
+    }
+
+    /// Case `flat`, in sweep order (last axis fastest).
+    pub fn case(&self, flat: usize) -> Case {
+        self.build(flat)
+            .expect("every case was built and validated when the study was loaded")
+    }
+
+    /// Cases `range` (within `0..case_count()`) as a sweep's source, numbered from 0, each built
+    /// when the sweep reaches it.
+    pub fn cases(&self, range: Range<usize>) -> CaseRange<'_> {
+        CaseRange { study: self, range }
+    }
+
+    /// Case 0 (the only one of a study that sweeps nothing).
+    pub fn first_case(&self) -> &Case {
+        &self.first
+    }
+
+    /// Whether any case asks for the ISO 2631-1 metrics (`metrics.iso2631`).
+    pub fn has_comfort(&self) -> bool {
+        self.comfort
+    }
+
+    /// Builds and validates case `flat`; an error names the key and, in a sweep, the case.
+    fn build(&self, flat: usize) -> Result<Case, ConfigError> {
+        let index = self.grid.unravel(flat);
+        let document = substitute(&self.document, &self.axes, &index);
+        let case = deserialize_case(&document, &self.profiles).and_then(|case| {
+            case.validate().map_err(|e| core_error(&document, e))?;
+            Ok(case)
+        });
+        case.map_err(|mut e| {
+            if !self.axes.is_empty() {
+                let which: Vec<String> = self
+                    .axes
+                    .iter()
+                    .zip(&index)
+                    .map(|(a, &i)| format!("{} = {}", a.key, a.labels[i]))
+                    .collect();
+                e.message = format!(
+                    "{} (in case {} of {}: {})",
+                    e.message,
+                    flat + 1,
+                    self.grid.len(),
+                    which.join(", ")
+                );
+            }
+            e
+        })
+    }
+
+    /// The battery position of case `flat`: its swept value, read off the axis without building
+    /// the case when the position is swept.
+    pub fn battery_position_m(&self, flat: usize) -> f64 {
+        let swept = self.axis(crate::keys::POSITION_KEY).and_then(|axis| {
+            match self.axes[axis].values[self.grid.unravel(flat)[axis]].value {
+                Value::Float(x) => Some(x),
+                Value::Int(i) => Some(i as f64),
+                _ => None,
+            }
+        });
+        swept.unwrap_or_else(|| self.case(flat).vehicle.battery.position_m)
+    }
+
+    /// The labels of case `flat`, one per axis.
+    pub fn labels(&self, flat: usize) -> Vec<&str> {
+        self.grid
+            .unravel(flat)
+            .iter()
+            .zip(&self.axes)
+            .map(|(&i, axis)| axis.labels[i].as_str())
+            .collect()
+    }
+
+    /// The index of the axis with column name `key`, if that key is swept.
+    pub fn axis(&self, key: &str) -> Option<usize> {
+        self.axes.iter().position(|a| a.key == key)
+    }
+
+    /// The resolved configuration: the first case with every default filled in, each swept key
+    /// replaced by the list of its resolved values.
+    pub fn resolved(&self) -> serde_json::Value {
+        let mut resolved = serde_json::to_value(&self.first).unwrap_or_default();
+        for (a, axis) in self.axes.iter().enumerate() {
+            let values: Vec<serde_json::Value> = (0..axis.values.len())
+                .map(|i| {
+                    let mut index = vec![0; self.axes.len()];
+                    index[a] = i;
+                    let case = serde_json::to_value(self.case(self.grid.ravel(&index)))
+                        .unwrap_or_default();
+                    json_at(&case, &axis.path).cloned().unwrap_or_default()
+                })
+                .collect();
+            if let Some(slot) = json_at_mut(&mut resolved, &axis.path) {
+                *slot = serde_json::Value::Array(values);
+            }
+        }
+        if let serde_json::Value::Object(map) = &mut resolved {
+            map.insert(
+                "output".into(),
+                serde_json::to_value(&self.output).unwrap_or_default(),
+            );
+        }
+        resolved
+    }
+}
+
+fn json_at<'a>(value: &'a serde_json::Value, path: &[String]) -> Option<&'a serde_json::Value> {
+    path.iter().try_fold(value, |v, k| v.get(k))
+}
+
+fn json_at_mut<'a>(
+    value: &'a mut serde_json::Value,
+    path: &[String],
+) -> Option<&'a mut serde_json::Value> {
+    path.iter().try_fold(value, |v, k| v.get_mut(k))
+}
+
+/// `base` is the folder relative file names (road profiles) are taken from.
+fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
+    let Value::Map(entries) = &root.value else {
+        return Err(ConfigError::new(
+            "",
+            root.location,
+            format!(
+                "a configuration is a mapping of keys ({}), not {}",
+                TOP_LEVEL_KEYS.join(", "),
+                root.kind()
+            ),
+        ));
+    };
+    for (key, _) in entries {
+        if !TOP_LEVEL_KEYS.contains(&key.name.as_str()) {
+            return Err(unknown_key(&key.name, key.location, "", &TOP_LEVEL_KEYS));
+        }
+    }
+    reject_non_finite(&root, &mut Vec::new())?;
+    let output = match root.get("output") {
+        None => Output::default(),
+        Some(node) => parse_output(node)?,
+    };
+    let axes = find_axes(&root, &["output"])?;
+    let grid = Grid::new(axes.iter().map(|a| a.values.len()).collect());
+    let mut document = root;
+    document.take("output");
+    let mut study = Study {
+        source_name: String::new(),
+        axes,
+        grid,
+        output,
+        document,
+        profiles: Profiles::new(base),
+        first: Case::default(),
+        comfort: false,
+    };
+    // Every case is built and validated now, so that a bad one is reported before anything runs —
+    // in parallel, the error reported being the first in sweep order whatever the threads; only
+    // the first case is kept.
+    study.first = study.build(0)?;
+    let comfort = AtomicBool::new(study.first.metrics.iso2631);
+    let first_error = (1..study.grid.len())
+        .into_par_iter()
+        .find_map_first(|flat| match study.build(flat) {
+            Ok(case) => {
+                if case.metrics.iso2631 {
+                    comfort.store(true, Ordering::Relaxed);
+                }
+                None
+            }
+            Err(e) => Some(e),
+        });
+    if let Some(e) = first_error {
+        return Err(e);
+    }
+    study.comfort = comfort.into_inner();
+    Ok(study)
+}
+
+impl CaseSource for Study {
+    fn count(&self) -> usize {
+        self.case_count()
+    }
+
+    fn case(&self, i: usize) -> Case {
+        Study::case(self, i)
+    }
+}
+
+/// Some consecutive cases of a study ([`Study::cases`]).
+#[derive(Clone, Debug)]
+pub struct CaseRange<'a> {
+    study: &'a Study,
+    range: Range<usize>,
+}
+
+impl CaseSource for CaseRange<'_> {
+    fn count(&self) -> usize {
+        self.range.len()
+    }
+
+    fn case(&self, i: usize) -> Case {
+        self.study.case(self.range.start + i)
+    }
+}
+
+fn reject_non_finite(node: &Node, path: &mut Vec<String>) -> Result<(), ConfigError> {
+    match &node.value {
+        Value::Float(f) if !f.is_finite() => Err(ConfigError::new(
+            path.join("."),
+            node.location,
+            format!("{f} is not a finite number; give a finite value"),
+        )),
+        Value::Seq(items) => items
+            .iter()
+            .try_for_each(|item| reject_non_finite(item, path)),
+        Value::Map(entries) => entries.iter().try_for_each(|(k, v)| {
+            path.push(k.name.clone());
+            let result = reject_non_finite(v, path);
+            path.pop();
+            result
+        }),
+        _ => Ok(()),
+    }
+}
+
+fn parse_output(node: &Node) -> Result<Output, ConfigError> {
+    if let Value::Map(entries) = &node.value {
+        for (k, v) in entries {
+            if matches!(v.value, Value::Seq(_)) {
+                return Err(ConfigError::new(
+                    format!("output.{}", k.name),
+                    v.location,
+                    "output settings cannot be swept; give a single value",
+                ));
+            }
+        }
+    }
+    deserialize_at(node, "output")
+}

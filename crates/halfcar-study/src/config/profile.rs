@@ -1,0 +1,70 @@
+//! Reading a measured road profile: a CSV of `x_m,height_m` rows.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+use halfcar_core::profile_road::Stations;
+
+/// The stations of the CSV at `path` (named `shown` in messages), or what is wrong with it.
+pub fn read(path: &Path, shown: &str) -> Result<Stations, String> {
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_path(path)
+        .map_err(|e| format!("cannot read the road profile {shown}: {e}"))?;
+    let headers = reader
+        .headers()
+        .map_err(|e| format!("{shown}: {e}"))?
+        .iter()
+        .map(str::to_owned)
+        .collect::<Vec<_>>();
+    if headers != ["x_m", "height_m"] {
+        return Err(format!(
+            "{shown}: the header must be `x_m,height_m`, not `{}`",
+            headers.join(",")
+        ));
+    }
+    let mut rows = Vec::new();
+    for (i, record) in reader.records().enumerate() {
+        let record = record.map_err(|e| format!("{shown}, data row {}: {e}", i + 1))?;
+        let number = |k: usize| -> Result<f64, String> {
+            let text = record.get(k).unwrap_or("");
+            text.parse::<f64>()
+                .map_err(|_| format!("{shown}, data row {}: `{text}` is not a number", i + 1))
+        };
+        rows.push((number(0)?, number(1)?));
+    }
+    Stations::new(shown, &rows).map_err(|e| e.to_string())
+}
+
+/// Measured road profiles by file name, read on first use and shared by every case (and every
+/// clone of the study) that names them.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Profiles {
+    /// The folder relative file names are taken from.
+    base: PathBuf,
+    read: Arc<Mutex<BTreeMap<String, Arc<Stations>>>>,
+}
+
+impl Profiles {
+    /// No profile read yet; relative file names are taken from `base`.
+    pub(crate) fn new(base: &Path) -> Self {
+        Self {
+            base: base.to_path_buf(),
+            read: Arc::default(),
+        }
+    }
+
+    pub(crate) fn stations(&self, file: &str) -> Result<Arc<Stations>, String> {
+        let mut cache = self
+            .read
+            .lock()
+            .map_err(|_| "a profile reader panicked".to_owned())?;
+        if let Some(stations) = cache.get(file) {
+            return Ok(Arc::clone(stations));
+        }
+        let stations = Arc::new(read(&self.base.join(file), file)?);
+        cache.insert(file.to_owned(), Arc::clone(&stations));
+        Ok(stations)
+    }
+}

@@ -1,0 +1,79 @@
+//! The `road:` mapping: its `kind` chooses the road, the other keys are that kind's.
+
+use halfcar_core::{ProfileRoad, Road};
+
+use crate::config::deserialize::deserialize_at;
+use crate::config::error::ConfigError;
+use crate::config::node::{Node, Value};
+use crate::config::profile::Profiles;
+use crate::config::suggest::nearest;
+
+/// The road kinds a configuration may name (`road.kind`).
+pub const ROAD_KINDS: [&str; 4] = ["sine_squared", "sine", "iso8608", "profile"];
+
+/// A road mapping: `kind` (default `sine_squared`) chooses the profile; the other keys are that
+/// profile's. Parsed here rather than by serde's tagged enum so that errors keep their key path.
+pub(crate) fn parse_road(node: &Node, profiles: &Profiles) -> Result<Road, ConfigError> {
+    let mut rest = node.clone();
+    if !matches!(rest.value, Value::Map(_)) {
+        return Err(ConfigError::new(
+            "road",
+            node.location,
+            format!(
+                "a road is a mapping with `kind` and its parameters, not {}",
+                node.kind()
+            ),
+        ));
+    }
+    let kind = match rest.take("kind") {
+        None => "sine_squared".to_owned(),
+        Some(Node {
+            value: Value::Str(s),
+            ..
+        }) => s,
+        Some(other) => {
+            return Err(ConfigError::new(
+                "road.kind",
+                other.location,
+                format!(
+                    "the road kind is a name ({}), not {}",
+                    ROAD_KINDS.join(", "),
+                    other.kind()
+                ),
+            ))
+        }
+    };
+    match kind.as_str() {
+        "sine_squared" => Ok(Road::SineSquared(deserialize_at(&rest, "road")?)),
+        "sine" => Ok(Road::Sine(deserialize_at(&rest, "road")?)),
+        "iso8608" => Ok(Road::Iso8608(deserialize_at(&rest, "road")?)),
+        "profile" => {
+            let mut road: ProfileRoad = deserialize_at(&rest, "road")?;
+            let at = node.get("file").and_then(|f| f.location).or(node.location);
+            if road.file.is_empty() {
+                return Err(ConfigError::new(
+                    "road.file",
+                    at,
+                    "a profile road needs `file`: a CSV of `x_m,height_m` rows",
+                ));
+            }
+            road.stations = profiles
+                .stations(&road.file)
+                .map_err(|message| ConfigError::new("road.file", at, message))?;
+            Ok(Road::Profile(road))
+        }
+        other => {
+            let hint = nearest(other, ROAD_KINDS)
+                .map(|n| format!(" (did you mean `{n}`?)"))
+                .unwrap_or_default();
+            Err(ConfigError::new(
+                "road.kind",
+                node.get("kind").and_then(|k| k.location),
+                format!(
+                    "unknown road kind `{other}`{hint}; valid: {}",
+                    ROAD_KINDS.join(", ")
+                ),
+            ))
+        }
+    }
+}

@@ -1,0 +1,77 @@
+//! What a whole sweep adds up to, computed once per run from each case's seat-acceleration RMS:
+//! the refined optimum of every scenario, `optimum.csv` and `position_mean.csv`.
+
+use crate::config::Study;
+use crate::refine::{refine, Refined};
+use crate::table::{optimum, position_mean, Table};
+
+/// The reductions of a run.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Summary {
+    /// The refined optimum of each optimum line (when `output.refine_optimum` and the position is
+    /// swept).
+    pub refined: Option<Vec<Option<Refined>>>,
+    /// `optimum.csv`, when the battery position is swept.
+    pub optimum: Option<Table>,
+    /// `position_mean.csv`, when the battery position and the speed are swept.
+    pub position_mean: Option<Table>,
+}
+
+/// One best battery position of [`Summary::best_positions`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct BestPosition {
+    /// The scenario: `key = value` for each other swept key.
+    pub scenario: Vec<(String, String)>,
+    /// The best position, m: refined when the refinement ran, else the grid's.
+    pub position_m: f64,
+    /// Its seat-acceleration RMS, m/s².
+    pub rms_m_s2: f64,
+}
+
+impl Summary {
+    /// Reduces `rms` (one value per case of `study`, `None` where the case failed); the refinement
+    /// runs on `threads` workers (all cores for `None`).
+    pub fn of(study: &Study, rms: &[Option<f64>], threads: Option<usize>) -> Summary {
+        let refined = study
+            .output
+            .refine_optimum
+            .then(|| refine(study, rms, threads));
+        Summary {
+            optimum: optimum(study, rms, refined.as_deref()),
+            position_mean: position_mean(study, rms),
+            refined,
+        }
+    }
+
+    /// The best battery position of every scenario of `optimum.csv` that has one.
+    pub fn best_positions(&self) -> Vec<BestPosition> {
+        let Some(table) = &self.optimum else {
+            return Vec::new();
+        };
+        let at = |name: &str| table.columns.iter().position(|c| c == name);
+        let (Some(grid), Some(grid_rms)) = (at("battery_opt_m"), at("seat_acc_rms_min_m_s2"))
+        else {
+            return Vec::new();
+        };
+        let refined = at("battery_opt_refined_m").zip(at("seat_acc_rms_refined_m_s2"));
+        table
+            .rows
+            .iter()
+            .filter_map(|row| {
+                let (position, rms) = refined
+                    .and_then(|(p, r)| Some((row[p].as_f64()?, row[r].as_f64()?)))
+                    .or_else(|| Some((row[grid].as_f64()?, row[grid_rms].as_f64()?)))?;
+                let scenario = table.columns[..grid]
+                    .iter()
+                    .zip(row)
+                    .map(|(c, v)| (c.clone(), v.to_text()))
+                    .collect();
+                Some(BestPosition {
+                    scenario,
+                    position_m: position,
+                    rms_m_s2: rms,
+                })
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,166 @@
+//! The one watched sweep both front ends run: the cases of a study on a pool of worker threads,
+//! each case's `results.csv` row handed on in case order, the caller's poll called on its own
+//! thread in between (progress, checkpoints, signal checks), and cancellation honoured between
+//! units of work.
+
+use std::collections::BTreeMap;
+use std::ops::Range;
+use std::sync::Mutex;
+use std::time::Duration;
+
+use halfcar_core::sweep::{for_each_controlled, Control};
+use halfcar_core::{simulate_with_history, History};
+
+use crate::config::Study;
+use crate::failure::CaseFailure;
+use crate::table::{result_row, Cell};
+
+/// How often the calling thread looks at the sweep: progress, rows to hand on, the caller's poll.
+pub const POLL: Duration = Duration::from_millis(10);
+
+/// A finished case: its index in sweep order, its `results.csv` row, and its failure if it failed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Finished {
+    /// Its index in sweep order.
+    pub case: usize,
+    /// Its row of `results.csv`.
+    pub row: Vec<Cell>,
+    /// Why it failed, if it did.
+    pub failure: Option<CaseFailure>,
+}
+
+/// The worker threads could not be started.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot start {threads} worker threads: {reason}")]
+pub struct NoWorkers {
+    /// The threads asked for (0: one per core).
+    pub threads: usize,
+    /// What the system said.
+    pub reason: String,
+}
+
+impl From<NoWorkers> for std::io::Error {
+    fn from(e: NoWorkers) -> Self {
+        std::io::Error::other(e)
+    }
+}
+
+/// What watches a sweep, on the thread that called [`sweep`].
+pub struct Watch<'a, E> {
+    /// Called about every [`POLL`] with (cases done, cases of the range), and once more at the
+    /// end; an error cancels the sweep and is returned once the running units have finished.
+    pub poll: &'a mut dyn FnMut(usize, usize) -> Result<(), E>,
+    /// Called with every finished case, in case order; an error stops the sweep likewise.
+    pub sink: &'a mut dyn FnMut(Finished) -> Result<(), E>,
+}
+
+/// How a sweep ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Swept {
+    /// How many cases of the range were handed to the sink: always the first ones.
+    pub done: usize,
+    /// Worker threads used.
+    pub threads: usize,
+}
+
+/// A pool of `threads` workers (one per core for `None`).
+pub fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, NoWorkers> {
+    let threads = threads.unwrap_or(0);
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| NoWorkers {
+            threads,
+            reason: e.to_string(),
+        })
+}
+
+/// Runs cases `range` of `study` on `threads` workers. Each case's row reaches `watch.sink` in case
+/// order as soon as every earlier case has finished; cancelling `control` (or an error from the
+/// watch) starts no further unit, and the cases handed on are then the first ones of the range.
+/// Rows finished ahead of an earlier case still running wait in memory: units start in order, so
+/// they are at most what the other workers finish meanwhile, whatever the number of cases.
+pub fn sweep<E>(
+    study: &Study,
+    range: Range<usize>,
+    threads: Option<usize>,
+    control: &Control,
+    watch: Watch<'_, E>,
+) -> Result<Swept, E>
+where
+    E: From<NoWorkers>,
+{
+    let pool = pool(threads)?;
+    let threads = pool.current_num_threads();
+    let from = range.start;
+    let total = range.len();
+    let cases = study.cases(range);
+    let finished: Mutex<Vec<Finished>> = Mutex::new(Vec::new());
+    let mut waiting: BTreeMap<usize, Finished> = BTreeMap::new();
+    let mut handed = 0;
+    let mut outcome = Ok(());
+    std::thread::scope(|scope| {
+        let worker = scope.spawn(|| {
+            pool.install(|| {
+                for_each_controlled(&cases, control, |k, result| {
+                    let case = from + k;
+                    let done = Finished {
+                        case,
+                        row: result_row(study, case, &result),
+                        failure: result.as_ref().err().map(|e| CaseFailure::new(case, e)),
+                    };
+                    if let Ok(mut list) = finished.lock() {
+                        list.push(done);
+                    }
+                })
+            })
+        });
+        loop {
+            let ended = worker.is_finished();
+            let drained = finished
+                .lock()
+                .map(|mut list| std::mem::take(&mut *list))
+                .unwrap_or_default();
+            waiting.extend(drained.into_iter().map(|f| (f.case, f)));
+            while outcome.is_ok() {
+                let Some(next) = waiting.remove(&(from + handed)) else {
+                    break;
+                };
+                outcome = (watch.sink)(next);
+                handed += 1;
+            }
+            if outcome.is_ok() {
+                outcome = (watch.poll)(handed, total);
+            }
+            if outcome.is_err() {
+                control.cancel();
+            }
+            if ended {
+                break;
+            }
+            std::thread::sleep(POLL);
+        }
+        // The worker has finished: joining only collects it.
+        let _ = worker.join();
+    });
+    outcome.map(|()| Swept {
+        done: handed,
+        threads,
+    })
+}
+
+/// The single case of a study that asked for its time history (`output.time_history`), simulated
+/// with it: its row, and the history when the case did not fail.
+pub fn single_with_history(study: &Study) -> (Finished, Option<History>) {
+    let result = simulate_with_history(study.first_case());
+    let (result, history) = match result {
+        Ok((outcome, history)) => (Ok(outcome), Some(history)),
+        Err(e) => (Err(e), None),
+    };
+    let finished = Finished {
+        case: 0,
+        row: result_row(study, 0, &result),
+        failure: result.as_ref().err().map(|e| CaseFailure::new(0, e)),
+    };
+    (finished, history)
+}

@@ -1,0 +1,88 @@
+//! The tables halfcar reports — one row per case, the optimum per scenario, the mean over speeds,
+//! the modes, a time history — built once, then written as CSV by the command line or handed to
+//! pandas by Python.
+
+mod history;
+mod modes;
+mod optimum;
+mod position_mean;
+mod results;
+
+pub use history::{history, HISTORY_ROAD_COLUMNS};
+pub use modes::{modes, MODE_COLUMNS};
+pub use optimum::optimum;
+pub use position_mean::position_mean;
+pub use results::{result_row, results, results_columns, COMFORT_COLUMNS, METRIC_COLUMNS};
+
+use crate::config::node::Value;
+use crate::config::Study;
+use crate::keys::SEAT_OFFSET_KEY;
+
+/// One value of a table.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Cell {
+    /// No value (a metric of a failed case).
+    Empty,
+    /// Text.
+    Text(String),
+    /// A real number.
+    Number(f64),
+    /// A whole number.
+    Integer(i64),
+    /// true / false.
+    Bool(bool),
+}
+
+impl Cell {
+    /// The cell as CSV text: numbers in their shortest exact form, so a file round-trips bit for bit.
+    pub fn to_text(&self) -> String {
+        match self {
+            Cell::Empty => String::new(),
+            Cell::Text(s) => s.clone(),
+            Cell::Number(x) => x.to_string(),
+            Cell::Integer(i) => i.to_string(),
+            Cell::Bool(b) => b.to_string(),
+        }
+    }
+
+    /// The cell as a number, if it is one.
+    pub fn as_f64(&self) -> Option<f64> {
+        match self {
+            Cell::Number(x) => Some(*x),
+            Cell::Integer(i) => Some(*i as f64),
+            _ => None,
+        }
+    }
+}
+
+/// Named columns and rows of cells.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Table {
+    /// Column names.
+    pub columns: Vec<String>,
+    /// Rows, each as long as `columns`.
+    pub rows: Vec<Vec<Cell>>,
+}
+
+pub(crate) fn with_comfort(study: &Study) -> bool {
+    study.has_comfort()
+}
+
+pub(crate) fn axis_cell(study: &Study, axis: usize, index: usize) -> Cell {
+    let node = &study.axes()[axis].values[index];
+    match &node.value {
+        Value::Int(i) => Cell::Integer(*i),
+        Value::Float(f) => Cell::Number(*f),
+        Value::Bool(b) => Cell::Bool(*b),
+        _ => Cell::Text(study.axes()[axis].labels[index].clone()),
+    }
+}
+
+/// The seat-offset column, present when the mode is not swept (every output says which was used).
+pub(crate) fn seat_offset_column(study: &Study) -> bool {
+    study.axis(SEAT_OFFSET_KEY).is_none()
+}
+
+pub(crate) fn seat_offset_cell(study: &Study) -> Cell {
+    Cell::Text(study.first_case().model.seat_offset.as_str().to_owned())
+}

@@ -1,0 +1,69 @@
+//! `optimum.csv`: the best battery position of every scenario.
+
+use halfcar_core::grid::argmin;
+
+use crate::config::Study;
+use crate::keys::POSITION_KEY;
+use crate::refine::Refined;
+use crate::table::{axis_cell, seat_offset_cell, seat_offset_column, Cell, Table};
+
+/// `optimum.csv` when the battery position is swept: for every combination of the other swept keys
+/// (in sweep order), the position with the lowest seat-acceleration RMS. Failed cases never win;
+/// `failed_cases` counts them.
+/// `rms` holds one value per case, `None` where the case failed; `refined`, when given, the
+/// continuous optimum of each line (`battery_opt_refined_m`, `seat_acc_rms_refined_m_s2`).
+pub fn optimum(
+    study: &Study,
+    rms: &[Option<f64>],
+    refined: Option<&[Option<Refined>]>,
+) -> Option<Table> {
+    let position = study.axis(POSITION_KEY)?;
+    let others: Vec<usize> = (0..study.axes().len()).filter(|&a| a != position).collect();
+    let mut columns: Vec<String> = others
+        .iter()
+        .map(|&a| study.axes()[a].key.clone())
+        .collect();
+    columns.extend(["battery_opt_m", "seat_acc_rms_min_m_s2", "failed_cases"].map(String::from));
+    if refined.is_some() {
+        columns.extend(["battery_opt_refined_m", "seat_acc_rms_refined_m_s2"].map(String::from));
+    }
+    let with_seat = seat_offset_column(study);
+    if with_seat {
+        columns.push("seat_offset".into());
+    }
+    let rows = study
+        .grid()
+        .lines_along(position)
+        .iter()
+        .enumerate()
+        .map(|(k, line)| {
+            let index = study.grid().unravel(line[0]);
+            let mut row: Vec<Cell> = others
+                .iter()
+                .map(|&a| axis_cell(study, a, index[a]))
+                .collect();
+            let values: Vec<Option<f64>> = line.iter().map(|&i| rms[i]).collect();
+            match argmin(&values) {
+                Some((best, min)) => {
+                    row.push(Cell::Number(study.battery_position_m(line[best])));
+                    row.push(Cell::Number(min));
+                }
+                None => row.extend([Cell::Empty, Cell::Empty]),
+            }
+            row.push(Cell::Integer(
+                values.iter().filter(|v| v.is_none()).count() as i64
+            ));
+            if let Some(refined) = refined {
+                match refined.get(k).copied().flatten() {
+                    Some(r) => row.extend([Cell::Number(r.position_m), Cell::Number(r.rms_m_s2)]),
+                    None => row.extend([Cell::Empty, Cell::Empty]),
+                }
+            }
+            if with_seat {
+                row.push(seat_offset_cell(study));
+            }
+            row
+        })
+        .collect();
+    Some(Table { columns, rows })
+}

@@ -1,0 +1,119 @@
+//! `results.csv`: one row per case.
+
+use halfcar_core::{Error as CoreError, Outcome};
+
+use crate::config::Study;
+use crate::keys::METHOD_KEY;
+use crate::table::{axis_cell, seat_offset_cell, seat_offset_column, with_comfort, Cell, Table};
+
+/// The metric columns of `results.csv`, after `status`.
+pub const METRIC_COLUMNS: [&str; 14] = [
+    "seat_acc_rms_m_s2",
+    "seat_acc_peak_m_s2",
+    "body_pitch_acc_rms_rad_s2",
+    "front_suspension_travel_max_m",
+    "rear_suspension_travel_max_m",
+    "front_tire_load_rms_ratio",
+    "rear_tire_load_rms_ratio",
+    "front_tire_lift_off_s",
+    "rear_tire_lift_off_s",
+    "l_cg_m",
+    "pitch_inertia_kg_m2",
+    "seat_arm_m",
+    "solver_steps",
+    "rhs_evals",
+];
+
+/// The ISO 2631-1 columns, present when any case asks for them (`metrics.iso2631`).
+pub const COMFORT_COLUMNS: [&str; 5] = [
+    "seat_acc_wk_rms_m_s2",
+    "seat_vdv_m_s1_75",
+    "seat_mtvv_m_s2",
+    "seat_crest_factor",
+    "comfort",
+];
+
+/// The column names of `results.csv`.
+pub fn results_columns(study: &Study) -> Vec<String> {
+    results(study, 0, &[]).columns
+}
+
+/// `results.csv`: one row per case in sweep order — the swept keys, `status`, the metrics, and the
+/// seat-offset mode and method when those are not swept. `outcomes` are those of the cases from
+/// flat index `first` on (a whole sweep, or one chunk of it).
+pub fn results(study: &Study, first: usize, outcomes: &[Result<Outcome, CoreError>]) -> Table {
+    let mut columns: Vec<String> = study.axes().iter().map(|a| a.key.clone()).collect();
+    columns.push("status".into());
+    columns.extend(METRIC_COLUMNS.iter().map(|c| c.to_string()));
+    if with_comfort(study) {
+        columns.extend(COMFORT_COLUMNS.iter().map(|c| c.to_string()));
+    }
+    let with_seat = seat_offset_column(study);
+    let with_method = study.axis(METHOD_KEY).is_none();
+    if with_seat {
+        columns.push("seat_offset".into());
+    }
+    if with_method {
+        columns.push("method".into());
+    }
+    let rows = outcomes
+        .iter()
+        .enumerate()
+        .map(|(k, outcome)| result_row(study, first + k, outcome))
+        .collect();
+    Table { columns, rows }
+}
+
+/// The `results.csv` row of case `flat`.
+pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreError>) -> Vec<Cell> {
+    let index = study.grid().unravel(flat);
+    let mut row: Vec<Cell> = (0..study.axes().len())
+        .map(|a| axis_cell(study, a, index[a]))
+        .collect();
+    match outcome {
+        Ok(o) => {
+            row.push(Cell::Text("ok".into()));
+            let c = &o.metrics.chassis;
+            row.extend([
+                Cell::Number(o.metrics.seat_acc_rms_m_s2),
+                Cell::Number(o.metrics.seat_acc_peak_m_s2),
+                Cell::Number(c.body_pitch_acc_rms_rad_s2),
+                Cell::Number(c.front_suspension_travel_max_m),
+                Cell::Number(c.rear_suspension_travel_max_m),
+                Cell::Number(c.front_tire_load_rms_ratio),
+                Cell::Number(c.rear_tire_load_rms_ratio),
+                Cell::Number(c.front_tire_lift_off_s),
+                Cell::Number(c.rear_tire_lift_off_s),
+                Cell::Number(o.body.cg_m),
+                Cell::Number(o.body.pitch_inertia_kg_m2),
+                Cell::Number(o.seat_arm_m),
+                Cell::Integer(o.stats.steps as i64),
+                Cell::Integer(o.stats.rhs_evals as i64),
+            ]);
+        }
+        Err(e) => {
+            row.push(Cell::Text(e.status().as_str().into()));
+            row.extend(METRIC_COLUMNS.iter().map(|_| Cell::Empty));
+        }
+    }
+    if with_comfort(study) {
+        match outcome.as_ref().ok().and_then(|o| o.metrics.comfort) {
+            Some(c) => row.extend([
+                Cell::Number(c.wk_rms_m_s2),
+                Cell::Number(c.vdv_m_s1_75),
+                Cell::Number(c.mtvv_m_s2),
+                Cell::Number(c.crest_factor),
+                Cell::Text(c.comfort().into()),
+            ]),
+            None => row.extend(COMFORT_COLUMNS.iter().map(|_| Cell::Empty)),
+        }
+    }
+    if seat_offset_column(study) {
+        row.push(seat_offset_cell(study));
+    }
+    // Present only when not swept, so every case has the first one's method.
+    if study.axis(METHOD_KEY).is_none() {
+        row.push(Cell::Text(study.first_case().solver.method.as_str().into()));
+    }
+    row
+}
