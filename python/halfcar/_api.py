@@ -15,6 +15,10 @@ from ._load import Config, load
 
 Progress = Callable[[int, int], object]
 
+# The column names come from the Rust tables, so that they are typed once.
+COLUMNS: Dict[str, Any] = _halfcar.column_names()
+RMS: str = COLUMNS["metrics"][0]
+
 
 @dataclass
 class Failure:
@@ -54,7 +58,7 @@ def _results(
     threads: Optional[int] = None,
 ) -> Results:
     cases = _frame(columns)
-    rms = np.asarray(cases["seat_acc_rms_m_s2"], dtype=float).tolist()
+    rms = np.ascontiguousarray(cases[RMS], dtype=float)
     reduced = study.reductions(rms, threads)
     return Results(
         cases=cases,
@@ -121,7 +125,7 @@ class Simulation:
     @property
     def seat_acc_rms_m_s2(self) -> float:
         """The ride-comfort figure: RMS of the seat acceleration, m/s²."""
-        return self.metrics["seat_acc_rms_m_s2"]
+        return self.metrics[RMS]
 
     def to_pandas(self) -> pd.DataFrame:
         """The history with the columns of ``history.csv``."""
@@ -130,10 +134,9 @@ class Simulation:
             data[name] = self.states[:, j]
         for j, name in enumerate(self.acceleration_names):
             data[name] = self.accelerations[:, j]
-        data["u_front_m"] = self.road_front
-        data["u_rear_m"] = self.road_rear
-        data["u_front_rate_m_s"] = self.road_front_rate
-        data["u_rear_rate_m_s"] = self.road_rear_rate
+        road = (self.road_front, self.road_rear, self.road_front_rate, self.road_rear_rate)
+        for name, values in zip(COLUMNS["history_road"], road):
+            data[name] = values
         return pd.DataFrame(data)
 
 
@@ -158,8 +161,7 @@ def simulate(config: Config) -> Simulation:
 def equilibrium(config: Config) -> Dict[str, Any]:
     """The static equilibrium of the single case of ``config``, with the keys of
     ``halfcar equilibrium --json``."""
-    result: Dict[str, Any] = json.loads(load(config).equilibrium_json())
-    return result
+    return dict(load(config).equilibrium().items())
 
 
 def road_profile(config: Config) -> "tuple[np.ndarray, np.ndarray]":

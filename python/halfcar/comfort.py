@@ -20,10 +20,10 @@ from . import _halfcar
 
 def weighting_wk(signal: npt.ArrayLike, fs: float) -> npt.NDArray[np.float64]:
     """The Wk-weighted signal of ``signal`` (m/s²) sampled at ``fs`` Hz."""
-    return _halfcar.weighting_wk(np.asarray(signal, dtype=float).tolist(), float(fs))
+    return _halfcar.weighting_wk(np.ascontiguousarray(signal, dtype=float), float(fs))
 
 
 def metrics(signal: npt.ArrayLike, fs: float) -> Dict[str, Any]:
     """``wk_rms_m_s2`` (a_w), ``vdv_m_s1_75``, ``mtvv_m_s2``, ``crest_factor`` and the ISO 2631-1
     Annex C ``comfort`` label of ``signal`` (m/s², unweighted) sampled at ``fs`` Hz."""
-    return _halfcar.comfort_metrics(np.asarray(signal, dtype=float).tolist(), float(fs))
+    return _halfcar.comfort_metrics(np.ascontiguousarray(signal, dtype=float), float(fs))

@@ -10,11 +10,10 @@ from typing import Any, List, Optional
 import numpy as np
 import pandas as pd
 
-from ._api import Results, Simulation
+from ._api import COLUMNS, RMS, Results, Simulation
 
-POSITION = "vehicle.battery.position_m"
-SPEED = "speed_kmh"
-RMS = "seat_acc_rms_m_s2"
+POSITION: str = COLUMNS["keys"]["position"]
+SPEED: str = COLUMNS["keys"]["speed"]
 
 
 def _figure(panels: int, width: float = 6.4, height: float = 4.0) -> Any:

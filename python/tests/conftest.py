@@ -21,13 +21,17 @@ speed_kmh: [30, 60]
 
 @pytest.fixture(scope="session")
 def halfcar_bin() -> pathlib.Path:
-    """The `halfcar` binary (built once with cargo if need be)."""
+    """The `halfcar` binary: built once with cargo, in the profile HALFCAR_CARGO_PROFILE names
+    (the test script's `quick-release`; `release` by default)."""
+    profile = os.environ.get("HALFCAR_CARGO_PROFILE", "release")
     subprocess.run(
-        ["cargo", "build", "--release", "--quiet", "-p", "halfcar-cli"], cwd=ROOT, check=True
+        ["cargo", "build", "--profile", profile, "--quiet", "-p", "halfcar-cli"],
+        cwd=ROOT,
+        check=True,
     )
     # Where cargo put it: CARGO_TARGET_DIR when set (relative to the checkout), else target/.
     target = ROOT / os.environ.get("CARGO_TARGET_DIR", "target")
-    path = target / "release" / "halfcar"
+    path = target / profile / "halfcar"
     assert path.exists()
     return path
 

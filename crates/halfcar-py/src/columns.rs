@@ -2,12 +2,14 @@
 //! twice.
 
 use halfcar_core::model::dof;
+use halfcar_study::keys::{POSITION_KEY, SPEED_KEY};
 use halfcar_study::table::{COMFORT_COLUMNS, HISTORY_ROAD_COLUMNS, METRIC_COLUMNS, MODE_COLUMNS};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 /// `{group: [column, ...]}`: the metric and ISO 2631-1 columns of `results.csv`, the states,
-/// accelerations and road of `history.csv`, and the columns of `modes.csv` after the swept keys.
+/// accelerations and road of `history.csv`, the columns of `modes.csv` after the swept keys; and
+/// under `keys` the swept keys the reductions look for (`position`, `speed`).
 #[pyfunction]
 pub fn column_names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let out = PyDict::new(py);
@@ -22,5 +24,9 @@ pub fn column_names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     out.set_item("accelerations", dof::ACCELERATION_NAMES.to_vec())?;
     out.set_item("history_road", HISTORY_ROAD_COLUMNS.to_vec())?;
     out.set_item("modes", MODE_COLUMNS.to_vec())?;
+    let keys = PyDict::new(py);
+    keys.set_item("position", POSITION_KEY)?;
+    keys.set_item("speed", SPEED_KEY)?;
+    out.set_item("keys", keys)?;
     Ok(out)
 }
