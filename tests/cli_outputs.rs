@@ -1,0 +1,248 @@
+//! What a run draws and writes beyond results.csv: figures, modes, the refined optimum, measured
+//! profiles, shell completions.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use common::{halfcar, read_csv, run_quiet, run_with, write_config, SMALL_SWEEP};
+
+mod common;
+
+#[test]
+fn completions_are_printed_for_bash_zsh_and_fish() {
+    for shell in ["bash", "zsh", "fish"] {
+        halfcar()
+            .args(["completions", shell])
+            .assert()
+            .code(0)
+            .stdout(predicates::str::contains("halfcar"));
+    }
+}
+
+fn assert_svg(path: &Path) {
+    let text = fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    assert!(
+        text.starts_with("<svg") && text.trim_end().ends_with("</svg>"),
+        "{}",
+        path.display()
+    );
+    assert!(
+        text.contains("<text"),
+        "{} has no axis labels",
+        path.display()
+    );
+}
+
+#[test]
+fn a_position_sweep_draws_its_figures_and_figures_false_turns_them_off() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(tmp.path(), "small.yaml", SMALL_SWEEP);
+    let out = tmp.path().join("out");
+    run_quiet(&config, &out).code(0);
+    assert_svg(&out.join("rms_vs_position.svg"));
+    assert_svg(&out.join("optimum.svg"));
+    assert!(fs::read_to_string(out.join("rms_vs_position.svg"))
+        .unwrap()
+        .contains("battery position"));
+
+    let off = write_config(
+        tmp.path(),
+        "off.yaml",
+        &format!("{SMALL_SWEEP}output: {{figures: false}}\n"),
+    );
+    let out = tmp.path().join("off");
+    run_quiet(&off, &out).code(0);
+    assert!(!out.join("rms_vs_position.svg").exists());
+    assert!(out.join("results.csv").exists());
+}
+
+#[test]
+fn a_wavelength_sweep_draws_the_optimum_histogram_and_a_history_draws_history_svg() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "waves.yaml",
+        "road: {kind: sine, amplitude_m: 0.02, wavelength_m: [1, 5], length_m: 10}\n\
+         vehicle: {battery: {position_m: [0.5, 1.5]}}\nmodel: {motor_unbalance: false}\nsolver: {method: dopri5}\n",
+    );
+    let out = tmp.path().join("out");
+    run_quiet(&config, &out).code(0);
+    assert_svg(&out.join("optimum_histogram.svg"));
+    let single = write_config(
+        tmp.path(),
+        "one.yaml",
+        "road: {length_m: 2, obstacle_length_m: 2, count: 1}\noutput: {time_history: true}\n",
+    );
+    let out = tmp.path().join("one");
+    run_quiet(&single, &out).code(0);
+    assert_svg(&out.join("history.svg"));
+}
+
+#[test]
+fn an_output_directory_that_cannot_be_created_is_bad_input_and_nothing_runs() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(tmp.path(), "small.yaml", SMALL_SWEEP);
+    let blocker = tmp.path().join("a-file");
+    fs::write(&blocker, "not a directory").unwrap();
+    run_with(&[], &config, &blocker.join("out"))
+        .code(2)
+        .stderr(predicates::str::contains(
+            "`--out`: cannot write to the output directory",
+        ));
+}
+
+#[test]
+fn modes_json_lists_seven_underdamped_modes_sorted_by_frequency() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(tmp.path(), "one.yaml", "");
+    let assert = halfcar()
+        .args(["modes", "--json", "--config"])
+        .arg(&config)
+        .assert()
+        .code(0);
+    let json: serde_json::Value = serde_json::from_slice(&assert.get_output().stdout).unwrap();
+    let modes = json["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 7);
+    let f: Vec<f64> = modes
+        .iter()
+        .map(|m| m["frequency_hz"].as_f64().unwrap())
+        .collect();
+    assert!(f.windows(2).all(|w| w[0] <= w[1]));
+    assert!(
+        (f[0] - 1.4).abs() < 0.15 && (f[6] - 12.8).abs() < 0.3,
+        "{f:?}"
+    );
+    assert!(modes
+        .iter()
+        .all(|m| m["damping_ratio"].as_f64().unwrap() < 1.0));
+    assert!(modes.iter().any(|m| m["dominant"] == "body_heave"));
+}
+
+#[test]
+fn modes_of_a_position_sweep_are_written_to_modes_csv() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "sweep.yaml",
+        "vehicle: {battery: {position_m: [0, 1.5, 3]}}\n",
+    );
+    let out = tmp.path().join("out");
+    halfcar()
+        .args(["modes", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(0);
+    let rows = read_csv(&out.join("modes.csv"));
+    assert_eq!(&rows[0][0], "vehicle.battery.position_m");
+    assert_eq!(rows.len(), 1 + 3 * 7);
+}
+
+#[test]
+fn the_refined_optimum_lies_between_the_grid_neighbours_and_is_no_worse() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "humps30.yaml",
+        "vehicle: {battery: {position_m: [0.7, 0.9, 1.1, 1.3, 1.5, 1.7]}}\nspeed_kmh: 30\n",
+    );
+    let out = tmp.path().join("out");
+    run_quiet(&config, &out).code(0);
+    let rows = read_csv(&out.join("optimum.csv"));
+    let column = |name: &str| rows[0].iter().position(|c| c == name).unwrap();
+    let grid: f64 = rows[1][column("battery_opt_m")].parse().unwrap();
+    let grid_rms: f64 = rows[1][column("seat_acc_rms_min_m_s2")].parse().unwrap();
+    let refined: f64 = rows[1][column("battery_opt_refined_m")].parse().unwrap();
+    let refined_rms: f64 = rows[1][column("seat_acc_rms_refined_m_s2")]
+        .parse()
+        .unwrap();
+    assert_eq!(grid, 1.3);
+    assert!((1.1..=1.5).contains(&refined), "{refined}");
+    assert!(refined_rms <= grid_rms, "{refined_rms} > {grid_rms}");
+    // the reported RMS is that of a real simulation at the refined position
+    let mut case = halfcar_core::Case::default();
+    case.speed_kmh = 30.0;
+    case.vehicle.battery.position_m = refined;
+    let direct = halfcar_core::simulate(&case)
+        .unwrap()
+        .metrics
+        .seat_acc_rms_m_s2;
+    assert_eq!(direct, refined_rms);
+}
+
+fn write_humps_profile(dir: &Path, spacing_m: f64) -> PathBuf {
+    // The default humps (h = 0.12 m, N = 14 over 70 m, then flat to 140 m) sampled as stations.
+    let mut text = String::from("x_m,height_m\n");
+    let n = (140.0 / spacing_m).round() as usize;
+    for k in 0..=n {
+        let x = k as f64 * spacing_m;
+        let h = if x < 70.0 {
+            0.12 * (14.0 * std::f64::consts::PI * x / 70.0).sin().powi(2)
+        } else {
+            0.0
+        };
+        text.push_str(&format!("{x},{h}\n"));
+    }
+    let path = dir.join("humps.csv");
+    fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn a_measured_profile_of_the_humps_rides_like_the_humps() {
+    let tmp = tempfile::tempdir().unwrap();
+    write_humps_profile(tmp.path(), 0.01);
+    let config = write_config(
+        tmp.path(),
+        "profile.yaml",
+        "road: [{name: measured, kind: profile, file: humps.csv}, {name: exact, kind: sine_squared}]\nspeed_kmh: 30\n",
+    );
+    let out = tmp.path().join("out");
+    run_quiet(&config, &out).code(0);
+    let rows = read_csv(&out.join("results.csv"));
+    let rms: Vec<f64> = rows[1..].iter().map(|r| r[2].parse().unwrap()).collect();
+    assert!((rms[0] - rms[1]).abs() / rms[1] < 1e-3, "{rms:?}");
+}
+
+#[test]
+fn a_bad_profile_is_bad_input_naming_its_row() {
+    let tmp = tempfile::tempdir().unwrap();
+    fs::write(
+        tmp.path().join("p.csv"),
+        "x_m,height_m\n0,0\n1,0.01\n0.5,0\n",
+    )
+    .unwrap();
+    let config = write_config(tmp.path(), "p.yaml", "road: {kind: profile, file: p.csv}\n");
+    halfcar()
+        .args(["check", "--config"])
+        .arg(&config)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains(
+            "`road.file`: p.csv, data row 3: x_m = 0.5 comes after 1",
+        ));
+    let missing = write_config(
+        tmp.path(),
+        "q.yaml",
+        "road: {kind: profile, file: nowhere.csv}\n",
+    );
+    halfcar()
+        .args(["check", "--config"])
+        .arg(&missing)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains(
+            "cannot read the road profile nowhere.csv",
+        ));
+    fs::write(tmp.path().join("h.csv"), "x,y\n0,0\n").unwrap();
+    let header = write_config(tmp.path(), "h.yaml", "road: {kind: profile, file: h.csv}\n");
+    halfcar()
+        .args(["check", "--config"])
+        .arg(&header)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains(
+            "the header must be `x_m,height_m`",
+        ));
+}

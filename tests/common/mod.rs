@@ -1,0 +1,56 @@
+//! What the end-to-end tests of the binary share: running it, writing configurations, reading CSV.
+// Each test binary uses its own part of these.
+#![allow(dead_code)]
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+
+pub fn halfcar() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_halfcar"))
+}
+
+pub fn repo_root() -> PathBuf {
+    // These tests belong to crates/halfcar-cli (see its Cargo.toml).
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+pub fn write_config(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let path = dir.join(name);
+    fs::write(&path, text).unwrap();
+    path
+}
+
+/// A small, fast sweep: two positions × two speeds over the humps, shortened road.
+pub const SMALL_SWEEP: &str = "\
+vehicle:
+  battery:
+    position_m: [0.5, 1.9]
+road: { kind: sine_squared, height_m: 0.12, count: 2, obstacle_length_m: 10, length_m: 20 }
+speed_kmh: [30, 60]
+";
+
+/// `halfcar run -q --config CONFIG --out OUT`, asserted on.
+pub fn run_quiet(config: &Path, out: &Path) -> assert_cmd::assert::Assert {
+    run_with(&["-q"], config, out)
+}
+
+/// `halfcar run FLAGS… --config CONFIG --out OUT`, asserted on.
+pub fn run_with(flags: &[&str], config: &Path, out: &Path) -> assert_cmd::assert::Assert {
+    halfcar()
+        .arg("run")
+        .args(flags)
+        .arg("--config")
+        .arg(config)
+        .arg("--out")
+        .arg(out)
+        .assert()
+}
+
+pub fn read_csv(path: &Path) -> Vec<csv::StringRecord> {
+    let mut reader = csv::Reader::from_path(path).unwrap();
+    let mut rows = vec![reader.headers().unwrap().clone()];
+    rows.extend(reader.records().map(Result::unwrap));
+    rows
+}
