@@ -9,7 +9,8 @@ the battery's position along the wheelbase, the speed and the road.
     res.cases        # one row per case, the columns of results.csv
     res.optimum      # best battery position per scenario
 
-Every number comes from the Rust core; configurations are read by the command line's own loader.
+Every number comes from the Rust core; configurations are read by the same loader as the command
+line's.
 """
 
 from . import comfort

@@ -15,7 +15,7 @@ def _looks_like_path(text: str) -> bool:
 
 
 def load(config: Config) -> _halfcar.Study:
-    """A path, a YAML string or a dict, through the command line's own loader and validation."""
+    """A path, a YAML string or a dict, through the study layer's loader and validation, as the command line's."""
     if isinstance(config, Mapping):
         return _halfcar.load_dict(dict(config))
     if isinstance(config, os.PathLike):

@@ -360,14 +360,20 @@ fn optimum_histogram(path: &Path, study: &Study, optimum: &Table) -> io::Result<
             })
             .draw()
             .map_err(plot_error)?;
-        chart
-            .draw_series(
-                Histogram::vertical(&chart)
-                    .style(BLUE.mix(0.7).filled())
-                    .margin(2)
-                    .data(order.iter().enumerate().map(|(k, &i)| (k, counts[i]))),
-            )
-            .map_err(plot_error)?;
+        // One bar per position, left to right: drawn in that order, so that the file is the same
+        // from run to run (plotters' histogram collects its bars in a hash map).
+        let bars = order.iter().enumerate().map(|(k, &i)| {
+            let mut bar = Rectangle::new(
+                [
+                    (SegmentValue::Exact(k), 0),
+                    (SegmentValue::Exact(k + 1), counts[i]),
+                ],
+                BLUE.mix(0.7).filled(),
+            );
+            bar.set_margin(0, 0, 2, 2);
+            bar
+        });
+        chart.draw_series(bars).map_err(plot_error)?;
         root.present().map_err(plot_error)?;
     }
     write::atomically(path, |out| out.write_all(svg.as_bytes()))?;

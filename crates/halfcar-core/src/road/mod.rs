@@ -495,7 +495,7 @@ impl RoadSignal {
 
     /// Times in `(0, L/V)` where an input's derivative jumps, sorted: the integrators stop exactly there.
     pub fn breakpoints(&self) -> Vec<f64> {
-        let mut points = match &self.shape {
+        let points = match &self.shape {
             // The rear reaches the obstacles at τ; each axle leaves them at t_end (+ τ).
             &Shape::SineSquared { t_end, .. } => vec![self.delay_s, t_end, t_end + self.delay_s],
             Shape::Sine { .. } => Vec::new(),
