@@ -68,3 +68,33 @@ def test_ctrl_c_interrupts_a_long_sweep_within_a_second():
     elapsed = time.perf_counter() - start
     timer.cancel()
     assert elapsed < 0.5 + 1.0, elapsed
+
+
+def test_ctrl_c_interrupts_one_long_case_within_a_second():
+    # One case of tens of seconds: the stop must reach inside the integration, not wait for it.
+    very_long = dict(ONE_CASE, road=dict(ONE_CASE["road"], length_m=50_000))
+    timer = threading.Timer(0.5, _thread.interrupt_main)
+    start = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        halfcar.simulate(very_long)
+    elapsed = time.perf_counter() - start
+    timer.cancel()
+    assert elapsed < 0.5 + 1.0, elapsed
+
+
+def test_ctrl_c_interrupts_a_long_lock_step_group_within_a_second():
+    # Eight positions of one long case go through the lanes together: one unit of work.
+    group = dict(
+        ONE_CASE,
+        vehicle={"battery": {"position_m": [0.1, 0.4, 0.7, 1.0, 1.3, 1.6, 1.9, 2.2]}},
+        road=dict(ONE_CASE["road"], length_m=20_000),
+    )
+    timer = threading.Timer(0.5, _thread.interrupt_main)
+    start = time.perf_counter()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        halfcar.run(group, threads=1)
+    elapsed = time.perf_counter() - start
+    timer.cancel()
+    assert elapsed < 0.5 + 1.0, elapsed

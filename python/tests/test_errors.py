@@ -68,3 +68,49 @@ def test_a_single_diverging_simulation_raises_simulation_error():
     with pytest.raises(halfcar.SimulationError) as info:
         halfcar.simulate(single)
     assert info.value.status == "diverged"
+
+
+def test_a_profile_of_a_road_too_long_to_sample_is_refused_not_an_abort():
+    road = {"speed_kmh": 50, "road": {"kind": "sine", "length_m": 1e9}, "solver": {"method": "dopri5"}}
+    with pytest.raises(halfcar.ConfigError, match="road.length_m"):
+        halfcar.road_profile(road)
+
+
+def test_a_history_too_long_to_hold_is_refused_before_it_runs():
+    road = {"speed_kmh": 50, "road": {"kind": "sine", "length_m": 1e7}, "solver": {"max_steps": 10**12}}
+    with pytest.raises(halfcar.ConfigError, match="history"):
+        halfcar.simulate(road)
+
+
+@pytest.mark.parametrize(
+    "signal, fs, words",
+    [
+        ([], 100.0, "empty"),
+        ([0.0, math.nan, 1.0], 100.0, "sample 1"),
+        ([0.0, math.inf], 100.0, "sample 1"),
+        ([1.0] * 10, 1e-300, "sampling rate"),
+        ([1.0] * 10, math.nan, "sampling rate"),
+    ],
+)
+def test_comfort_metrics_refuse_signals_that_mean_nothing(signal, fs, words):
+    with pytest.raises(ValueError, match=words):
+        halfcar.comfort.metrics(signal, fs)
+    with pytest.raises(ValueError, match=words):
+        halfcar.comfort.weighting_wk(signal, fs)
+
+
+@pytest.mark.parametrize(
+    "config, key",
+    [
+        ({"speed_kmh": {"from": 1, "to": 2, "step": 1e-16}}, "speed_kmh"),
+        ({"speed_kmh": {"from": 1, "to": 1e300, "step": 1}}, "speed_kmh"),
+        ({"solver": {"method": "rk4", "step_s": 1e-300}}, "solver.step_s"),
+        ({"road": {"kind": "iso8608", "harmonics": 100_000_000}}, "road.harmonics"),
+        ({"speed_kmh": 1e5}, "speed_kmh"),
+        ({"vehicle": {"battery": {"position_m": 100.0}}}, "vehicle.battery.position_m"),
+    ],
+)
+def test_hostile_values_are_config_errors_naming_their_key(config, key):
+    with pytest.raises(halfcar.ConfigError) as info:
+        halfcar.run(config)
+    assert info.value.path == key, str(info.value)

@@ -10,7 +10,7 @@ use clap::{CommandFactory, Parser};
 
 use crate::cli::{Cli, Command};
 use crate::commands::run::RunOptions;
-use crate::commands::{check, equilibrium, exit, modes, run, Failure};
+use crate::commands::{check, equilibrium, exit, modes, run, CommandError};
 
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -26,18 +26,18 @@ fn main() -> ExitCode {
     };
     match dispatch(cli.command) {
         Ok(code) => ExitCode::from(code),
-        Err(Failure::BadInput(message)) => {
+        Err(CommandError::BadInput(message)) => {
             eprintln!("error: {message}");
             ExitCode::from(exit::BAD_INPUT)
         }
-        Err(Failure::Other(e)) => {
+        Err(CommandError::Other(e)) => {
             eprintln!("error: {e:#}");
             ExitCode::from(exit::OTHER)
         }
     }
 }
 
-fn dispatch(command: Command) -> Result<u8, Failure> {
+fn dispatch(command: Command) -> Result<u8, CommandError> {
     match command {
         Command::Run {
             config,

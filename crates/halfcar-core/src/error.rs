@@ -16,6 +16,20 @@ pub enum Error {
         /// What a valid value is, in words (`a finite number > 0`).
         expected: &'static str,
     },
+    /// A parameter lies outside the range in which the model means anything.
+    #[error("{path} = {value} is outside {low} … {high}: {why}")]
+    OutOfRange {
+        /// Dotted key path of the parameter.
+        path: String,
+        /// The offending value.
+        value: f64,
+        /// The lowest valid value.
+        low: f64,
+        /// The highest valid value.
+        high: f64,
+        /// What the range stands for, in words.
+        why: &'static str,
+    },
     /// A parameter that names one of a fixed set of choices names none of them.
     #[error("{path} = `{value}` is not one of {valid}")]
     InvalidChoice {
@@ -61,6 +75,18 @@ pub enum Error {
         /// The largest step that resolves it, s.
         limit_s: f64,
     },
+    /// RK4 at this step would take more steps over the road than the step budget allows.
+    #[error("solver.step_s = {step_s:e} takes {steps:.3e} RK4 steps over this {duration_s:.4} s ride, more than solver.max_steps = {max_steps}; use a coarser step or raise solver.max_steps")]
+    StepBudget {
+        /// The step, s.
+        step_s: f64,
+        /// The steps it would take.
+        steps: f64,
+        /// The ride's duration, s.
+        duration_s: f64,
+        /// The budget (`solver.max_steps`).
+        max_steps: u64,
+    },
     /// Newton's method for the static equilibrium (spec §5) did not converge.
     #[error("static equilibrium did not converge: residual {residual:.3e} N after {iterations} Newton iterations")]
     EquilibriumNotConverged {
@@ -87,6 +113,12 @@ pub enum Error {
         /// The budget (`solver.max_steps`).
         steps: u64,
     },
+    /// The run was asked to stop (Ctrl-C, a cancelled sweep) before the end of its road.
+    #[error("stopped on request at t = {t} s")]
+    Stopped {
+        /// Time reached, s.
+        t: f64,
+    },
     /// The adaptive step size fell below what the time resolution can represent.
     #[error("the step size underflowed to {step:.3e} s at t = {t} s")]
     StepSizeUnderflow {
@@ -102,9 +134,10 @@ impl Error {
     pub fn path(&self) -> Option<&str> {
         match self {
             Error::InvalidParameter { path, .. }
+            | Error::OutOfRange { path, .. }
             | Error::InvalidChoice { path, .. }
             | Error::SofteningSpring { path, .. } => Some(path),
-            Error::StepTooCoarse { .. } => Some("solver.step_s"),
+            Error::StepTooCoarse { .. } | Error::StepBudget { .. } => Some("solver.step_s"),
             Error::InvalidProfile { .. } => Some("road.file"),
             _ => None,
         }
@@ -114,14 +147,17 @@ impl Error {
     pub fn status(&self) -> Status {
         match self {
             Error::InvalidParameter { .. }
+            | Error::OutOfRange { .. }
             | Error::InvalidChoice { .. }
             | Error::InvalidProfile { .. }
             | Error::SofteningSpring { .. }
-            | Error::StepTooCoarse { .. } => Status::Invalid,
+            | Error::StepTooCoarse { .. }
+            | Error::StepBudget { .. } => Status::Invalid,
             Error::EquilibriumNotConverged { .. } => Status::NoEquilibrium,
             Error::Diverged { .. } => Status::Diverged,
             Error::MaxSteps { .. } => Status::MaxSteps,
             Error::StepSizeUnderflow { .. } => Status::StepUnderflow,
+            Error::Stopped { .. } => Status::Stopped,
         }
     }
 }

@@ -27,6 +27,7 @@
 
 pub mod body;
 pub mod brent;
+mod case;
 pub mod comfort;
 pub mod element;
 pub mod equilibrium;
@@ -55,7 +56,7 @@ pub use equilibrium::Equilibrium;
 pub use error::Error;
 pub use metrics::Metrics;
 pub use model::{HalfCar, ModelOptions, SeatOffset, State, TireContact};
-pub use ode::{OdeSystem, Stats};
+pub use ode::{OdeSystem, Stats, Stop};
 pub use params::Vehicle;
 pub use road::{Iso8608Road, ProfileRoad, Road, RoadInput, RoadSignal, SineRoad, SineSquaredRoad};
 pub use simulate::{

@@ -7,7 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::element::{Damper, Spring, SpringDamper};
-use crate::validate::{finite, join, non_negative, positive};
+use crate::validate::{finite, join, non_negative, positive, within};
 use crate::Error;
 
 /// The complete half-car (spec §8): body, seat, and one [`Axle`] at each end.
@@ -255,14 +255,31 @@ impl Vehicle {
         )?;
         let battery = join(path, "battery");
         positive(&join(&battery, "mass_kg"), self.battery.mass_kg)?;
-        finite(&join(&battery, "position_m"), self.battery.position_m)?;
+        // Behind the rear axle and ahead of the front is allowed (the thesis sweeps −0.4 … 3.1 m);
+        // further than a wheelbase beyond either axle is no place on a car.
+        let (low, high) = (-self.wheelbase_m, 2.0 * self.wheelbase_m);
+        let reach = "the battery must lie within a wheelbase of the axles (wheelbase_m)";
+        within(
+            &join(&battery, "position_m"),
+            self.battery.position_m,
+            low,
+            high,
+            reach,
+        )?;
         non_negative(
             &join(&battery, "pitch_inertia_kg_m2"),
             self.battery.pitch_inertia_kg_m2,
         )?;
         let seat = join(path, "seat");
         positive(&join(&seat, "mass_kg"), self.seat.mass_kg)?;
-        finite(&join(&seat, "position_m"), self.seat.position_m)?;
+        let reach = "the seat must lie within a wheelbase of the axles (wheelbase_m)";
+        within(
+            &join(&seat, "position_m"),
+            self.seat.position_m,
+            low,
+            high,
+            reach,
+        )?;
         validate_spring(&join(&seat, "spring"), &self.seat.spring)?;
         validate_damper(&join(&seat, "damper"), &self.seat.damper)?;
         self.front.validate(&join(path, "front"))?;

@@ -23,17 +23,20 @@ pub enum Status {
     MaxSteps,
     /// The adaptive step fell below what the time resolution can represent.
     StepUnderflow,
+    /// The run was asked to stop before the end of its road; a sweep keeps no row of it.
+    Stopped,
 }
 
 impl Status {
     /// Every status, in the order above.
-    pub const ALL: [Status; 6] = [
+    pub const ALL: [Status; 7] = [
         Status::Ok,
         Status::Invalid,
         Status::NoEquilibrium,
         Status::Diverged,
         Status::MaxSteps,
         Status::StepUnderflow,
+        Status::Stopped,
     ];
 
     /// The word written to the `status` column.
@@ -45,6 +48,7 @@ impl Status {
             Status::Diverged => "diverged",
             Status::MaxSteps => "max_steps",
             Status::StepUnderflow => "step_underflow",
+            Status::Stopped => "stopped",
         }
     }
 }

@@ -7,8 +7,9 @@ use std::sync::OnceLock;
 
 use rayon::iter::{ParallelBridge, ParallelIterator};
 
-use crate::lanes::lockstep::{can_run_together, simulate_lockstep, LANES, WIDE_LANES};
-use crate::simulate::{simulate, Case, Outcome};
+use crate::lanes::lockstep::{can_run_together, simulate_lockstep_until, LANES, WIDE_LANES};
+use crate::ode::Stop;
+use crate::simulate::{simulate_until, Case, Outcome};
 use crate::Error;
 
 /// Where a sweep's cases come from: a slice held in memory, or a study that builds each case when
@@ -134,9 +135,15 @@ impl Control {
         self.done.load(Ordering::Relaxed)
     }
 
-    /// Asks the sweep to start no further case; cases already running finish.
+    /// Asks the sweep to start no further case; the cases running stop within a few milliseconds
+    /// with [`Error::Stopped`].
     pub fn cancel(&self) {
         self.cancelled.store(true, Ordering::Relaxed);
+    }
+
+    /// The stop request a cancel makes, for integrations outside a sweep (a refinement, say).
+    pub fn stop(&self) -> Stop<'_> {
+        Stop::on(&self.cancelled)
     }
 
     /// Whether [`Control::cancel`] was called.
@@ -168,8 +175,10 @@ pub fn run_controlled<S: CaseSource + ?Sized>(
 /// memory per case.
 ///
 /// Units of work start in case order (the workers take them one at a time from one cursor), and a
-/// cancelled sweep starts none after the cancel while every unit already started finishes: the
-/// cases done when it returns are always the first `control.done()` ones.
+/// cancelled sweep starts none after the cancel, while the units already running end within a few
+/// milliseconds, their cases [`Error::Stopped`] where the cancel caught them mid-road: the cases
+/// reported when it returns are always the first `control.done()` ones, and those up to the first
+/// stopped one rode to the end.
 pub fn for_each_controlled<S: CaseSource + ?Sized>(
     cases: &S,
     control: &Control,
@@ -185,10 +194,11 @@ pub fn for_each_controlled<S: CaseSource + ?Sized>(
         }
     });
     pending.par_bridge().for_each(|unit| {
+        let stop = control.stop();
         let outcomes = if unit.cases.len() > 1 {
-            simulate_lockstep(&unit.cases)
+            simulate_lockstep_until(&unit.cases, stop)
         } else {
-            vec![simulate(&unit.cases[0])]
+            vec![simulate_until(&unit.cases[0], stop, |_| {})]
         };
         for (i, outcome) in unit.range().zip(outcomes) {
             on_done(i, outcome);
@@ -200,6 +210,7 @@ pub fn for_each_controlled<S: CaseSource + ?Sized>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::simulate::simulate;
 
     #[test]
     fn neighbours_that_differ_only_in_the_battery_are_grouped_by_eight_or_four() {
@@ -276,11 +287,18 @@ mod tests {
             .build()
             .unwrap();
         let control = Control::new();
-        let done: std::sync::Mutex<Vec<usize>> = std::sync::Mutex::new(Vec::new());
+        let done: std::sync::Mutex<Vec<(usize, bool)>> = std::sync::Mutex::new(Vec::new());
         pool.install(|| {
             for_each_controlled(&source, &control, |i, outcome| {
-                assert!(outcome.is_ok());
-                done.lock().unwrap().push(i);
+                // A case either rides to the end or, running at the cancel, is stopped.
+                let ok = match outcome {
+                    Ok(_) => true,
+                    Err(e) => {
+                        assert!(matches!(e, Error::Stopped { .. }), "{e}");
+                        false
+                    }
+                };
+                done.lock().unwrap().push((i, ok));
                 if i == 17 {
                     control.cancel();
                 }
@@ -288,8 +306,15 @@ mod tests {
         });
         let mut done = done.into_inner().unwrap();
         done.sort_unstable();
-        assert!(done.len() >= 18 && done.len() < 60, "{} done", done.len());
-        assert_eq!(done, (0..done.len()).collect::<Vec<_>>());
+        // Every case up to the cancel rode to the end; the cases reported are the first ones.
+        let ridden = done.iter().take_while(|&&(_, ok)| ok).count();
+        assert!(
+            ridden >= 18 && done.len() < 60,
+            "{ridden} ridden of {}",
+            done.len()
+        );
+        let reported: Vec<usize> = done.iter().map(|&(i, _)| i).collect();
+        assert_eq!(reported, (0..done.len()).collect::<Vec<_>>());
         assert_eq!(control.done(), done.len());
         // Built once each, and none beyond the units started plus one unit's look-ahead.
         let asked = source.asked.load(Ordering::Relaxed);

@@ -29,6 +29,27 @@ pub(crate) fn non_negative(path: &str, value: f64) -> Result<(), Error> {
     check(path, value, value >= 0.0, "a finite number >= 0")
 }
 
+/// `value` must be finite and within `[low, high]`; `why` says what the range stands for.
+pub(crate) fn within(
+    path: &str,
+    value: f64,
+    low: f64,
+    high: f64,
+    why: &'static str,
+) -> Result<(), Error> {
+    if value.is_finite() && (low..=high).contains(&value) {
+        Ok(())
+    } else {
+        Err(Error::OutOfRange {
+            path: path.to_owned(),
+            value,
+            low,
+            high,
+            why,
+        })
+    }
+}
+
 /// Joins a key path and a child key with a dot.
 pub(crate) fn join(prefix: &str, key: &str) -> String {
     if prefix.is_empty() {

@@ -63,7 +63,8 @@ impl From<Error> for PyErr {
                 raise(py, "SimulationError", (e.to_string(), e.status().as_str()))
             }
             Error::Argument(message) => pyo3::exceptions::PyValueError::new_err(message),
-            Error::Workers(e) => pyo3::exceptions::PyRuntimeError::new_err(e.to_string()),
+            // The system refused threads: out of resources, as far as Python can tell.
+            Error::Workers(e) => pyo3::exceptions::PyMemoryError::new_err(e.to_string()),
             Error::Python(e) => e,
         })
     }

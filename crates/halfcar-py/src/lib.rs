@@ -30,6 +30,9 @@ mod _halfcar {
 
     #[pymodule_init]
     fn init(m: &Bound<'_, PyModule>) -> PyResult<()> {
+        // numpy's C API is looked up on first use; looked up here, at import, a Ctrl-C pending at
+        // a later first use cannot make that lookup fail.
+        numpy::PyArray1::<f64>::zeros(m.py(), 0, false);
         m.add("__version__", env!("CARGO_PKG_VERSION"))
     }
 }

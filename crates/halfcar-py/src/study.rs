@@ -2,11 +2,12 @@
 //! results to optima, simulate its single case with its history, or solve its equilibrium.
 
 use halfcar_core::model::dof;
-use halfcar_core::simulate::simulate_observed;
+use halfcar_core::simulate::simulate_until;
 use halfcar_core::sweep::Control;
+use halfcar_study::config::{history_rows_bound, MAX_HISTORY_ROWS};
 use halfcar_study::equilibrium::EquilibriumReport;
 use halfcar_study::summary::Summary;
-use halfcar_study::sweep::{sweep, Finished, Watch};
+use halfcar_study::sweep::{sweep, watched, Finished, Watch};
 use halfcar_study::table::{self, Table};
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
@@ -17,7 +18,10 @@ use crate::equilibrium::Equilibrium;
 use crate::errors::Error;
 
 /// A failed case: its index in sweep order, its status and the reason.
-type Failure = (usize, String, String);
+type FailedCase = (usize, String, String);
+
+/// The most points `road_profile` samples (two float64 arrays: 160 MB).
+const MAX_PROFILE_SAMPLES: usize = 10_000_000;
 
 /// Two float64 arrays of equal length.
 type ArrayPair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
@@ -49,6 +53,11 @@ pub fn load_dict(py: Python<'_>, config: &Bound<'_, PyDict>) -> Result<Study, Er
     let node = to_node(config.as_any(), "").map_err(|e| e.in_source("<dict>"))?;
     let inner = py.detach(|| halfcar_study::Study::from_node(node, "<dict>"))?;
     Ok(Study { inner })
+}
+
+/// Raises KeyboardInterrupt (or whatever a signal handler raises) in a thread without the GIL.
+fn check_signals() -> Result<(), Error> {
+    Ok(Python::attach(|py| py.check_signals())?)
 }
 
 impl Study {
@@ -105,7 +114,7 @@ impl Study {
         stop: Option<usize>,
         threads: Option<usize>,
         progress: Option<Py<PyAny>>,
-    ) -> Result<(Bound<'py, PyDict>, Vec<Failure>), Error> {
+    ) -> Result<(Bound<'py, PyDict>, Vec<FailedCase>), Error> {
         let n = self.inner.case_count();
         let start = start.unwrap_or(0);
         let stop = stop.unwrap_or(n);
@@ -171,7 +180,12 @@ impl Study {
             )));
         }
         let rms: Vec<Option<f64>> = rms.iter().map(|&v| (!v.is_nan()).then_some(v)).collect();
-        let summary = py.detach(|| Summary::of(&self.inner, &rms, threads));
+        let summary = py.detach(|| {
+            watched(
+                |stop| Summary::of(&self.inner, &rms, threads, stop),
+                &mut check_signals,
+            )
+        })?;
         let out = PyDict::new(py);
         let as_columns = |t: &Option<Table>| t.as_ref().map(|t| columns(py, t)).transpose();
         out.set_item("optimum", as_columns(&summary.optimum)?)?;
@@ -185,25 +199,38 @@ impl Study {
     fn simulate<'py>(&self, py: Python<'py>) -> Result<Bound<'py, PyDict>, Error> {
         let case = self.single_case("simulate")?;
         // Straight into the flat buffers numpy will own: no per-row allocation, no second copy.
+        // The bound holds for every run (RK4's grid, Dormand–Prince's step budget), so a history
+        // that passes it cannot outgrow it.
+        let bound = history_rows_bound(case);
+        if bound > MAX_HISTORY_ROWS as f64 {
+            return Err(Error::Unsuitable(format!(
+                "{}: `simulate` would keep a history of more than {MAX_HISTORY_ROWS} rows; shorten the road (`road.length_m`), coarsen `solver.step_s` (RK4) or lower `solver.max_steps` (Dormand–Prince)",
+                self.inner.source_name
+            )));
+        }
         let expected = match case.solver.method {
-            halfcar_core::Method::Rk4 => {
-                (case.road_signal().duration_s() / case.solver.step_s) as usize + 2
-            }
+            halfcar_core::Method::Rk4 => bound as usize,
             halfcar_core::Method::Dopri5 => 1024,
         };
-        let mut t = Vec::with_capacity(expected);
-        let mut states = Vec::with_capacity(expected * 14);
-        let mut accelerations = Vec::with_capacity(expected * 7);
-        let mut road = Vec::with_capacity(expected * 4);
+        let reserved = expected.min(1 << 16);
+        let mut t = Vec::with_capacity(reserved);
+        let mut states = Vec::with_capacity(reserved * 14);
+        let mut accelerations = Vec::with_capacity(reserved * 7);
+        let mut road = Vec::with_capacity(reserved * 4);
         let outcome = py.detach(|| {
-            simulate_observed(case, |s| {
-                t.push(s.t);
-                states.extend(s.state.iter());
-                accelerations.extend(s.derivative.iter().skip(dof::VELOCITY));
-                let r = s.road();
-                road.extend([r.front, r.rear, r.front_rate, r.rear_rate]);
-            })
-        })?;
+            watched(
+                |stop| {
+                    simulate_until(case, stop, |s| {
+                        t.push(s.t);
+                        states.extend(s.state.iter());
+                        accelerations.extend(s.derivative.iter().skip(dof::VELOCITY));
+                        let r = s.road();
+                        road.extend([r.front, r.rear, r.front_rate, r.rear_rate]);
+                    })
+                },
+                &mut check_signals,
+            )
+        })??;
         let out = PyDict::new(py);
         out.set_item("t", PyArray1::from_vec(py, t))?;
         out.set_item("states", matrix(py, states, 14)?)?;
@@ -242,11 +269,18 @@ impl Study {
     /// and height `u` (m), sampled every centimetre (finer for finer roads) over the whole road.
     fn road_profile<'py>(&self, py: Python<'py>) -> Result<ArrayPair<'py>, Error> {
         let case = self.single_case("road_profile")?;
+        let length = case.road.length_m();
+        let dx = (case.road.shortest_feature_m() / 50.0).min(0.01);
+        let samples = length / dx + 1.0;
+        if samples > MAX_PROFILE_SAMPLES as f64 {
+            return Err(Error::Unsuitable(format!(
+                "{}: `road_profile` would sample this {length} m road at {samples:.3e} points, more than {MAX_PROFILE_SAMPLES}; give a shorter `road.length_m`",
+                self.inner.source_name
+            )));
+        }
         let (x, u) = py.detach(|| {
             let signal = case.road_signal();
             let speed = case.speed_m_s();
-            let length = case.road.length_m();
-            let dx = (case.road.shortest_feature_m() / 50.0).min(0.01);
             let n = (length / dx).round() as usize + 1;
             let x: Vec<f64> = (0..n).map(|k| (k as f64 * dx).min(length)).collect();
             let u: Vec<f64> = x.iter().map(|&x| signal.at(x / speed).front).collect();

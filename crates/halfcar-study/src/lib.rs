@@ -10,6 +10,7 @@
 pub mod config;
 pub mod equilibrium;
 pub mod failure;
+pub mod fingerprint;
 pub mod keys;
 pub mod refine;
 pub mod summary;

@@ -4,7 +4,8 @@
 
 use halfcar_core::brent::{minimize, minimize_bracketed, minimize_from_edge};
 use halfcar_core::grid::argmin;
-use halfcar_core::simulate;
+use halfcar_core::ode::Stop;
+use halfcar_core::simulate::simulate_until;
 use rayon::prelude::*;
 
 use crate::config::Study;
@@ -27,19 +28,26 @@ pub struct Refined {
 /// For every optimum line of `study` (the order of `optimum.csv`), the refined optimum, or `None`
 /// where the position is not swept over at least two values, every case failed, or the search
 /// found nothing better than the grid (the grid's best is then reported). The lines are refined
-/// in parallel on `threads` worker threads (all cores for `None`), as the sweep itself was.
-pub fn refine(study: &Study, rms: &[Option<f64>], threads: Option<usize>) -> Vec<Option<Refined>> {
+/// in parallel on `threads` worker threads (all cores for `None`), as the sweep itself was. Once
+/// `stop` is requested every simulation ends at once and the lines not yet refined get `None`:
+/// the caller, who asked for the stop, does not report them.
+pub fn refine(
+    study: &Study,
+    rms: &[Option<f64>],
+    threads: Option<usize>,
+    stop: Stop<'_>,
+) -> Vec<Option<Refined>> {
     match rayon::ThreadPoolBuilder::new()
         .num_threads(threads.unwrap_or(0))
         .build()
     {
-        Ok(pool) => pool.install(|| refine_lines(study, rms)),
+        Ok(pool) => pool.install(|| refine_lines(study, rms, stop)),
         // Without a pool of its own the refinement still runs, on the global one.
-        Err(_) => refine_lines(study, rms),
+        Err(_) => refine_lines(study, rms, stop),
     }
 }
 
-fn refine_lines(study: &Study, rms: &[Option<f64>]) -> Vec<Option<Refined>> {
+fn refine_lines(study: &Study, rms: &[Option<f64>], stop: Stop<'_>) -> Vec<Option<Refined>> {
     let Some(position) = study.axis(POSITION_KEY) else {
         return Vec::new();
     };
@@ -61,7 +69,9 @@ fn refine_lines(study: &Study, rms: &[Option<f64>]) -> Vec<Option<Refined>> {
             let rms_at = |x: f64| {
                 let mut case = template.clone();
                 case.vehicle.battery.position_m = x;
-                simulate(&case).ok().map(|o| o.metrics.seat_acc_rms_m_s2)
+                simulate_until(&case, stop, |_| {})
+                    .ok()
+                    .map(|o| o.metrics.seat_acc_rms_m_s2)
             };
             let neighbour = |i: usize| Some((points[i].0, values[i]?));
             let at_best = (points[best].0, best_rms);

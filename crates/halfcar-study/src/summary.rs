@@ -1,6 +1,8 @@
 //! What a whole sweep adds up to, computed once per run from each case's seat-acceleration RMS:
 //! the refined optimum of every scenario, `optimum.csv` and `position_mean.csv`.
 
+use halfcar_core::ode::Stop;
+
 use crate::config::Study;
 use crate::refine::{refine, Refined};
 use crate::table::{optimum, position_mean, Table};
@@ -30,12 +32,18 @@ pub struct BestPosition {
 
 impl Summary {
     /// Reduces `rms` (one value per case of `study`, `None` where the case failed); the refinement
-    /// runs on `threads` workers (all cores for `None`).
-    pub fn of(study: &Study, rms: &[Option<f64>], threads: Option<usize>) -> Summary {
+    /// runs on `threads` workers (all cores for `None`) and ends early once `stop` is requested
+    /// (the summary is then incomplete: the caller that asked for the stop discards it).
+    pub fn of(
+        study: &Study,
+        rms: &[Option<f64>],
+        threads: Option<usize>,
+        stop: Stop<'_>,
+    ) -> Summary {
         let refined = study
             .output
             .refine_optimum
-            .then(|| refine(study, rms, threads));
+            .then(|| refine(study, rms, threads, stop));
         Summary {
             optimum: optimum(study, rms, refined.as_deref()),
             position_mean: position_mean(study, rms),

@@ -8,8 +8,10 @@ use std::ops::Range;
 use std::sync::Mutex;
 use std::time::Duration;
 
+use halfcar_core::ode::Stop;
+use halfcar_core::simulate::simulate_with_history_until;
 use halfcar_core::sweep::{for_each_controlled, Control};
-use halfcar_core::{simulate_with_history, History};
+use halfcar_core::{History, Status};
 
 use crate::config::Study;
 use crate::failure::CaseFailure;
@@ -77,7 +79,8 @@ pub fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, NoWorkers> {
 
 /// Runs cases `range` of `study` on `threads` workers. Each case's row reaches `watch.sink` in case
 /// order as soon as every earlier case has finished; cancelling `control` (or an error from the
-/// watch) starts no further unit, and the cases handed on are then the first ones of the range.
+/// watch) starts no further unit and stops the running ones within milliseconds, and the cases
+/// handed on are then the first ones of the range, each ridden to the end of its road.
 /// Rows finished ahead of an earlier case still running wait in memory: units start in order, so
 /// they are at most what the other workers finish meanwhile, whatever the number of cases.
 pub fn sweep<E>(
@@ -103,6 +106,10 @@ where
         let worker = scope.spawn(|| {
             pool.install(|| {
                 for_each_controlled(&cases, control, |k, result| {
+                    // A case stopped mid-road has no row: the sweep ends before it.
+                    if matches!(&result, Err(e) if e.status() == Status::Stopped) {
+                        return;
+                    }
                     let case = from + k;
                     let done = Finished {
                         case,
@@ -150,9 +157,12 @@ where
 }
 
 /// The single case of a study that asked for its time history (`output.time_history`), simulated
-/// with it: its row, and the history when the case did not fail.
-pub fn single_with_history(study: &Study) -> (Finished, Option<History>) {
-    let result = simulate_with_history(study.first_case());
+/// with it: its row, and the history when the case did not fail; `None` when `stop` ended it.
+pub fn single_with_history(study: &Study, stop: Stop<'_>) -> Option<(Finished, Option<History>)> {
+    let result = simulate_with_history_until(study.first_case(), stop);
+    if matches!(&result, Err(e) if e.status() == Status::Stopped) {
+        return None;
+    }
     let (result, history) = match result {
         Ok((outcome, history)) => (Ok(outcome), Some(history)),
         Err(e) => (Err(e), None),
@@ -162,5 +172,33 @@ pub fn single_with_history(study: &Study) -> (Finished, Option<History>) {
         row: result_row(study, 0, &result),
         failure: result.as_ref().err().map(|e| CaseFailure::new(0, e)),
     };
-    (finished, history)
+    Some((finished, history))
+}
+
+/// Runs `work` on a thread of its own while the calling thread calls `poll` every [`POLL`] (to
+/// look for Ctrl-C, say); a poll error asks `work` to stop through the [`Stop`] it is handed and
+/// is returned once `work` has ended. For a single long case or a refinement, what [`sweep`] is
+/// for many cases.
+pub fn watched<T: Send, E>(
+    work: impl FnOnce(Stop<'_>) -> T + Send,
+    poll: &mut dyn FnMut() -> Result<(), E>,
+) -> Result<T, E> {
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    std::thread::scope(|scope| {
+        let worker = scope.spawn(|| work(Stop::on(&stop)));
+        let mut outcome = Ok(());
+        while !worker.is_finished() {
+            if outcome.is_ok() {
+                outcome = poll();
+                if outcome.is_err() {
+                    stop.store(true, std::sync::atomic::Ordering::Relaxed);
+                }
+            }
+            std::thread::sleep(POLL);
+        }
+        let result = worker
+            .join()
+            .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        outcome.map(|()| result)
+    })
 }

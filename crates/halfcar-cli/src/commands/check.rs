@@ -4,10 +4,10 @@ use std::path::Path;
 
 use halfcar_study::Study;
 
-use crate::commands::{exit, Failure};
+use crate::commands::{exit, CommandError};
 
 /// Checks the configuration at `config`; prints its case count and the sweep's shape.
-pub fn check(config: &Path) -> Result<u8, Failure> {
+pub fn check(config: &Path) -> Result<u8, CommandError> {
     let study = Study::from_file(config)?;
     let shape: Vec<String> = study
         .axes()

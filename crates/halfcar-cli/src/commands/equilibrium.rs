@@ -5,10 +5,10 @@ use std::path::Path;
 use halfcar_study::equilibrium::EquilibriumReport;
 use halfcar_study::Study;
 
-use crate::commands::{exit, single_case, Failure};
+use crate::commands::{exit, single_case, CommandError};
 
 /// Prints the equilibrium of the single case of `config`, as JSON or as a table.
-pub fn equilibrium(config: &Path, as_json: bool) -> Result<u8, Failure> {
+pub fn equilibrium(config: &Path, as_json: bool) -> Result<u8, CommandError> {
     let study = Study::from_file(config)?;
     let case = single_case(&study, "halfcar equilibrium")?;
     let report = EquilibriumReport::of(case)?;

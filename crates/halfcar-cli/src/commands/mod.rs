@@ -1,4 +1,4 @@
-//! One file per subcommand; each returns the exit status or a [`Failure`].
+//! One file per subcommand; each returns the exit status or a [`CommandError`].
 
 pub mod check;
 pub mod equilibrium;
@@ -23,41 +23,44 @@ pub mod exit {
 
 /// Why a command did not finish.
 #[derive(Debug)]
-pub enum Failure {
+pub enum CommandError {
     /// The user's input is wrong: the message says where and what would be valid.
     BadInput(String),
     /// Anything else, with its context.
     Other(anyhow::Error),
 }
 
-impl From<ConfigError> for Failure {
+impl From<ConfigError> for CommandError {
     fn from(e: ConfigError) -> Self {
-        Failure::BadInput(e.to_string())
+        CommandError::BadInput(e.to_string())
     }
 }
 
-impl From<anyhow::Error> for Failure {
+impl From<anyhow::Error> for CommandError {
     fn from(e: anyhow::Error) -> Self {
-        Failure::Other(e)
+        CommandError::Other(e)
     }
 }
 
-impl From<halfcar_core::Error> for Failure {
+impl From<halfcar_core::Error> for CommandError {
     fn from(e: halfcar_core::Error) -> Self {
-        Failure::Other(anyhow::Error::new(e))
+        CommandError::Other(anyhow::Error::new(e))
     }
 }
 
-impl From<serde_json::Error> for Failure {
+impl From<serde_json::Error> for CommandError {
     fn from(e: serde_json::Error) -> Self {
-        Failure::Other(anyhow::Error::new(e))
+        CommandError::Other(anyhow::Error::new(e))
     }
 }
 
 /// The single case of `study`, or a refusal naming what it sweeps.
-pub fn single_case<'a>(study: &'a Study, command: &str) -> Result<&'a halfcar_core::Case, Failure> {
+pub fn single_case<'a>(
+    study: &'a Study,
+    command: &str,
+) -> Result<&'a halfcar_core::Case, CommandError> {
     if study.case_count() != 1 {
-        return Err(Failure::BadInput(format!(
+        return Err(CommandError::BadInput(format!(
             "{}: `{command}` needs a single case, but this configuration sweeps {} cases over {}; give single values",
             study.source_name,
             study.case_count(),

@@ -5,12 +5,12 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use halfcar_study::{table, Study};
 
-use crate::commands::{exit, Failure};
+use crate::commands::{exit, CommandError};
 use crate::output::write;
 
 /// Prints the modes of a single case (as JSON or a table), or writes `modes.csv` of a sweep into
 /// `out` (or the configuration's `output.dir`).
-pub fn modes(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result<u8, Failure> {
+pub fn modes(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result<u8, CommandError> {
     let study = Study::from_file(config)?;
     if study.case_count() == 1 {
         let modes = halfcar_core::modes::modes(&study.first_case().model())?;
@@ -36,7 +36,7 @@ pub fn modes(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result<u8, F
     }
     let dir = out.unwrap_or_else(|| study.output.dir.clone());
     write::prepare_dir(&dir).map_err(|e| {
-        Failure::BadInput(format!(
+        CommandError::BadInput(format!(
             "cannot write to the output directory {}: {e}; choose a writable directory",
             dir.display()
         ))

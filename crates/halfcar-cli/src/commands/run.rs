@@ -10,13 +10,13 @@ use anyhow::Context;
 use halfcar_core::sweep::Control;
 use halfcar_study::summary::Summary;
 use halfcar_study::sweep::{self, single_with_history, Watch};
-use halfcar_study::table::{self, Table};
+use halfcar_study::table::Table;
 use halfcar_study::Study;
 
-use crate::commands::{exit, Failure};
+use crate::commands::{exit, CommandError};
 use crate::output::partial::{self, Partial, Stream};
 use crate::output::report::Report;
-use crate::output::{figures, progress, run_json, summary, write};
+use crate::output::{directory, figures, progress, run_json, summary, write};
 
 /// How often a checkpoint vouches for the rows written so far.
 const CHECKPOINT_EVERY: Duration = Duration::from_secs(10);
@@ -36,24 +36,32 @@ pub struct RunOptions {
 }
 
 /// Runs the study of `options.config`; returns the exit status.
-pub fn run(options: RunOptions) -> Result<u8, Failure> {
+pub fn run(options: RunOptions) -> Result<u8, CommandError> {
     let study = Study::from_file(&options.config)?;
     let (dir, key) = match &options.out {
         Some(dir) => (dir.clone(), "--out"),
         None => (study.output.dir.clone(), "output.dir"),
     };
-    let previous = if options.resume {
-        partial::load(&dir, &study).map_err(|e| Failure::BadInput(e.to_string()))?
-    } else {
-        Partial::default()
-    };
     write::prepare_dir(&dir).map_err(|e| {
-        Failure::BadInput(format!(
+        CommandError::BadInput(format!(
             "{}: `{key}`: cannot write to the output directory {}: {e}; choose a writable directory",
             study.source_name,
             dir.display()
         ))
     })?;
+    // Held until the run ends: a second run into the same directory is refused at once.
+    let _held = directory::hold(&dir).map_err(|e| CommandError::BadInput(e.to_string()))?;
+    let previous = if options.resume {
+        partial::load(&dir, &study).map_err(|e| CommandError::BadInput(e.to_string()))?
+    } else {
+        directory::clear_earlier_run(&dir).with_context(|| {
+            format!(
+                "cannot clear the earlier run's files from {}",
+                dir.display()
+            )
+        })?;
+        Partial::default()
+    };
 
     // Ctrl-C (or SIGTERM) starts no further case; a second one stops at once.
     let control = Arc::new(Control::new());
@@ -89,8 +97,17 @@ pub fn run(options: RunOptions) -> Result<u8, Failure> {
         );
         return Ok(exit::INTERRUPTED);
     }
-    let summary = write_outputs(&dir, &study, &report)
-        .with_context(|| format!("cannot write the results to {}", dir.display()))?;
+    let Some(summary) = write_outputs(&dir, &study, &report, &control)
+        .with_context(|| format!("cannot write the results to {}", dir.display()))?
+    else {
+        eprintln!(
+            "halfcar: interrupted while refining the optima; every case is kept in {}. Finish with: halfcar run --config {}{} --resume",
+            dir.join(partial::RESULTS).display(),
+            options.config.display(),
+            if key == "--out" { format!(" --out {}", dir.display()) } else { String::new() }
+        );
+        return Ok(exit::INTERRUPTED);
+    };
     partial::discard(&dir);
     if !options.quiet {
         summary::print(&study, &report, &summary, &dir);
@@ -119,13 +136,18 @@ fn sweep_to_disk(
     let resumed = previous.done;
     let mut failures = previous.failures.clone();
     let mut stream = Stream::open(dir, study, &previous)?;
+    // The fingerprint is on disk before the first case starts, so that a run killed at any moment
+    // can be resumed.
+    stream.checkpoint(&failures)?;
     let mut history = None;
     let used_threads;
     if total == 1 && study.output.time_history && resumed == 0 {
-        let (finished, h) = single_with_history(study);
-        history = h;
-        failures.extend(finished.failure);
-        stream.push(0, &finished.row)?;
+        // Stopped, it leaves no row: the report then counts no case done.
+        if let Some((finished, h)) = single_with_history(study, control.stop()) {
+            history = h;
+            failures.extend(finished.failure);
+            stream.push(0, &finished.row)?;
+        }
         used_threads = 1;
     } else {
         let bar = progress::bar(total, quiet);
@@ -169,12 +191,22 @@ fn sweep_to_disk(
     })
 }
 
-/// Writes every output of a complete `report` into `dir`, each file atomically: `results.csv` from
-/// the streamed rows, then the summaries (computed here, once), figures and `run.json`. Returns
-/// the summary.
-fn write_outputs(dir: &Path, study: &Study, report: &Report) -> io::Result<Summary> {
-    let rms = partial::write_results(dir, study, &report.checkpoint)?;
-    let summary = Summary::of(study, &rms, Some(report.threads));
+/// Writes every output of a complete `report` into `dir`, each file atomically: the summaries
+/// (computed here, once), then `results.csv` from the streamed rows, the figures and `run.json`.
+/// Returns the summary; `None`, having written nothing, when `control` was cancelled before the
+/// summaries were complete.
+fn write_outputs(
+    dir: &Path,
+    study: &Study,
+    report: &Report,
+    control: &Control,
+) -> io::Result<Option<Summary>> {
+    let rms = partial::rms_values(dir, study, &report.checkpoint)?;
+    let summary = Summary::of(study, &rms, Some(report.threads), control.stop());
+    if control.is_cancelled() {
+        return Ok(None);
+    }
+    partial::write_results(dir, study, &report.checkpoint)?;
     let csv = |name: &str, table: &Table| write::csv(&dir.join(name), table);
     if let Some(t) = &summary.optimum {
         csv("optimum.csv", t)?;
@@ -183,11 +215,11 @@ fn write_outputs(dir: &Path, study: &Study, report: &Report) -> io::Result<Summa
         csv("position_mean.csv", t)?;
     }
     if let Some(h) = &report.history {
-        csv("history.csv", &table::history(h))?;
+        write::history_csv(&dir.join("history.csv"), h)?;
     }
     if study.output.figures {
         figures::draw(dir, study, &rms, &summary, report.history.as_ref())?;
     }
     write::json(&dir.join("run.json"), &run_json::describe(study, report))?;
-    Ok(summary)
+    Ok(Some(summary))
 }

@@ -35,18 +35,6 @@ pub struct Partial {
     pub failures: Vec<CaseFailure>,
 }
 
-/// A fingerprint of the resolved configuration, stable across machines and versions of Rust
-/// (FNV-1a over its JSON text), so that a resume never mixes two configurations.
-pub fn fingerprint(study: &Study) -> String {
-    let text = study.resolved().to_string();
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for byte in text.bytes() {
-        hash ^= u64::from(byte);
-        hash = hash.wrapping_mul(0x0100_0000_01b3);
-    }
-    format!("{hash:016x}-{}", study.case_count())
-}
-
 fn partial_columns(study: &Study) -> Vec<String> {
     let mut columns = vec!["case".to_string()];
     columns.extend(table::results_columns(study));
@@ -81,7 +69,7 @@ impl Stream {
         }
         Ok(Stream {
             dir: dir.to_path_buf(),
-            fingerprint: fingerprint(study),
+            fingerprint: study.fingerprint(),
             case_count: study.case_count(),
             writer,
             done: previous.done,
@@ -143,8 +131,11 @@ pub enum ResumeError {
     /// No partial files in the directory.
     #[error("there is nothing to resume in {0}: no {RESULTS} (run without --resume)")]
     Nothing(PathBuf),
-    /// They belong to another configuration.
-    #[error("the partial results in {0} belong to another configuration; run without --resume to start afresh")]
+    /// The run stopped before it could vouch for any row.
+    #[error("the run in {0} stopped before its first checkpoint ({META} is missing), so no row of it can be trusted; run without --resume to start afresh")]
+    NoCheckpoint(PathBuf),
+    /// They belong to another configuration, or to other contents of its road profiles.
+    #[error("the partial results in {0} belong to another configuration (or other contents of its road profiles); run without --resume to start afresh")]
     OtherConfig(PathBuf),
     /// They cannot be read.
     #[error("cannot read the partial results in {dir}: {reason}")]
@@ -167,10 +158,13 @@ pub fn load(dir: &Path, study: &Study) -> Result<Partial, ResumeError> {
     if !results.exists() {
         return Err(ResumeError::Nothing(dir.to_path_buf()));
     }
+    if !dir.join(META).exists() {
+        return Err(ResumeError::NoCheckpoint(dir.to_path_buf()));
+    }
     let meta: serde_json::Value = std::fs::read_to_string(dir.join(META))
         .map_err(|e| unreadable(format!("{META}: {e}")))
         .and_then(|t| serde_json::from_str(&t).map_err(|e| unreadable(format!("{META}: {e}"))))?;
-    if meta["fingerprint"] != json!(fingerprint(study)) {
+    if meta["fingerprint"] != json!(study.fingerprint()) {
         return Err(ResumeError::OtherConfig(dir.to_path_buf()));
     }
     let (Some(done), Some(bytes)) = (meta["done"].as_u64(), meta["bytes"].as_u64()) else {
@@ -234,42 +228,47 @@ pub fn load(dir: &Path, study: &Study) -> Result<Partial, ResumeError> {
     })
 }
 
-/// Writes `results.csv` into `dir` (atomically) from the complete `checkpoint`, row by row, the
-/// text of every cell as it was streamed; returns each case's seat-acceleration RMS (`None` for a
-/// failed case), the one number per case the summaries need.
-pub fn write_results(
-    dir: &Path,
-    study: &Study,
-    checkpoint: &Partial,
-) -> io::Result<Vec<Option<f64>>> {
+/// Each case's seat-acceleration RMS from the complete `checkpoint` in `dir` (`None` for a failed
+/// case): the one number per case the summaries need.
+pub fn rms_values(dir: &Path, study: &Study, checkpoint: &Partial) -> io::Result<Vec<Option<f64>>> {
     let columns = table::results_columns(study);
     let at = |name: &str| columns.iter().position(|c| c == name).map(|k| k + 1);
     let (rms_at, status_at) = (at("seat_acc_rms_m_s2"), at("status"));
     let file = File::open(dir.join(RESULTS))?;
     let mut reader = csv::Reader::from_reader(file.take(checkpoint.bytes));
     let mut rms = Vec::with_capacity(checkpoint.done);
+    for record in reader.records() {
+        let record = record?;
+        let ok = status_at.and_then(|k| record.get(k)) == Some("ok");
+        rms.push(
+            rms_at
+                .and_then(|k| record.get(k))
+                .filter(|_| ok)
+                .and_then(|text| text.parse().ok()),
+        );
+    }
+    if rms.len() != study.case_count() {
+        return Err(io::Error::other(format!(
+            "{RESULTS} holds {} rows, not the {} of the study",
+            rms.len(),
+            study.case_count()
+        )));
+    }
+    Ok(rms)
+}
+
+/// Writes `results.csv` into `dir` (atomically) from the complete `checkpoint`, row by row, the
+/// text of every cell as it was streamed.
+pub fn write_results(dir: &Path, study: &Study, checkpoint: &Partial) -> io::Result<()> {
+    let columns = table::results_columns(study);
+    let file = File::open(dir.join(RESULTS))?;
+    let mut reader = csv::Reader::from_reader(file.take(checkpoint.bytes));
     write::atomically(&dir.join("results.csv"), |out| {
         let mut writer = csv::Writer::from_writer(out);
         writer.write_record(&columns)?;
         for record in reader.records() {
-            let record = record?;
-            let ok = status_at.and_then(|k| record.get(k)) == Some("ok");
-            rms.push(
-                rms_at
-                    .and_then(|k| record.get(k))
-                    .filter(|_| ok)
-                    .and_then(|text| text.parse().ok()),
-            );
-            writer.write_record(record.iter().skip(1))?;
-        }
-        if rms.len() != study.case_count() {
-            return Err(io::Error::other(format!(
-                "{RESULTS} holds {} rows, not the {} of the study",
-                rms.len(),
-                study.case_count()
-            )));
+            writer.write_record(record?.iter().skip(1))?;
         }
         writer.flush()
-    })?;
-    Ok(rms)
+    })
 }

@@ -47,6 +47,26 @@ pub fn csv(path: &Path, table: &Table) -> io::Result<()> {
     })
 }
 
+/// Writes a single case's time history as `history.csv` to `path`, atomically, row by row (no row
+/// is held as text).
+pub fn history_csv(path: &Path, history: &halfcar_core::History) -> io::Result<()> {
+    atomically(path, |out| {
+        let mut writer = ::csv::Writer::from_writer(out);
+        writer.write_record(halfcar_study::table::history_columns())?;
+        // Each number in its shortest exact form, as every other table writes it.
+        let mut text = String::new();
+        for k in 0..history.t.len() {
+            for x in halfcar_study::table::history_row(history, k) {
+                text.clear();
+                let _ = std::fmt::Write::write_fmt(&mut text, format_args!("{x}"));
+                writer.write_field(&text)?;
+            }
+            writer.write_record(None::<&[u8]>)?;
+        }
+        writer.flush()
+    })
+}
+
 /// Writes `value` as pretty JSON to `path`, atomically.
 pub fn json(path: &Path, value: &serde_json::Value) -> io::Result<()> {
     atomically(path, |out| {

@@ -20,9 +20,9 @@ use crate::model::{dof, Arms, HalfCar, State};
 use crate::ode::dopri5::Dopri5Options;
 use crate::ode::dopri5_lanes::{self, Block, LaneSystem};
 use crate::ode::rk4;
-use crate::ode::OdeSystem;
+use crate::ode::{OdeSystem, Stop};
 use crate::road::{RecentRoad, RoadAt, RoadSignal};
-use crate::simulate::{simulate, Case, CaseRecorder, Method, Outcome, SEAT_ACCELERATION};
+use crate::simulate::{simulate_until, Case, CaseRecorder, Method, Outcome, SEAT_ACCELERATION};
 use crate::Error;
 
 /// Cases per group: groups of eight where a run of neighbours allows, then of four.
@@ -105,43 +105,59 @@ impl<const L: usize> LaneSystem<L, 15> for ClockedRide<'_, L> {
 /// first; returns exactly what [`simulate`] returns for each. Any other slice is simulated case by
 /// case.
 pub fn simulate_lockstep(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
+    simulate_lockstep_until(cases, Stop::NEVER)
+}
+
+/// As [`simulate_lockstep`], every lane ending with [`Error::Stopped`] soon after `stop` is
+/// requested.
+pub fn simulate_lockstep_until(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcome, Error>> {
     let together = cases.iter().all(|c| can_run_together(&cases[0], c));
     if !together {
-        return cases.iter().map(simulate).collect();
+        return one_by_one(cases, stop);
     }
     match (cases.len(), cases[0].solver.method) {
-        (LANES, Method::Rk4) => dispatch::<Rk4Group<LANES, { 14 * LANES }>>(cases),
-        (WIDE_LANES, Method::Rk4) => dispatch::<Rk4Group<WIDE_LANES, { 14 * WIDE_LANES }>>(cases),
-        (LANES, Method::Dopri5) => dispatch::<ClockedGroup<LANES>>(cases),
-        (WIDE_LANES, Method::Dopri5) => dispatch::<ClockedGroup<WIDE_LANES>>(cases),
-        _ => cases.iter().map(simulate).collect(),
+        (LANES, Method::Rk4) => dispatch::<Rk4Group<LANES, { 14 * LANES }>>(cases, stop),
+        (WIDE_LANES, Method::Rk4) => {
+            dispatch::<Rk4Group<WIDE_LANES, { 14 * WIDE_LANES }>>(cases, stop)
+        }
+        (LANES, Method::Dopri5) => dispatch::<ClockedGroup<LANES>>(cases, stop),
+        (WIDE_LANES, Method::Dopri5) => dispatch::<ClockedGroup<WIDE_LANES>>(cases, stop),
+        _ => one_by_one(cases, stop),
     }
+}
+
+/// Each case on its own.
+fn one_by_one(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcome, Error>> {
+    cases
+        .iter()
+        .map(|c| simulate_until(c, stop, |_| {}))
+        .collect()
 }
 
 /// A group's whole simulation (integrator, derivative and observers), written to be inlined into
 /// each of the builds [`dispatch`] chooses from.
 trait GroupKernel {
-    fn run(cases: &[Case]) -> Vec<Result<Outcome, Error>>;
+    fn run(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcome, Error>>;
 }
 
 /// Runs kernel `K` compiled for AVX2 where the CPU has it: a group's lanes then fill whole 256-bit
 /// registers instead of spilling pairs of 128-bit ones. The arithmetic is the same IEEE operations
 /// in the same order (Rust never fuses a multiply and an add on its own), so the outcomes are bit
 /// for bit those of the portable build.
-fn dispatch<K: GroupKernel>(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
+fn dispatch<K: GroupKernel>(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcome, Error>> {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         #[allow(unsafe_code)]
         // SAFETY: calling an AVX2 function is sound on a CPU that has just reported AVX2.
-        return unsafe { run_avx2::<K>(cases) };
+        return unsafe { run_avx2::<K>(cases, stop) };
     }
-    K::run(cases)
+    K::run(cases, stop)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn run_avx2<K: GroupKernel>(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
-    K::run(cases)
+fn run_avx2<K: GroupKernel>(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcome, Error>> {
+    K::run(cases, stop)
 }
 
 /// What every lane of a group starts from.
@@ -184,9 +200,9 @@ struct Rk4Group<const L: usize, const N: usize>;
 
 impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
     #[inline(always)]
-    fn run(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
+    fn run(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcome, Error>> {
         debug_assert_eq!(N, 14 * L);
-        let one_by_one = || cases.iter().map(simulate).collect();
+        let one_by_one = || one_by_one(cases, stop);
         let Some(Group {
             cars,
             equilibria,
@@ -208,12 +224,13 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
             std::array::from_fn(|l| CaseRecorder::new(&cars[l], &rests[l]));
         let seat = dof::VELOCITY + dof::SEAT;
         let pitch = dof::VELOCITY + dof::PITCH;
-        let integrated = rk4::integrate(
+        let integrated = rk4::integrate_until(
             &system,
             y0,
             signal.duration_s(),
             cases[0].solver.step_s,
             &signal.breakpoints(),
+            stop,
             |t, y, dy| {
                 let (travel, tires) =
                     cars[0].suspension_and_tires_of(&arms, &unpack::<L, N>(y), &road.at(t).splat());
@@ -232,6 +249,8 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
             Ok((_, stats)) => (0..L)
                 .map(|l| Ok(recorders[l].outcome(&cars[l], equilibria[l], None, None, stats)))
                 .collect(),
+            // A stop ends every lane; any other failure is some lane's own, found one by one.
+            Err(e @ Error::Stopped { .. }) => vec![Err(e); L],
             Err(_) => one_by_one(),
         }
     }
@@ -242,7 +261,7 @@ struct ClockedGroup<const L: usize>;
 
 impl<const L: usize> GroupKernel for ClockedGroup<L> {
     #[inline(always)]
-    fn run(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
+    fn run(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcome, Error>> {
         let Some(Group {
             cars,
             equilibria,
@@ -250,7 +269,7 @@ impl<const L: usize> GroupKernel for ClockedGroup<L> {
             arms,
         }) = Group::<L>::new(cases)
         else {
-            return cases.iter().map(simulate).collect();
+            return one_by_one(cases, stop);
         };
         let signal = cases[0].road_signal();
         let system = ClockedRide::<L> {
@@ -281,6 +300,7 @@ impl<const L: usize> GroupKernel for ClockedGroup<L> {
             duration,
             &signal.breakpoints(),
             &options,
+            stop,
             |seen, t, y, dy| {
                 // The observers' deflections and tyre forces for every lane at once, each over the
                 // road at its own instant: for a seen lane, exactly what its case alone records.
@@ -316,6 +336,7 @@ impl<const L: usize> GroupKernel for ClockedGroup<L> {
 mod tests {
     use super::*;
     use crate::road::{Road, SineRoad};
+    use crate::simulate::simulate;
 
     fn group(amplitude_m: f64) -> Vec<Case> {
         wide_group(amplitude_m, LANES)
@@ -355,8 +376,8 @@ mod tests {
             }
             // The portable build too, whichever one this CPU dispatches to.
             let portable = match cases.len() {
-                LANES => Rk4Group::<LANES, { 14 * LANES }>::run(&cases),
-                _ => Rk4Group::<WIDE_LANES, { 14 * WIDE_LANES }>::run(&cases),
+                LANES => Rk4Group::<LANES, { 14 * LANES }>::run(&cases, Stop::NEVER),
+                _ => Rk4Group::<WIDE_LANES, { 14 * WIDE_LANES }>::run(&cases, Stop::NEVER),
             };
             for (case, outcome) in cases.iter().zip(portable) {
                 assert_eq!(outcome.unwrap(), simulate(case).unwrap());
@@ -416,8 +437,8 @@ mod tests {
     /// Both builds of a Dormand–Prince group against the cases run alone.
     fn assert_clocked_group_is_exact(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
         let portable = match cases.len() {
-            LANES => ClockedGroup::<LANES>::run(cases),
-            _ => ClockedGroup::<WIDE_LANES>::run(cases),
+            LANES => ClockedGroup::<LANES>::run(cases, Stop::NEVER),
+            _ => ClockedGroup::<WIDE_LANES>::run(cases, Stop::NEVER),
         };
         let dispatched = simulate_lockstep(cases);
         for ((case, p), d) in cases.iter().zip(&portable).zip(&dispatched) {

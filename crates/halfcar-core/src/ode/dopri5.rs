@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::lanes::powers;
 use crate::lanes::Lanes;
-use crate::ode::{all_finite, OdeSystem, Stats};
+use crate::ode::{all_finite, OdeSystem, Stats, Stop};
 use crate::Error;
 
 /// Nodes `c_i`.
@@ -336,10 +336,19 @@ impl Clock {
     }
 
     /// Sets up the next trial towards `segment_end`, stretching the step to land on it when it is
-    /// within 1 % of reach, or fails when the budget is spent or the step has underflowed.
+    /// within 1 % of reach, or fails when the budget is spent, the step has underflowed or `stop`
+    /// is requested.
     #[inline(always)]
-    pub(crate) fn plan(&mut self, segment_end: f64, opts: &Dopri5Options) -> Result<Plan, Error> {
+    pub(crate) fn plan(
+        &mut self,
+        segment_end: f64,
+        opts: &Dopri5Options,
+        stop: Stop<'_>,
+    ) -> Result<Plan, Error> {
         let t = self.t;
+        if stop.requested() {
+            return Err(Error::Stopped { t });
+        }
         if self.stats.steps >= opts.max_steps {
             return Err(Error::MaxSteps {
                 t,
@@ -432,6 +441,30 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
     t_end: f64,
     breakpoints: &[f64],
     opts: &Dopri5Options,
+    observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
+) -> Result<(SVector<f64, N>, Stats), Error> {
+    integrate_until(
+        system,
+        t0,
+        y0,
+        t_end,
+        breakpoints,
+        opts,
+        Stop::NEVER,
+        observe,
+    )
+}
+
+/// As [`integrate`], ending with [`Error::Stopped`] at the first trial after `stop` is requested.
+#[allow(clippy::too_many_arguments)]
+pub fn integrate_until<const N: usize, S: OdeSystem<N>>(
+    system: &S,
+    t0: f64,
+    y0: SVector<f64, N>,
+    t_end: f64,
+    breakpoints: &[f64],
+    opts: &Dopri5Options,
+    stop: Stop<'_>,
     mut observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
 ) -> Result<(SVector<f64, N>, Stats), Error> {
     let mut stats = Stats::default();
@@ -452,7 +485,7 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
             clock.start_segment();
         }
         loop {
-            let plan = clock.plan(segment_end, opts)?;
+            let plan = clock.plan(segment_end, opts, stop)?;
             let trial = step(system, clock.t, &y, &k1, clock.h, plan.t1);
             clock.stats.rhs_evals += 6;
             let err = scaled_rms(N, |i| (trial.error[i], y[i], trial.y[i]), opts);

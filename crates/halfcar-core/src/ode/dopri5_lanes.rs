@@ -8,7 +8,7 @@
 
 use crate::lanes::{Lanes, Real};
 use crate::ode::dopri5::{self, Clock, ControllerPowers, Dopri5Options, Plan, Verdict, A, C, E};
-use crate::ode::Stats;
+use crate::ode::{Stats, Stop};
 use crate::Error;
 
 /// `N` states of `L` lanes: `block[s]` holds state `s` of every lane.
@@ -223,7 +223,7 @@ enum Progress {
 /// lanes, `t`, `y` and `f` hold their new time, state and derivative (the other lanes hold values
 /// to be ignored). A lane is seen exactly where [`dopri5::integrate`] observes its case alone. Returns each lane's final state and work, or its error — exactly
 /// what [`dopri5::integrate`] returns for that case alone.
-#[allow(clippy::type_complexity)]
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
 #[inline(always)]
 pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
     system: &S,
@@ -232,6 +232,7 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
     t_end: f64,
     breakpoints: &[f64],
     opts: &Dopri5Options,
+    stop: Stop<'_>,
     mut observe: impl FnMut(&[bool; L], Lanes<L>, &Block<L, N>, &Block<L, N>),
 ) -> [Result<([f64; N], Stats), Error>; L] {
     let ends: Vec<f64> = dopri5::segment_ends(t0, t_end, breakpoints).collect();
@@ -283,7 +284,7 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
             let Progress::Running { segment } = progress[l] else {
                 continue;
             };
-            match clocks[l].plan(ends[segment], opts) {
+            match clocks[l].plan(ends[segment], opts, stop) {
                 Ok(plan) => {
                     h.0[l] = clocks[l].h;
                     t1.0[l] = plan.t1;

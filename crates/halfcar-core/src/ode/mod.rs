@@ -3,6 +3,9 @@
 pub mod dopri5;
 pub(crate) mod dopri5_lanes;
 pub mod rk4;
+mod stop;
+
+pub use stop::Stop;
 
 use nalgebra::SVector;
 use serde::Serialize;

@@ -2,7 +2,7 @@
 
 use nalgebra::SVector;
 
-use crate::ode::{all_finite, interior, OdeSystem, Stats};
+use crate::ode::{all_finite, interior, OdeSystem, Stats, Stop};
 use crate::Error;
 
 /// One classic RK4 step of size `h` from `(t, y)`, given `k1 = f(t, y)` (Kutta 1901; Hairer,
@@ -35,6 +35,23 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
     t_end: f64,
     h: f64,
     breakpoints: &[f64],
+    observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
+) -> Result<(SVector<f64, N>, Stats), Error> {
+    integrate_until(system, y0, t_end, h, breakpoints, Stop::NEVER, observe)
+}
+
+/// Steps between two looks at the stop request: a few milliseconds of work.
+const STOP_EVERY: u64 = 1024;
+
+/// As [`integrate`], ending with [`Error::Stopped`] soon after `stop` is requested.
+#[inline(always)]
+pub fn integrate_until<const N: usize, S: OdeSystem<N>>(
+    system: &S,
+    y0: SVector<f64, N>,
+    t_end: f64,
+    h: f64,
+    breakpoints: &[f64],
+    stop: Stop<'_>,
     mut observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
 ) -> Result<(SVector<f64, N>, Stats), Error> {
     // A grid point within a millionth of a step of t_end is t_end: that absorbs the rounding in L / V.
@@ -52,6 +69,9 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
     observe(0.0, &y, &k1);
     for k in 0..n_steps {
         let t0 = k as f64 * h;
+        if k % STOP_EVERY == 0 && stop.requested() {
+            return Err(Error::Stopped { t: t0 });
+        }
         let t1 = if k + 1 == n_steps {
             t_end
         } else {

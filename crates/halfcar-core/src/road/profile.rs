@@ -101,6 +101,11 @@ impl Stations {
         &self.x
     }
 
+    /// The heights at the stations, m (relative to the first).
+    pub fn heights(&self) -> &[f64] {
+        &self.height
+    }
+
     /// The shortest distance between two stations, m.
     pub fn shortest_spacing_m(&self) -> f64 {
         self.x

@@ -61,6 +61,14 @@ impl Default for Iso8608Road {
     }
 }
 
+/// The most harmonics a random road may sum.
+pub const MAX_HARMONICS: u32 = 10_000;
+/// The longest random road, m: its table holds a node every centimetre.
+pub const MAX_LENGTH_M: f64 = 100_000.0;
+/// The most harmonics × metres a random road may ask for: its table is that many sums per
+/// centimetre, 2e9 terms at the most (about ten seconds).
+pub const MAX_HARMONIC_METRES: f64 = 2.0e7;
+
 impl Iso8608Road {
     /// `Gd(n0)` of the class, m³ (geometric mean).
     pub fn gd_n0(&self) -> Option<f64> {
@@ -88,6 +96,13 @@ impl Iso8608Road {
             });
         }
         positive(&join(path, "length_m"), self.length_m)?;
+        if self.length_m > MAX_LENGTH_M {
+            return Err(Error::InvalidParameter {
+                path: join(path, "length_m"),
+                value: self.length_m,
+                expected: "at most 100000 m (100 km) for a random road, whose table holds a node every centimetre",
+            });
+        }
         positive(
             &join(path, "band_min_cycles_per_m"),
             self.band_min_cycles_per_m,
@@ -101,11 +116,18 @@ impl Iso8608Road {
                 expected: "a finite number > band_min_cycles_per_m",
             });
         }
-        if self.harmonics == 0 {
+        if self.harmonics == 0 || self.harmonics > MAX_HARMONICS {
             return Err(Error::InvalidParameter {
                 path: join(path, "harmonics"),
-                value: 0.0,
-                expected: "a whole number >= 1",
+                value: f64::from(self.harmonics),
+                expected: "a whole number from 1 to 10000",
+            });
+        }
+        if f64::from(self.harmonics) * self.length_m > MAX_HARMONIC_METRES {
+            return Err(Error::InvalidParameter {
+                path: join(path, "harmonics"),
+                value: f64::from(self.harmonics),
+                expected: "at most 2e7 / length_m: the road's table sums every harmonic at every centimetre, and more would take minutes per case",
             });
         }
         crate::validate::non_negative(&join(path, "fade_in_m"), self.fade_in_m)

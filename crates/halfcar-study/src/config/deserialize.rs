@@ -9,15 +9,18 @@ use crate::config::suggest::nearest;
 
 /// Deserialises `node` (found at dotted `prefix`) into `T`, turning serde's message into one that
 /// names the key, its position, and what would be valid.
-pub(crate) fn deserialize_at<T: serde::de::DeserializeOwned>(
-    node: &Node,
-    prefix: &str,
-) -> Result<T, ConfigError> {
+pub(crate) fn deserialize_at<T: Typed>(node: &Node, prefix: &str) -> Result<T, ConfigError> {
     deserialize_over(node, prefix, None)
 }
 
+/// What a configuration group is read into: deserialised by serde, and with a default whose
+/// serialised form tells the keys a mapping takes.
+pub(crate) trait Typed: serde::de::DeserializeOwned + serde::Serialize + Default {}
+
+impl<T: serde::de::DeserializeOwned + serde::Serialize + Default> Typed for T {}
+
 /// As [`deserialize_at`], with `node` laid over the `defaults` document first.
-pub(crate) fn deserialize_over<T: serde::de::DeserializeOwned>(
+pub(crate) fn deserialize_over<T: Typed>(
     node: &Node,
     prefix: &str,
     defaults: Option<serde_json::Value>,
@@ -68,8 +71,43 @@ pub(crate) fn deserialize_over<T: serde::de::DeserializeOwned>(
                 format!("unknown value `{variant}`{hint}; valid: {valid}"),
             );
         }
-        ConfigError::new(path, at.location, friendly_type_message(&inner))
+        let field = segments.last().copied().unwrap_or_default();
+        let message = if inner.contains("expected struct ") {
+            // A scalar or a list where a group belongs: say which keys the group takes.
+            let shape = serde_json::to_value(T::default()).unwrap_or_default();
+            let keys: Vec<String> = segments
+                .iter()
+                .try_fold(&shape, |v, k| v.get(k))
+                .and_then(|v| v.as_object())
+                .map(|o| o.keys().cloned().collect())
+                .unwrap_or_default();
+            format!(
+                "expected a mapping of {}, not {}",
+                keys.join(", "),
+                at.kind()
+            )
+        } else if inner.starts_with("invalid value: integer") {
+            // A negative or oversized whole number: the key's own range, as validation says it.
+            let given = between(&inner, "`", "`").unwrap_or_default();
+            format!(
+                "{given} is invalid: it must be {}",
+                whole_number_range(field)
+            )
+        } else {
+            friendly_type_message(&inner)
+        };
+        ConfigError::new(path, at.location, message)
     })
+}
+
+/// The range of a whole-number key, in the words its validation uses.
+fn whole_number_range(field: &str) -> &'static str {
+    match field {
+        "harmonics" => "a whole number from 1 to 10000",
+        "count" | "max_steps" => "a whole number >= 1",
+        "seed" => "a whole number from 0 to 18446744073709551615",
+        _ => "a whole number >= 0",
+    }
 }
 
 fn join(prefix: &str, key: &str) -> String {
@@ -120,6 +158,21 @@ pub(crate) fn unknown_key(
 }
 
 fn friendly_type_message(message: &str) -> String {
+    let yaml_11 = ["\"yes\"", "\"no\"", "\"on\"", "\"off\"", "\"y\"", "\"n\""];
+    if message.contains("expected a boolean")
+        && yaml_11
+            .iter()
+            .any(|word| message.to_lowercase().contains(word))
+    {
+        return format!(
+            "{}; halfcar reads YAML 1.2, where only true and false are booleans (yes, no, on and off are text)",
+            friendly_words(message)
+        );
+    }
+    friendly_words(message)
+}
+
+fn friendly_words(message: &str) -> String {
     message
         .replace("expected f64", "expected a number")
         .replace("expected u32", "expected a whole number >= 0")

@@ -248,29 +248,59 @@ fn range_values(
         ));
     }
     // Count and place the values in integer units of the finest decimal given, so that
-    // {from: -0.4, to: 3.1, step: 0.1} gives exactly 36 values ending at 3.1.
-    let digits = decimals(from).max(decimals(to)).max(decimals(step)).min(15);
-    let scale = 10f64.powi(digits);
-    let (f, t, s) = (
-        (from * scale).round(),
-        (to * scale).round(),
-        (step * scale).round(),
-    );
-    let count = ((t - f) / s).floor() as u64 + 1;
-    if count as usize > MAX_CASES {
+    // {from: -0.4, to: 3.1, step: 0.1} gives exactly 36 values ending at 3.1 — when those units
+    // are exact in a double; otherwise (steps finer than 1e-15, values beyond 2^53 units) as
+    // `from + i step`.
+    let digits = decimals(from).max(decimals(to)).max(decimals(step));
+    let scale = 10f64.powi(digits.min(15));
+    let exact = digits <= 15
+        && [from, to, step]
+            .iter()
+            .all(|x| (x * scale).abs() < 9_007_199_254_740_992.0);
+    let (f, t, s, scale) = if exact {
+        let units = |x: f64| (x * scale).round();
+        (units(from), units(to), units(step), scale)
+    } else {
+        (from, to, step, 1.0)
+    };
+    // In floating point first: a step too fine for the span gives a count no integer can hold. Units
+    // divide exactly; plain doubles get four ulps of slack, so that `to` itself is not lost to
+    // rounding.
+    let slack = if exact { 1.0 } else { 1.0 + 4.0 * f64::EPSILON };
+    let steps = ((t - f) / s * slack).floor();
+    if !steps.is_finite() || steps >= MAX_CASES as f64 {
+        let count = if steps.is_finite() {
+            format!("{:.3e}", steps + 1.0)
+        } else {
+            "unboundedly many".to_owned()
+        };
         return Err(ConfigError::new(
             dotted,
             node.location,
-            format!("this range has {count} values, more than the limit of {MAX_CASES}"),
+            format!(
+                "this range has {count} values, more than the limit of {MAX_CASES}; give a coarser `step`"
+            ),
         ));
     }
-    Ok((0..count)
-        .map(|i| {
-            let units = f + i as f64 * s;
+    let count = steps as u64 + 1;
+    let values: Vec<f64> = (0..count).map(|i| (f + i as f64 * s) / scale).collect();
+    // Values a double cannot tell apart would run the same case twice.
+    if values.windows(2).any(|w| w[0] == w[1]) {
+        return Err(ConfigError::new(
+            format!("{dotted}.step"),
+            step_location,
+            format!(
+                "step {step:e} is too fine for values near {from}: consecutive values are the same number; give a coarser `step`"
+            ),
+        ));
+    }
+    Ok(values
+        .into_iter()
+        .map(|x| {
             let value = if all_int {
-                Value::Int(units as i64)
+                Value::Int(x as i64)
             } else {
-                Value::Float(units / scale)
+                Value::Float(x)
             };
             Node {
                 value,

@@ -16,7 +16,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use halfcar_core::grid::Grid;
 use halfcar_core::sweep::CaseSource;
-use halfcar_core::Case;
+use halfcar_core::{Case, Method};
 use rayon::prelude::*;
 use serde::Deserialize;
 
@@ -24,8 +24,9 @@ use crate::config::case::deserialize_case;
 use crate::config::deserialize::{core_error, deserialize_at, unknown_key};
 use crate::config::error::ConfigError;
 use crate::config::expand::{find_axes, substitute, Axis};
-use crate::config::node::{Node, Value};
+use crate::config::node::{Location, Node, Value};
 use crate::config::profile::Profiles;
+use crate::fingerprint::Fnv1a;
 
 /// The top-level keys a configuration may have.
 pub const TOP_LEVEL_KEYS: [&str; 7] = [
@@ -214,6 +215,16 @@ impl Study {
         self.axes.iter().position(|a| a.key == key)
     }
 
+    /// A fingerprint of everything that determines the results: the resolved configuration and the
+    /// contents of every road profile it reads, with the case count; a resume refuses rows of any
+    /// other.
+    pub fn fingerprint(&self) -> String {
+        let mut hash = Fnv1a::default();
+        hash.bytes(self.resolved().to_string().as_bytes());
+        self.profiles.feed(&mut hash);
+        format!("{:016x}-{}", hash.finish(), self.case_count())
+    }
+
     /// The resolved configuration: the first case with every default filled in, each swept key
     /// replaced by the list of its resolved values.
     pub fn resolved(&self) -> serde_json::Value {
@@ -272,6 +283,10 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         }
     }
     reject_non_finite(&root, &mut Vec::new())?;
+    let root_output_location = root
+        .get("output")
+        .and_then(|o| o.get("time_history"))
+        .and_then(|n| n.location);
     let output = match root.get("output") {
         None => Output::default(),
         Some(node) => parse_output(node)?,
@@ -310,7 +325,43 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         return Err(e);
     }
     study.comfort = comfort.into_inner();
+    check_history_size(&study, &root_output_location)?;
     Ok(study)
+}
+
+/// The most rows a single case's time history may hold (26 numbers each: about 830 MB), in the
+/// command line's `history.csv` and in Python's `simulate` alike; twice the default step budget.
+pub const MAX_HISTORY_ROWS: usize = 4_000_000;
+
+/// The rows a history of `case` can reach: RK4's grid (plus a point per breakpoint), or
+/// Dormand–Prince's step budget.
+pub fn history_rows_bound(case: &Case) -> f64 {
+    match case.solver.method {
+        Method::Rk4 => {
+            let duration = case.road.length_m() / case.speed_m_s();
+            duration / case.solver.step_s + 2.0 + case.road_signal().breakpoints().len() as f64
+        }
+        Method::Dopri5 => case.solver.max_steps as f64 + 1.0,
+    }
+}
+
+/// `output.time_history` is refused up front where the history could outgrow
+/// [`MAX_HISTORY_ROWS`].
+fn check_history_size(study: &Study, at: &Option<Location>) -> Result<(), ConfigError> {
+    if !study.output.time_history || study.case_count() != 1 {
+        return Ok(());
+    }
+    let rows = history_rows_bound(&study.first);
+    if rows > MAX_HISTORY_ROWS as f64 {
+        return Err(ConfigError::new(
+            "output.time_history",
+            *at,
+            format!(
+                "this case's history could reach {rows:.3e} rows, more than the {MAX_HISTORY_ROWS} a history may hold; shorten the road (`road.length_m`), coarsen `solver.step_s` (RK4) or lower `solver.max_steps` (Dormand–Prince)"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 impl CaseSource for Study {

@@ -6,6 +6,8 @@ use std::sync::{Arc, Mutex};
 
 use halfcar_core::profile_road::Stations;
 
+use crate::fingerprint::Fnv1a;
+
 /// The stations of the CSV at `path` (named `shown` in messages), or what is wrong with it.
 pub fn read(path: &Path, shown: &str) -> Result<Stations, String> {
     let mut reader = csv::ReaderBuilder::new()
@@ -66,5 +68,20 @@ impl Profiles {
         let stations = Arc::new(read(&self.base.join(file), file)?);
         cache.insert(file.to_owned(), Arc::clone(&stations));
         Ok(stations)
+    }
+
+    /// Feeds every profile read so far (file name, positions and heights, bit for bit) to `hash`,
+    /// in file-name order.
+    pub(crate) fn feed(&self, hash: &mut Fnv1a) {
+        let Ok(cache) = self.read.lock() else {
+            return;
+        };
+        for (file, stations) in cache.iter() {
+            hash.bytes(file.as_bytes());
+            for (&x, &h) in stations.positions().iter().zip(stations.heights()) {
+                hash.bytes(&x.to_bits().to_le_bytes());
+                hash.bytes(&h.to_bits().to_le_bytes());
+            }
+        }
     }
 }

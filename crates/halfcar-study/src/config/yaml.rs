@@ -9,6 +9,8 @@ pub fn parse(text: &str) -> Result<Node, ConfigError> {
     // Non-finite numbers pass through to be rejected with their key path (config.rs).
     let options = serde_saphyr::options! {
         non_finite_float_policy: serde_saphyr::NonFiniteFloatPolicy::PassThrough,
+        // YAML 1.2 core: `true`/`false` only (`no`, `off`, `yes`, `on` stay text).
+        strict_booleans: true,
     };
     let node: Node = serde_saphyr::from_str_with_options(text, options).map_err(|e| {
         let location = e.location().filter(|l| l.line() > 0).map(|l| Location {
@@ -35,7 +37,7 @@ pub fn parse(text: &str) -> Result<Node, ConfigError> {
                     "this key is given twice in the same mapping; give each key once".to_owned();
                 (key, message)
             }
-            None => (String::new(), message),
+            None => (String::new(), in_words(&message)),
         };
         ConfigError::new(path, location, message)
     })?;
@@ -46,4 +48,24 @@ pub fn parse(text: &str) -> Result<Node, ConfigError> {
         },
         _ => node,
     })
+}
+
+/// The YAML reader's complaints that speak of its own types and calls, in a user's words.
+fn in_words(message: &str) -> String {
+    if message.contains("multiple YAML documents") {
+        return "a configuration is one YAML document, but another follows a `---` line; put every key in one document".to_owned();
+    }
+    if message.starts_with("budget breached") {
+        return "this configuration expands to more YAML nodes, aliases or nesting than any configuration needs; is an alias (`*name`) repeated by mistake?".to_owned();
+    }
+    if message.contains("recursive references") {
+        return "an alias refers to the anchor it stands inside (as in `&a [*a]`): a configuration cannot contain itself".to_owned();
+    }
+    if message.contains("as u128") || message.contains("as i128") {
+        let number = message.split('`').nth(1).unwrap_or("this number");
+        return format!(
+            "the whole number {number} does not fit in 64 bits; give a smaller one (or write a real number as 1.0e23)"
+        );
+    }
+    message.to_owned()
 }

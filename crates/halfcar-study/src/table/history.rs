@@ -3,8 +3,6 @@
 use halfcar_core::model::dof;
 use halfcar_core::History;
 
-use crate::table::{Cell, Table};
-
 /// The road's columns of `history.csv`: the heights and rates under each tyre.
 pub const HISTORY_ROAD_COLUMNS: [&str; 4] = [
     "u_front_m",
@@ -13,22 +11,23 @@ pub const HISTORY_ROAD_COLUMNS: [&str; 4] = [
     "u_rear_rate_m_s",
 ];
 
-/// `history.csv`: time, the 14 states, the 7 accelerations and both road inputs at every output point.
-pub fn history(history: &History) -> Table {
+/// The columns of `history.csv`: time, the 14 states, the 7 accelerations and both road inputs.
+pub fn history_columns() -> Vec<String> {
     let mut columns = vec!["t_s".to_string()];
     columns.extend(dof::NAMES.iter().map(|c| c.to_string()));
     columns.extend(dof::VELOCITY_NAMES.iter().map(|c| c.to_string()));
     columns.extend(dof::ACCELERATION_NAMES.iter().map(|c| c.to_string()));
     columns.extend(HISTORY_ROAD_COLUMNS.iter().map(|c| c.to_string()));
-    let rows = (0..history.t.len())
-        .map(|k| {
-            let mut row = vec![Cell::Number(history.t[k])];
-            row.extend(history.states[k].iter().map(|&x| Cell::Number(x)));
-            row.extend(history.accelerations[k].iter().map(|&x| Cell::Number(x)));
-            let r = history.road[k];
-            row.extend([r.front, r.rear, r.front_rate, r.rear_rate].map(Cell::Number));
-            row
-        })
-        .collect();
-    Table { columns, rows }
+    columns
+}
+
+/// Row `k` of `history.csv`, in the order of [`history_columns`].
+pub fn history_row(history: &History, k: usize) -> [f64; 26] {
+    let mut row = [0.0; 26];
+    row[0] = history.t[k];
+    row[1..15].copy_from_slice(history.states[k].as_slice());
+    row[15..22].copy_from_slice(history.accelerations[k].as_slice());
+    let r = history.road[k];
+    row[22..].copy_from_slice(&[r.front, r.rear, r.front_rate, r.rear_rate]);
+    row
 }

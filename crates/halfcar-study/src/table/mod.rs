@@ -8,11 +8,11 @@ mod optimum;
 mod position_mean;
 mod results;
 
-pub use history::{history, HISTORY_ROAD_COLUMNS};
+pub use history::{history_columns, history_row, HISTORY_ROAD_COLUMNS};
 pub use modes::{modes, MODE_COLUMNS};
 pub use optimum::optimum;
 pub use position_mean::position_mean;
-pub use results::{result_row, results, results_columns, COMFORT_COLUMNS, METRIC_COLUMNS};
+pub use results::{result_row, results_columns, COMFORT_COLUMNS, METRIC_COLUMNS};
 
 use crate::config::node::Value;
 use crate::config::Study;

@@ -4,7 +4,7 @@ use halfcar_core::{Error as CoreError, Outcome};
 
 use crate::config::Study;
 use crate::keys::METHOD_KEY;
-use crate::table::{axis_cell, seat_offset_cell, seat_offset_column, with_comfort, Cell, Table};
+use crate::table::{axis_cell, seat_offset_cell, seat_offset_column, with_comfort, Cell};
 
 /// The metric columns of `results.csv`, after `status`.
 pub const METRIC_COLUMNS: [&str; 14] = [
@@ -33,35 +33,22 @@ pub const COMFORT_COLUMNS: [&str; 5] = [
     "comfort",
 ];
 
-/// The column names of `results.csv`.
+/// The column names of `results.csv`: the swept keys, `status`, the metrics, and the seat-offset
+/// mode and method when those are not swept.
 pub fn results_columns(study: &Study) -> Vec<String> {
-    results(study, 0, &[]).columns
-}
-
-/// `results.csv`: one row per case in sweep order — the swept keys, `status`, the metrics, and the
-/// seat-offset mode and method when those are not swept. `outcomes` are those of the cases from
-/// flat index `first` on (a whole sweep, or one chunk of it).
-pub fn results(study: &Study, first: usize, outcomes: &[Result<Outcome, CoreError>]) -> Table {
     let mut columns: Vec<String> = study.axes().iter().map(|a| a.key.clone()).collect();
     columns.push("status".into());
     columns.extend(METRIC_COLUMNS.iter().map(|c| c.to_string()));
     if with_comfort(study) {
         columns.extend(COMFORT_COLUMNS.iter().map(|c| c.to_string()));
     }
-    let with_seat = seat_offset_column(study);
-    let with_method = study.axis(METHOD_KEY).is_none();
-    if with_seat {
+    if seat_offset_column(study) {
         columns.push("seat_offset".into());
     }
-    if with_method {
+    if study.axis(METHOD_KEY).is_none() {
         columns.push("method".into());
     }
-    let rows = outcomes
-        .iter()
-        .enumerate()
-        .map(|(k, outcome)| result_row(study, first + k, outcome))
-        .collect();
-    Table { columns, rows }
+    columns
 }
 
 /// The `results.csv` row of case `flat`.

@@ -1,0 +1,233 @@
+//! What defines one simulation: the vehicle, the model options, the road, the speed, the solver and
+//! the metrics asked for, with the checks that every case passes before it runs.
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::{HalfCar, ModelOptions};
+use crate::params::Vehicle;
+use crate::road::{Road, RoadSignal};
+use crate::validate::{join, positive, within};
+use crate::Error;
+
+/// The integration method.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Classic RK4 at the fixed step `step_s` (the thesis' method).
+    #[default]
+    Rk4,
+    /// Dormand–Prince 5(4), adaptive, to `rtol` and `atol`.
+    Dopri5,
+}
+
+impl Method {
+    /// The name used in configuration files and outputs.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Method::Rk4 => "rk4",
+            Method::Dopri5 => "dopri5",
+        }
+    }
+}
+
+/// Solver settings.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Solver {
+    /// Integration method.
+    pub method: Method,
+    /// RK4 step, s; > 0 (the thesis: 1e-4).
+    pub step_s: f64,
+    /// Dormand–Prince relative tolerance; > 0.
+    pub rtol: f64,
+    /// Dormand–Prince absolute tolerance; > 0.
+    pub atol: f64,
+    /// Dormand–Prince step budget; ≥ 1.
+    pub max_steps: u64,
+}
+
+impl Default for Solver {
+    fn default() -> Self {
+        Self {
+            method: Method::Rk4,
+            step_s: 1e-4,
+            rtol: 1e-6,
+            atol: 1e-9,
+            max_steps: 2_000_000,
+        }
+    }
+}
+
+/// The fastest speed a case may ride, km/h.
+pub const MAX_SPEED_KMH: f64 = 400.0;
+
+/// Everything that defines one simulation: the vehicle, the model options, the road, the speed and
+/// the solver. Deserialises from the configuration's top-level keys (`vehicle`, `model`, `road`,
+/// `speed_kmh`, `solver`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Case {
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// Modelling options.
+    pub model: ModelOptions,
+    /// The road profile.
+    pub road: Road,
+    /// Forward speed `V`, km/h; > 0.
+    pub speed_kmh: f64,
+    /// Solver settings.
+    pub solver: Solver,
+    /// Which metrics to compute beyond the seat-acceleration RMS.
+    pub metrics: MetricOptions,
+}
+
+/// Optional metrics (each adds states to the integration).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MetricOptions {
+    /// ISO 2631-1 comfort of the seat: Wk-weighted RMS, VDV, MTVV, crest factor and the Annex C
+    /// label, from the Wk filter integrated alongside the vehicle.
+    pub iso2631: bool,
+}
+
+impl Default for Case {
+    /// The thesis' vehicle at 60 km/h over the speed humps, RK4 at 0.1 ms (`shared/spec/interface.md`).
+    fn default() -> Self {
+        Self {
+            vehicle: Vehicle::default(),
+            model: ModelOptions::default(),
+            road: Road::default(),
+            speed_kmh: 60.0,
+            solver: Solver::default(),
+            metrics: MetricOptions::default(),
+        }
+    }
+}
+
+impl Case {
+    /// Checks every parameter of the case; errors name the offending key by its dotted path.
+    pub fn validate(&self) -> Result<(), Error> {
+        self.vehicle.validate("vehicle")?;
+        self.road.validate("road")?;
+        positive("speed_kmh", self.speed_kmh)?;
+        within(
+            "speed_kmh",
+            self.speed_kmh,
+            0.0,
+            MAX_SPEED_KMH,
+            "no road vehicle rides faster",
+        )?;
+        positive(&join("solver", "step_s"), self.solver.step_s)?;
+        positive(&join("solver", "rtol"), self.solver.rtol)?;
+        positive(&join("solver", "atol"), self.solver.atol)?;
+        if !self.model.allow_softening {
+            self.check_softening()?;
+        }
+        if self.solver.method == Method::Rk4 {
+            // Ten steps per passing feature: fewer cannot follow the input, let alone its effect.
+            let feature_s = self.road.shortest_feature_m() / self.speed_m_s();
+            let limit_s = feature_s / 10.0;
+            if self.solver.step_s > limit_s {
+                return Err(Error::StepTooCoarse {
+                    step_s: self.solver.step_s,
+                    feature_s,
+                    limit_s,
+                });
+            }
+        }
+        if self.solver.max_steps == 0 {
+            return Err(Error::InvalidParameter {
+                path: "solver.max_steps".into(),
+                value: 0.0,
+                expected: "a whole number >= 1",
+            });
+        }
+        if self.solver.method == Method::Rk4 {
+            // The budget bounds RK4 as it bounds Dormand–Prince: a run that would not end is refused.
+            let duration_s = self.road.length_m() / self.speed_m_s();
+            let steps = duration_s / self.solver.step_s;
+            if steps > self.solver.max_steps as f64 {
+                return Err(Error::StepBudget {
+                    step_s: self.solver.step_s,
+                    steps,
+                    duration_s,
+                    max_steps: self.solver.max_steps,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Every spring with a negative cubic term must keep a positive tangent stiffness
+    /// `k + 3 k₃ δ² > 0` over the deflections this case can reach, taken as the static deflection
+    /// under the whole weight the spring can carry plus three road heights.
+    fn check_softening(&self) -> Result<(), Error> {
+        let v = &self.vehicle;
+        let g = v.gravity_m_s2;
+        let sprung = (v.chassis.mass_kg + v.battery.mass_kg + v.seat.mass_kg) * g;
+        let road = 3.0 * self.road.height_scale_m();
+        let mut springs = vec![("vehicle.seat.spring", &v.seat.spring, v.seat.mass_kg * g)];
+        for (name, axle) in [("front", &v.front), ("rear", &v.rear)] {
+            let unsprung = (axle.unsprung_mass_kg + axle.motor.mass_kg) * g;
+            springs.push((
+                if name == "front" {
+                    "vehicle.front.suspension.spring"
+                } else {
+                    "vehicle.rear.suspension.spring"
+                },
+                &axle.suspension.spring,
+                sprung,
+            ));
+            springs.push((
+                if name == "front" {
+                    "vehicle.front.tire.spring"
+                } else {
+                    "vehicle.rear.tire.spring"
+                },
+                &axle.tire.spring,
+                sprung + unsprung,
+            ));
+            springs.push((
+                if name == "front" {
+                    "vehicle.front.motor.isolator.spring"
+                } else {
+                    "vehicle.rear.motor.isolator.spring"
+                },
+                &axle.motor.isolator.spring,
+                axle.motor.mass_kg * g,
+            ));
+        }
+        for (path, spring, load) in springs {
+            if spring.cubic >= 0.0 {
+                continue;
+            }
+            let reach = load / spring.linear + road;
+            let zero_at = (spring.linear / (-3.0 * spring.cubic)).sqrt();
+            if zero_at <= reach {
+                return Err(Error::SofteningSpring {
+                    path: format!("{path}.cubic"),
+                    cubic: spring.cubic,
+                    zero_stiffness_at_m: zero_at,
+                    reach_m: reach,
+                    minimum: -spring.linear / (3.0 * reach * reach),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Forward speed, m/s.
+    pub fn speed_m_s(&self) -> f64 {
+        self.speed_kmh / 3.6
+    }
+
+    /// The flattened model of this case.
+    pub fn model(&self) -> HalfCar {
+        HalfCar::new(&self.vehicle, &self.model, self.speed_m_s())
+    }
+
+    /// The road as a time signal at this case's speed.
+    pub fn road_signal(&self) -> RoadSignal {
+        RoadSignal::new(&self.road, self.speed_m_s(), self.vehicle.wheelbase_m)
+    }
+}

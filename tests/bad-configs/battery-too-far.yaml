@@ -1,0 +1,1 @@
+vehicle: {battery: {position_m: 100}}

@@ -1,0 +1,1 @@
+vehicle: {seat: {spring: 5}}

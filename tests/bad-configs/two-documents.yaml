@@ -1,0 +1,3 @@
+speed_kmh: 30
+---
+speed_kmh: 40

@@ -1,0 +1,1 @@
+model: {allow_softening: no}

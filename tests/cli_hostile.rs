@@ -1,0 +1,172 @@
+//! The binary under hostile use: signals inside one long case, kills at any moment, edited road
+//! profiles, two runs into one directory, and directories left by an earlier run.
+
+use std::fs;
+use std::path::Path;
+use std::process::{Child, Command as Process};
+use std::time::{Duration, Instant};
+
+use common::{halfcar, read_csv, run_quiet, run_with, write_config, SMALL_SWEEP};
+
+mod common;
+
+/// One Dormand–Prince case of many seconds: a long, rough sinusoid at tight tolerances.
+const ONE_LONG_CASE: &str = "\
+speed_kmh: 96
+model: {motor_unbalance: false}
+road: {kind: sine, amplitude_m: 0.05, wavelength_m: 0.5, length_m: 40000}
+solver: {method: dopri5, rtol: 1.0e-9, atol: 1.0e-12}
+";
+
+fn spawn_run(config: &Path, out: &Path) -> Child {
+    Process::new(env!("CARGO_BIN_EXE_halfcar"))
+        .args(["run", "-q", "--config"])
+        .arg(config)
+        .arg("--out")
+        .arg(out)
+        .spawn()
+        .unwrap()
+}
+
+fn signal(child: &Child, name: &str) {
+    Process::new("kill")
+        .args([name, &child.id().to_string()])
+        .status()
+        .unwrap();
+}
+
+#[test]
+fn sigint_stops_one_long_case_within_a_second_and_exits_130() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(tmp.path(), "long.yaml", ONE_LONG_CASE);
+    let out = tmp.path().join("out");
+    for name in ["-INT", "-TERM"] {
+        let mut child = spawn_run(&config, &out);
+        std::thread::sleep(Duration::from_millis(700));
+        let sent = Instant::now();
+        signal(&child, name);
+        let status = child.wait().unwrap();
+        assert!(
+            sent.elapsed() < Duration::from_secs(1),
+            "{name}: took {:?}",
+            sent.elapsed()
+        );
+        assert_eq!(status.code(), Some(130), "{name}");
+        // The stopped case left no row: nothing of it can be mistaken for a result.
+        assert!(!out.join("results.csv").exists());
+        assert_eq!(
+            read_csv(&out.join("results.partial.csv")).len(),
+            1,
+            "the header alone"
+        );
+    }
+}
+
+#[test]
+fn a_run_killed_at_once_can_be_resumed() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "sweep.yaml",
+        "vehicle: {battery: {position_m: {from: -0.4, to: 3.1, step: 0.05}}}\nspeed_kmh: [30, 60, 90]\n",
+    );
+    let whole = tmp.path().join("whole");
+    run_quiet(&config, &whole).code(0);
+    let cut = tmp.path().join("cut");
+    let mut child = spawn_run(&config, &cut);
+    // Well before the first ten-second checkpoint.
+    std::thread::sleep(Duration::from_millis(300));
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(
+        cut.join("run.partial.json").exists(),
+        "no checkpoint to resume from"
+    );
+    run_with(&["-q", "--resume"], &config, &cut).code(0);
+    assert_eq!(
+        fs::read(cut.join("results.csv")).unwrap(),
+        fs::read(whole.join("results.csv")).unwrap()
+    );
+}
+
+#[test]
+fn resume_refuses_rows_of_a_profile_whose_contents_changed() {
+    let tmp = tempfile::tempdir().unwrap();
+    // 2 km of stations every 10 cm: one case of many seconds.
+    let profile = |height: f64| {
+        let rows: Vec<String> = (0..=20_000)
+            .map(|i| format!("{:.1},{height}", f64::from(i) * 0.1))
+            .collect();
+        let text = format!("x_m,height_m\n0,0\n{}\n", rows[1..].join("\n"));
+        fs::write(tmp.path().join("p.csv"), text).unwrap();
+    };
+    profile(0.02);
+    let config = write_config(
+        tmp.path(),
+        "p.yaml",
+        "road: {kind: profile, file: p.csv}\nspeed_kmh: 30\nsolver: {method: dopri5, rtol: 1.0e-9}\n",
+    );
+    let out = tmp.path().join("out");
+    let mut child = spawn_run(&config, &out);
+    std::thread::sleep(Duration::from_millis(500));
+    signal(&child, "-INT");
+    assert_eq!(child.wait().unwrap().code(), Some(130));
+    // The same file name, other heights: rows kept so far would be of another road.
+    profile(0.05);
+    let refused = halfcar()
+        .args(["run", "-q", "--resume", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(2);
+    let stderr = String::from_utf8_lossy(&refused.get_output().stderr).into_owned();
+    assert!(stderr.contains("road profiles"), "{stderr}");
+}
+
+#[test]
+fn a_second_run_into_the_same_directory_is_refused_at_once() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(tmp.path(), "long.yaml", ONE_LONG_CASE);
+    let out = tmp.path().join("out");
+    let mut first = spawn_run(&config, &out);
+    std::thread::sleep(Duration::from_millis(500));
+    let started = Instant::now();
+    let second = halfcar()
+        .args(["run", "-q", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(2);
+    assert!(started.elapsed() < Duration::from_secs(2));
+    let stderr = String::from_utf8_lossy(&second.get_output().stderr).into_owned();
+    assert!(
+        stderr.contains("another halfcar run is writing to"),
+        "{stderr}"
+    );
+    first.kill().unwrap();
+    first.wait().unwrap();
+}
+
+#[test]
+fn a_run_leaves_no_file_of_an_earlier_run_beside_its_own() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    let sweep = write_config(tmp.path(), "sweep.yaml", SMALL_SWEEP);
+    run_quiet(&sweep, &out).code(0);
+    assert!(out.join("optimum.csv").exists() && out.join("rms_vs_position.svg").exists());
+    let single = write_config(
+        tmp.path(),
+        "single.yaml",
+        "road: {kind: sine_squared, count: 2, obstacle_length_m: 10, length_m: 20}\n",
+    );
+    run_quiet(&single, &out).code(0);
+    let mut names: Vec<String> = fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| !n.starts_with('.'))
+        .collect();
+    names.sort();
+    assert_eq!(names, ["results.csv", "run.json"]);
+}
