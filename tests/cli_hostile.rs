@@ -92,19 +92,22 @@ fn a_run_killed_at_once_can_be_resumed() {
 #[test]
 fn resume_refuses_rows_of_a_profile_whose_contents_changed() {
     let tmp = tempfile::tempdir().unwrap();
-    // 2 km of stations every 10 cm: one case of many seconds.
-    let profile = |height: f64| {
+    // 2 km of a 7 m wave, stations every 10 cm: with RK4 at 0.01 ms, one case of many seconds.
+    let profile = |amplitude: f64| {
         let rows: Vec<String> = (0..=20_000)
-            .map(|i| format!("{:.1},{height}", f64::from(i) * 0.1))
+            .map(|i| {
+                let x = f64::from(i) * 0.1;
+                format!("{x:.1},{}", amplitude * (x / 7.0 * std::f64::consts::TAU).sin())
+            })
             .collect();
-        let text = format!("x_m,height_m\n0,0\n{}\n", rows[1..].join("\n"));
+        let text = format!("x_m,height_m\n{}\n", rows.join("\n"));
         fs::write(tmp.path().join("p.csv"), text).unwrap();
     };
     profile(0.02);
     let config = write_config(
         tmp.path(),
         "p.yaml",
-        "road: {kind: profile, file: p.csv}\nspeed_kmh: 30\nsolver: {method: dopri5, rtol: 1.0e-9}\n",
+        "road: {kind: profile, file: p.csv}\nspeed_kmh: 30\nsolver: {step_s: 1.0e-5, max_steps: 100000000}\n",
     );
     let out = tmp.path().join("out");
     let mut child = spawn_run(&config, &out);
