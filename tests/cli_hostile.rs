@@ -97,7 +97,10 @@ fn resume_refuses_rows_of_a_profile_whose_contents_changed() {
         let rows: Vec<String> = (0..=20_000)
             .map(|i| {
                 let x = f64::from(i) * 0.1;
-                format!("{x:.1},{}", amplitude * (x / 7.0 * std::f64::consts::TAU).sin())
+                format!(
+                    "{x:.1},{}",
+                    amplitude * (x / 7.0 * std::f64::consts::TAU).sin()
+                )
             })
             .collect();
         let text = format!("x_m,height_m\n{}\n", rows.join("\n"));

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pathlib
 import subprocess
 import sys
 
@@ -10,9 +11,14 @@ import pytest
 import halfcar
 
 
+ALLOWLIST = pathlib.Path(__file__).with_name("stubtest-allowlist.txt")
+
+
 def test_the_stub_matches_the_native_module():
     result = subprocess.run(
-        [sys.executable, "-m", "mypy.stubtest", "halfcar._halfcar"], capture_output=True, text=True
+        [sys.executable, "-m", "mypy.stubtest", "halfcar._halfcar", "--allowlist", str(ALLOWLIST)],
+        capture_output=True,
+        text=True,
     )
     assert result.returncode == 0, result.stdout + result.stderr
 
