@@ -9,9 +9,9 @@ use std::sync::Mutex;
 use std::time::Duration;
 
 use halfcar_core::ode::Stop;
-use halfcar_core::simulate::simulate_with_history_until;
+use halfcar_core::simulate::{simulate_until, Sample};
 use halfcar_core::sweep::{for_each_controlled, Control};
-use halfcar_core::{History, Status};
+use halfcar_core::Status;
 
 use crate::config::Study;
 use crate::failure::CaseFailure;
@@ -156,23 +156,22 @@ where
     })
 }
 
-/// The single case of a study that asked for its time history (`output.time_history`), simulated
-/// with it: its row, and the history when the case did not fail; `None` when `stop` ended it.
-pub fn single_with_history(study: &Study, stop: Stop<'_>) -> Option<(Finished, Option<History>)> {
-    let result = simulate_with_history_until(study.first_case(), stop);
+/// The single case of a study, with `observe` called at every output point (to stream its time
+/// history, say): its row, or `None` when `stop` ended it.
+pub fn single_observed(
+    study: &Study,
+    stop: Stop<'_>,
+    observe: impl FnMut(&Sample),
+) -> Option<Finished> {
+    let result = simulate_until(study.first_case(), stop, observe);
     if matches!(&result, Err(e) if e.status() == Status::Stopped) {
         return None;
     }
-    let (result, history) = match result {
-        Ok((outcome, history)) => (Ok(outcome), Some(history)),
-        Err(e) => (Err(e), None),
-    };
-    let finished = Finished {
+    Some(Finished {
         case: 0,
         row: result_row(study, 0, &result),
         failure: result.as_ref().err().map(|e| CaseFailure::new(0, e)),
-    };
-    Some((finished, history))
+    })
 }
 
 /// Runs `work` on a thread of its own while the calling thread calls `poll` every [`POLL`] (to

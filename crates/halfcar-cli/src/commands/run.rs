@@ -9,14 +9,14 @@ use std::time::{Duration, Instant};
 use anyhow::Context;
 use halfcar_core::sweep::Control;
 use halfcar_study::summary::Summary;
-use halfcar_study::sweep::{self, single_with_history, Watch};
+use halfcar_study::sweep::{self, Watch};
 use halfcar_study::table::Table;
 use halfcar_study::Study;
 
 use crate::commands::{exit, CommandError};
 use crate::output::partial::{self, Partial, Stream};
 use crate::output::report::Report;
-use crate::output::{directory, figures, progress, run_json, summary, write};
+use crate::output::{directory, figures, history, progress, run_json, summary, write};
 
 /// How often a checkpoint vouches for the rows written so far.
 const CHECKPOINT_EVERY: Duration = Duration::from_secs(10);
@@ -143,7 +143,7 @@ fn sweep_to_disk(
     let used_threads;
     if total == 1 && study.output.time_history && resumed == 0 {
         // Stopped, it leaves no row: the report then counts no case done.
-        if let Some((finished, h)) = single_with_history(study, control.stop()) {
+        if let Some((finished, h)) = history::ride_and_write(dir, study, control.stop())? {
             history = h;
             failures.extend(finished.failure);
             stream.push(0, &finished.row)?;
@@ -213,9 +213,6 @@ fn write_outputs(
     }
     if let Some(t) = &summary.position_mean {
         csv("position_mean.csv", t)?;
-    }
-    if let Some(h) = &report.history {
-        write::history_csv(&dir.join("history.csv"), h)?;
     }
     if study.output.figures {
         figures::draw(dir, study, &rms, &summary, report.history.as_ref())?;

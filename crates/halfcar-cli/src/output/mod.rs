@@ -2,6 +2,7 @@
 
 pub mod directory;
 pub mod figures;
+pub mod history;
 pub mod partial;
 pub mod progress;
 pub mod report;

@@ -7,32 +7,72 @@ use std::path::{Path, PathBuf};
 
 use halfcar_study::table::Table;
 
+/// A file being written beside its final path: [`Staged::commit`] renames it into place; dropped
+/// uncommitted (an error, a stop), it is removed and the final path is untouched.
+pub struct Staged {
+    temporary: PathBuf,
+    path: PathBuf,
+    writer: Option<BufWriter<File>>,
+    committed: bool,
+}
+
+impl Staged {
+    /// Starts writing what will become `path`.
+    pub fn new(path: &Path) -> io::Result<Self> {
+        let dir = path
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let temporary = dir.join(format!(".{name}.{}.tmp", std::process::id()));
+        let writer = BufWriter::new(File::create(&temporary)?);
+        Ok(Self {
+            temporary,
+            path: path.to_path_buf(),
+            writer: Some(writer),
+            committed: false,
+        })
+    }
+
+    /// Where the contents go.
+    pub fn writer(&mut self) -> &mut dyn Write {
+        self.writer
+            .as_mut()
+            .expect("a staged file is written until committed")
+    }
+
+    /// Flushes the contents to disk and renames them over the final path.
+    pub fn commit(mut self) -> io::Result<()> {
+        let writer = self.writer.take().expect("committed once");
+        let file = writer.into_inner().map_err(|e| e.into_error())?;
+        file.sync_all()?;
+        fs::rename(&self.temporary, &self.path)?;
+        self.committed = true;
+        Ok(())
+    }
+}
+
+impl Drop for Staged {
+    fn drop(&mut self) {
+        if !self.committed {
+            drop(self.writer.take());
+            let _ = fs::remove_file(&self.temporary);
+        }
+    }
+}
+
 /// Writes `path` by calling `fill` on a buffered temporary file next to it, then renaming it over
 /// `path`. On any error the temporary file is removed and `path` is untouched.
 pub fn atomically(
     path: &Path,
     fill: impl FnOnce(&mut dyn Write) -> io::Result<()>,
 ) -> io::Result<()> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let temporary: PathBuf = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    let result = (|| {
-        let mut writer = BufWriter::new(File::create(&temporary)?);
-        fill(&mut writer)?;
-        let file = writer.into_inner().map_err(|e| e.into_error())?;
-        file.sync_all()?;
-        fs::rename(&temporary, path)
-    })();
-    if result.is_err() {
-        let _ = fs::remove_file(&temporary);
-    }
-    result
+    let mut staged = Staged::new(path)?;
+    fill(staged.writer())?;
+    staged.commit()
 }
 
 /// Writes `table` as CSV to `path`, atomically.
@@ -42,26 +82,6 @@ pub fn csv(path: &Path, table: &Table) -> io::Result<()> {
         writer.write_record(&table.columns)?;
         for row in &table.rows {
             writer.write_record(row.iter().map(|c| c.to_text()))?;
-        }
-        writer.flush()
-    })
-}
-
-/// Writes a single case's time history as `history.csv` to `path`, atomically, row by row (no row
-/// is held as text).
-pub fn history_csv(path: &Path, history: &halfcar_core::History) -> io::Result<()> {
-    atomically(path, |out| {
-        let mut writer = ::csv::Writer::from_writer(out);
-        writer.write_record(halfcar_study::table::history_columns())?;
-        // Each number in its shortest exact form, as every other table writes it.
-        let mut text = String::new();
-        for k in 0..history.t.len() {
-            for x in halfcar_study::table::history_row(history, k) {
-                text.clear();
-                let _ = std::fmt::Write::write_fmt(&mut text, format_args!("{x}"));
-                writer.write_field(&text)?;
-            }
-            writer.write_record(None::<&[u8]>)?;
         }
         writer.flush()
     })

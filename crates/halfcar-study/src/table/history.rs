@@ -1,7 +1,7 @@
 //! `history.csv`: a single case's time history.
 
 use halfcar_core::model::dof;
-use halfcar_core::History;
+use halfcar_core::simulate::Sample;
 
 /// The road's columns of `history.csv`: the heights and rates under each tyre.
 pub const HISTORY_ROAD_COLUMNS: [&str; 4] = [
@@ -21,13 +21,13 @@ pub fn history_columns() -> Vec<String> {
     columns
 }
 
-/// Row `k` of `history.csv`, in the order of [`history_columns`].
-pub fn history_row(history: &History, k: usize) -> [f64; 26] {
+/// The row of `history.csv` at one output point, in the order of [`history_columns`].
+pub fn sample_row(sample: &Sample) -> [f64; 26] {
     let mut row = [0.0; 26];
-    row[0] = history.t[k];
-    row[1..15].copy_from_slice(history.states[k].as_slice());
-    row[15..22].copy_from_slice(history.accelerations[k].as_slice());
-    let r = history.road[k];
+    row[0] = sample.t;
+    row[1..15].copy_from_slice(sample.state.as_slice());
+    row[15..22].copy_from_slice(&sample.derivative.as_slice()[dof::VELOCITY..]);
+    let r = sample.road();
     row[22..].copy_from_slice(&[r.front, r.rear, r.front_rate, r.rear_rate]);
     row
 }

@@ -8,7 +8,7 @@ mod optimum;
 mod position_mean;
 mod results;
 
-pub use history::{history_columns, history_row, HISTORY_ROAD_COLUMNS};
+pub use history::{history_columns, sample_row, HISTORY_ROAD_COLUMNS};
 pub use modes::{modes, MODE_COLUMNS};
 pub use optimum::optimum;
 pub use position_mean::position_mean;
