@@ -7,7 +7,7 @@
 //! and stops as its case alone would, and only the arithmetic of the stages is done side by side.
 //!
 //! Each lane performs exactly the arithmetic of the case run alone ([`crate::lanes`]), so the
-//! outcomes are bit for bit those of [`simulate`]. An RK4 group in which any case fails is run
+//! outcomes are bit for bit those of [`simulate`](crate::simulate::simulate). An RK4 group in which any case fails is run
 //! again case by case, so that each case fails alone and with its own error; a Dormand–Prince
 //! lane fails alone by construction.
 
@@ -74,7 +74,7 @@ impl<const L: usize, const N: usize> OdeSystem<N> for LockstepRide<'_, '_, L> {
 }
 
 /// The half-car of every lane, each lane at its own instant, with `∫ ÿ_S² dt` as a 15th state:
-/// [`simulate`]'s Dormand–Prince ride in lanes.
+/// [`simulate`](crate::simulate::simulate)'s Dormand–Prince ride in lanes.
 struct ClockedRide<'a, const L: usize> {
     car: &'a HalfCar,
     arms: Arms<Lanes<L>>,
@@ -102,7 +102,7 @@ impl<const L: usize> LaneSystem<L, 15> for ClockedRide<'_, L> {
 }
 
 /// Simulates a group of [`LANES`] or [`WIDE_LANES`] cases that [`can_run_together`] with the
-/// first; returns exactly what [`simulate`] returns for each. Any other slice is simulated case by
+/// first; returns exactly what [`simulate`](crate::simulate::simulate) returns for each. Any other slice is simulated case by
 /// case.
 pub fn simulate_lockstep(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
     simulate_lockstep_until(cases, Stop::NEVER)
