@@ -21,6 +21,9 @@ pub enum Method {
 }
 
 impl Method {
+    /// Every method.
+    pub const ALL: [Method; 2] = [Method::Rk4, Method::Dopri5];
+
     /// The name used in configuration files and outputs.
     pub fn as_str(self) -> &'static str {
         match self {

@@ -15,6 +15,9 @@ pub enum SeatOffset {
 }
 
 impl SeatOffset {
+    /// Every mode.
+    pub const ALL: [SeatOffset; 2] = [SeatOffset::Signed, SeatOffset::Thesis];
+
     /// The name used in configuration files and outputs.
     pub fn as_str(self) -> &'static str {
         match self {
@@ -33,6 +36,11 @@ pub enum TireContact {
     Bilateral,
     /// A tyre can leave the road: its total force never becomes tensile.
     Unilateral,
+}
+
+impl TireContact {
+    /// Every contact model.
+    pub const ALL: [TireContact; 2] = [TireContact::Bilateral, TireContact::Unilateral];
 }
 
 /// Modelling choices that are not vehicle parameters.

@@ -1,7 +1,7 @@
 //! From a document to a typed value by serde, with serde's complaint turned into one that names the
 //! key, its position, and what would be valid.
 
-use halfcar_core::Error as CoreError;
+use halfcar_core::{Error as CoreError, Method, SeatOffset, TireContact};
 
 use crate::config::error::ConfigError;
 use crate::config::node::{Location, Node};
@@ -93,6 +93,17 @@ pub(crate) fn deserialize_over<T: Typed>(
                 "{given} is invalid: it must be {}",
                 whole_number_range(field)
             )
+        } else if inner.contains("expected string or map") {
+            // A choice given as something other than one of its names.
+            let given = inner
+                .strip_prefix("invalid type: ")
+                .and_then(|rest| rest.split(',').next())
+                .unwrap_or("this value");
+            format!(
+                "wrong type: {}; expected one of {}",
+                kind_in_words(given),
+                choices(field)
+            )
         } else {
             friendly_type_message(&inner)
         };
@@ -173,12 +184,48 @@ fn friendly_type_message(message: &str) -> String {
 }
 
 fn friendly_words(message: &str) -> String {
+    let message = match message
+        .strip_prefix("invalid type: ")
+        .and_then(|rest| rest.split_once(", "))
+    {
+        Some((given, expected)) => format!("invalid type: {}, {expected}", kind_in_words(given)),
+        None => message.to_owned(),
+    };
     message
         .replace("expected f64", "expected a number")
         .replace("expected u32", "expected a whole number >= 0")
         .replace("expected u64", "expected a whole number >= 0")
         .replace("expected a boolean", "expected true or false")
+        .replace("expected path string", "expected a folder name (text)")
+        .replace("expected a string", "expected text")
         .replace("invalid type: ", "wrong type: ")
+}
+
+/// serde's name of a kind of YAML value, as a user calls it.
+fn kind_in_words(kind: &str) -> &str {
+    match kind {
+        "null" => "nothing (null)",
+        "map" => "a mapping",
+        "sequence" => "a list",
+        other => other,
+    }
+}
+
+/// The names a choice key takes, from the core's own list of its variants.
+fn choices(field: &str) -> String {
+    fn names<T: serde::Serialize>(all: &[T]) -> String {
+        let names: Vec<String> = all
+            .iter()
+            .filter_map(|v| serde_json::to_value(v).ok()?.as_str().map(str::to_owned))
+            .collect();
+        names.join(", ")
+    }
+    match field {
+        "method" => names(&Method::ALL),
+        "seat_offset" => names(&SeatOffset::ALL),
+        "tire_contact" => names(&TireContact::ALL),
+        _ => "its names".to_owned(),
+    }
 }
 
 pub(crate) fn core_error(document: &Node, error: CoreError) -> ConfigError {
