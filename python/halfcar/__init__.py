@@ -13,6 +13,8 @@ Every number comes from the Rust core; configurations are read by the same loade
 line's.
 """
 
+from typing import Any
+
 from . import comfort
 from ._api import Failure, Results, Simulation, equilibrium, modes, road_profile, run, simulate
 from ._errors import ConfigError, HalfcarError, SimulationError
@@ -33,3 +35,12 @@ __all__ = [
     "run",
     "simulate",
 ]
+
+
+def __getattr__(name: str) -> Any:
+    # `halfcar.plot` on first use, so that matplotlib stays an optional extra.
+    if name == "plot":
+        import importlib
+
+        return importlib.import_module(".plot", __name__)
+    raise AttributeError(f"module 'halfcar' has no attribute {name!r}")

@@ -45,6 +45,12 @@ class Results:
     failures: List[Failure] = field(default_factory=list)
     wall_time_s: float = 0.0
 
+    def __repr__(self) -> str:
+        parts = [f"{len(self.cases)} cases", f"{len(self.failures)} failed"]
+        if self.optimum is not None:
+            parts.append(f"{len(self.optimum)} optima")
+        return f"Results({', '.join(parts)}, {self.wall_time_s:.2f} s)"
+
 
 def _frame(columns: Dict[str, Any]) -> pd.DataFrame:
     return pd.DataFrame({name: values for name, values in columns.items()})

@@ -56,3 +56,17 @@ def test_plots_render_to_png(sweep_results, tmp_path):
         path = tmp_path / f"{name}.png"
         fig.savefig(path, dpi=60)
         assert path.stat().st_size > 5000
+
+
+def test_plot_is_an_attribute_of_the_package_once_imported():
+    pytest.importorskip("matplotlib")
+    code = "import halfcar; print(callable(halfcar.plot.rms_vs_position))"
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.stdout.strip() == "True", result.stderr
+    with pytest.raises(AttributeError, match="no attribute 'plott'"):
+        halfcar.plott  # noqa: B018
+
+
+def test_results_repr_is_one_short_line(sweep_results):
+    text = repr(sweep_results)
+    assert text == "Results(12 cases, 0 failed, 4 optima, %.2f s)" % sweep_results.wall_time_s
