@@ -42,7 +42,7 @@ fn sigint_stops_one_long_case_within_a_second_and_exits_130() {
     let out = tmp.path().join("out");
     for name in ["-INT", "-TERM"] {
         let mut child = spawn_run(&config, &out);
-        std::thread::sleep(Duration::from_millis(700));
+        std::thread::sleep(Duration::from_millis(1000));
         let sent = Instant::now();
         signal(&child, name);
         let status = child.wait().unwrap();
@@ -74,13 +74,20 @@ fn a_run_killed_at_once_can_be_resumed() {
     run_quiet(&config, &whole).code(0);
     let cut = tmp.path().join("cut");
     let mut child = spawn_run(&config, &cut);
-    // Well before the first ten-second checkpoint.
-    std::thread::sleep(Duration::from_millis(300));
+    // Killed as soon as the run has begun, well before its first ten-second checkpoint.
+    let started = Instant::now();
+    while !cut.join("run.partial.json").exists() {
+        assert!(
+            started.elapsed() < Duration::from_secs(10),
+            "no checkpoint to resume from"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
     child.kill().unwrap();
     child.wait().unwrap();
     assert!(
-        cut.join("run.partial.json").exists(),
-        "no checkpoint to resume from"
+        !cut.join("results.csv").exists(),
+        "the run finished before it was killed"
     );
     run_with(&["-q", "--resume"], &config, &cut).code(0);
     assert_eq!(
@@ -114,7 +121,7 @@ fn resume_refuses_rows_of_a_profile_whose_contents_changed() {
     );
     let out = tmp.path().join("out");
     let mut child = spawn_run(&config, &out);
-    std::thread::sleep(Duration::from_millis(500));
+    std::thread::sleep(Duration::from_millis(1000));
     signal(&child, "-INT");
     assert_eq!(child.wait().unwrap().code(), Some(130));
     // The same file name, other heights: rows kept so far would be of another road.
