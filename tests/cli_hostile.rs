@@ -143,7 +143,15 @@ fn a_second_run_into_the_same_directory_is_refused_at_once() {
     let config = write_config(tmp.path(), "long.yaml", ONE_LONG_CASE);
     let out = tmp.path().join("out");
     let mut first = spawn_run(&config, &out);
-    std::thread::sleep(Duration::from_millis(500));
+    // The first run holds the lock once its rows file exists.
+    let begun = Instant::now();
+    while !out.join("results.partial.csv").exists() {
+        assert!(
+            begun.elapsed() < Duration::from_secs(10),
+            "the first run did not begin"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
     let started = Instant::now();
     let second = halfcar()
         .args(["run", "-q", "--config"])
