@@ -21,8 +21,14 @@ speed_kmh: [30, 60]
 
 @pytest.fixture(scope="session")
 def halfcar_bin() -> pathlib.Path:
-    """The `halfcar` binary: built once with cargo, in the profile HALFCAR_CARGO_PROFILE names
-    (the test script's `quick-release`; `release` by default)."""
+    """The `halfcar` binary: HALFCAR_BIN when set (the test script's), else built once with cargo
+    in the profile HALFCAR_CARGO_PROFILE names (`release` by default)."""
+    given = os.environ.get("HALFCAR_BIN")
+    if given:
+        # The test script names the binary its Rust tests built: no second build.
+        path = pathlib.Path(given)
+        assert path.exists(), path
+        return path
     profile = os.environ.get("HALFCAR_CARGO_PROFILE", "release")
     subprocess.run(
         ["cargo", "build", "--profile", profile, "--quiet", "-p", "halfcar-cli"],
