@@ -16,7 +16,17 @@ line's.
 from typing import Any
 
 from . import comfort
-from ._api import Failure, Results, Simulation, equilibrium, modes, road_profile, run, simulate
+from ._api import (
+    Failure,
+    Results,
+    Simulation,
+    equilibrium,
+    frf,
+    modes,
+    road_profile,
+    run,
+    simulate,
+)
 from ._errors import ConfigError, HalfcarError, SimulationError
 from ._halfcar import __version__
 
@@ -30,6 +40,7 @@ __all__ = [
     "comfort",
     "__version__",
     "equilibrium",
+    "frf",
     "modes",
     "road_profile",
     "run",

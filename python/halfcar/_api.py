@@ -181,3 +181,23 @@ def modes(config: Config) -> pd.DataFrame:
     """Natural frequency (Hz), damping ratio and dominant coordinate of every mode of every case of
     ``config``, linearised at its static equilibrium: the columns of ``modes.csv``."""
     return _frame(load(config).modes())
+
+
+def frf(config: Config) -> pd.DataFrame:
+    """The frequency response of every case of ``config``, linearised at its static equilibrium:
+    exactly the columns of ``frf.csv`` (the swept keys, ``frequency_hz``, then each output's
+    ``_gain`` per metre of road and ``_phase_deg``), at the frequencies of the ``frf:`` settings.
+
+    Writes no file (``halfcar frf`` does). A case without a static equilibrium has no rows; it is
+    listed in ``DataFrame.attrs["failures"]`` and named in a warning.
+    """
+    columns, failed = load(config).frf()
+    frame = _frame(columns)
+    failures = [Failure(case, status, reason) for case, status, reason in failed]
+    frame.attrs["failures"] = failures
+    if failures:
+        import warnings
+
+        names = ", ".join(f"case {f.case} ({f.status})" for f in failures)
+        warnings.warn(f"no frequency response for {names}", RuntimeWarning, stacklevel=2)
+    return frame

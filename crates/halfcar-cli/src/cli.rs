@@ -55,6 +55,20 @@ pub enum Command {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
+    /// Frequency response of the model linearised at its static equilibrium: every ride output's
+    /// gain and phase per metre of road (frf: min_hz, max_hz, points, input); writes frf.csv,
+    /// frf.svg and run.json.
+    Frf {
+        /// The YAML configuration.
+        #[arg(long, short, value_name = "FILE")]
+        config: PathBuf,
+        /// Output directory (overrides the configuration's output.dir).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Print nothing but errors.
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Validate a configuration and print how many cases it expands to; run nothing.
     Check {
         /// The YAML configuration to check.

@@ -18,17 +18,21 @@ pub enum Method {
     Rk4,
     /// Dormand–Prince 5(4), adaptive, to `rtol` and `atol`.
     Dopri5,
+    /// No time stepping: the RMS metrics of an ISO 8608 road from its spectrum, on the model
+    /// linearised at its static equilibrium ([`crate::frequency::spectral`]).
+    Spectral,
 }
 
 impl Method {
     /// Every method.
-    pub const ALL: [Method; 2] = [Method::Rk4, Method::Dopri5];
+    pub const ALL: [Method; 3] = [Method::Rk4, Method::Dopri5, Method::Spectral];
 
     /// The name used in configuration files and outputs.
     pub fn as_str(self) -> &'static str {
         match self {
             Method::Rk4 => "rk4",
             Method::Dopri5 => "dopri5",
+            Method::Spectral => "spectral",
         }
     }
 }
@@ -60,6 +64,10 @@ impl Default for Solver {
         }
     }
 }
+
+/// The valid methods of a road without a spectrum, in words.
+pub(crate) const SPECTRAL_NEEDS_A_SPECTRUM: &str =
+    "rk4 or dopri5 for this road (the spectral method needs road.kind: iso8608, whose spectrum it integrates)";
 
 /// The fastest speed a case may ride, km/h.
 pub const MAX_SPEED_KMH: f64 = 400.0;
@@ -125,6 +133,13 @@ impl Case {
         positive(&join("solver", "atol"), self.solver.atol)?;
         if !self.model.allow_softening {
             self.check_softening()?;
+        }
+        if self.solver.method == Method::Spectral && !matches!(self.road, Road::Iso8608(_)) {
+            return Err(Error::InvalidChoice {
+                path: "solver.method".into(),
+                value: "spectral".into(),
+                valid: SPECTRAL_NEEDS_A_SPECTRUM,
+            });
         }
         if self.solver.method == Method::Rk4 {
             // Ten steps per passing feature: fewer cannot follow the input, let alone its effect.

@@ -10,6 +10,8 @@
 
 use std::f64::consts::{PI, SQRT_2};
 
+use nalgebra::Complex;
+
 /// One second-order section `(b2 p² + b1 p + b0) / (p² + (ω/Q) p + ω²)`, realised with states of
 /// the input's own scale: `ż1 = ω z2`, `ż2 = ω (u − z1) − (ω/Q) z2`, so `z1` is the unit-gain
 /// low-pass of `u` and `z2 = ż1 / ω`.
@@ -130,19 +132,21 @@ impl WkFilter {
 
     /// `|Wk(j 2π f)|`: the weighting's magnitude at frequency `f` (Hz), from the exact formula.
     pub fn magnitude(&self, f: f64) -> f64 {
-        let p = (0.0, w(f));
-        let mut gain = 1.0;
-        for s in &self.sections {
-            let num = complex_abs(s.b0 - s.b2 * p.1 * p.1, s.b1 * p.1);
-            let den = complex_abs(s.omega * s.omega - p.1 * p.1, s.omega / s.q * p.1);
-            gain *= num / den;
-        }
-        gain
+        self.response(f).norm()
     }
-}
 
-fn complex_abs(re: f64, im: f64) -> f64 {
-    re.hypot(im)
+    /// `Wk(j 2π f)`: the weighting's complex gain at frequency `f` (Hz), the product of its four
+    /// sections `(b0 − b2 ω² + j b1 ω) / (ω_s² − ω² + j (ω_s/Q) ω)`.
+    pub fn response(&self, f: f64) -> Complex<f64> {
+        let omega = w(f);
+        self.sections
+            .iter()
+            .fold(Complex::new(1.0, 0.0), |gain, s| {
+                let num = Complex::new(s.b0 - s.b2 * omega * omega, s.b1 * omega);
+                let den = Complex::new(s.omega * s.omega - omega * omega, s.omega / s.q * omega);
+                gain * num / den
+            })
+    }
 }
 
 /// ISO 2631-1 metrics of a weighted acceleration.

@@ -32,6 +32,7 @@ pub mod comfort;
 pub mod element;
 pub mod equilibrium;
 mod error;
+pub mod frequency;
 pub mod grid;
 pub mod lanes;
 pub mod metrics;

@@ -24,6 +24,10 @@ pub struct ChassisMetrics {
     pub front_suspension_travel_max_m: f64,
     /// Largest rear suspension travel from its static deflection, m.
     pub rear_suspension_travel_max_m: f64,
+    /// RMS of the front suspension travel from its static deflection, m.
+    pub front_suspension_travel_rms_m: f64,
+    /// RMS of the rear suspension travel from its static deflection, m.
+    pub rear_suspension_travel_rms_m: f64,
     /// RMS of the front tyre's dynamic load over its static load (road holding).
     pub front_tire_load_rms_ratio: f64,
     /// RMS of the rear tyre's dynamic load over its static load.
@@ -38,8 +42,10 @@ pub struct ChassisMetrics {
 /// (trapezoidal for the mean squares).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ChassisRecorder {
-    last: Option<(f64, [f64; 3])>,
-    integrals: [f64; 3],
+    /// The last output point: its time and its squares (pitch acceleration, rear and front
+    /// dynamic tyre load, rear and front suspension travel).
+    last: Option<(f64, [f64; 5])>,
+    integrals: [f64; 5],
     duration: f64,
     travel: [f64; 2],
     lift_off: [f64; 2],
@@ -62,10 +68,16 @@ impl ChassisRecorder {
     /// (rear, front).
     pub fn add(&mut self, t: f64, pitch_acc: f64, suspension: [f64; 2], tire: [f64; 2]) {
         let dynamic = [tire[0] - self.static_load[0], tire[1] - self.static_load[1]];
+        let travel = [
+            suspension[0] - self.static_travel[0],
+            suspension[1] - self.static_travel[1],
+        ];
         let squares = [
             pitch_acc * pitch_acc,
             dynamic[0] * dynamic[0],
             dynamic[1] * dynamic[1],
+            travel[0] * travel[0],
+            travel[1] * travel[1],
         ];
         for ((travel, &now), &rest) in self
             .travel
@@ -77,7 +89,7 @@ impl ChassisRecorder {
         }
         if let Some((t0, previous)) = self.last {
             let dt = t - t0;
-            for k in 0..3 {
+            for k in 0..5 {
                 self.integrals[k] += 0.5 * dt * (previous[k] + squares[k]);
             }
             for (airborne, &force) in self.lift_off.iter_mut().zip(&tire) {
@@ -105,6 +117,8 @@ impl ChassisRecorder {
             body_pitch_acc_rms_rad_s2: rms(0),
             front_suspension_travel_max_m: self.travel[1],
             rear_suspension_travel_max_m: self.travel[0],
+            front_suspension_travel_rms_m: rms(4),
+            rear_suspension_travel_rms_m: rms(3),
             front_tire_load_rms_ratio: ratio(2, 1),
             rear_tire_load_rms_ratio: ratio(1, 0),
             front_tire_lift_off_s: self.lift_off[1],

@@ -5,6 +5,8 @@ use nalgebra::SVector;
 use crate::body::BodyProperties;
 use crate::comfort::{self, ComfortMetrics, RunningRms, WkFilter};
 use crate::equilibrium::{self, Equilibrium};
+use crate::frequency::spectral::{spectral_metrics, spectral_rms};
+use crate::frequency::Linearised;
 use crate::metrics::{rms_from_integral, ChassisRecorder, Metrics, SampledRms};
 use crate::model::{dof, HalfCar, State};
 use crate::ode::dopri5::{self, Dopri5Options};
@@ -134,6 +136,11 @@ fn integrate<const N: usize, S: OdeSystem<N>>(
         Method::Rk4 => {
             rk4::integrate_until(system, y0, t_end, solver.step_s, breakpoints, stop, observe)
         }
+        Method::Spectral => Err(Error::InvalidChoice {
+            path: "solver.method".into(),
+            value: "spectral".into(),
+            valid: "rk4 or dopri5 for a ride in time (the spectral method does not step in time)",
+        }),
         Method::Dopri5 => {
             let options = Dopri5Options {
                 rtol: solver.rtol,
@@ -199,6 +206,10 @@ pub fn simulate_until(
     stop: Stop<'_>,
     mut observe: impl FnMut(&Sample),
 ) -> Result<Outcome, Error> {
+    if case.solver.method == Method::Spectral {
+        // No time history: nothing to observe.
+        return spectral_outcome(case);
+    }
     let car = case.model();
     let signal = case.road_signal();
     let road = RecentRoad::new(&signal);
@@ -252,14 +263,14 @@ pub fn simulate_until(
             crest_factor: if wk_rms > 0.0 { peak / wk_rms } else { 0.0 },
         });
         let seat_rms = match case.solver.method {
-            Method::Rk4 => None,
+            Method::Rk4 | Method::Spectral => None,
             Method::Dopri5 => Some(rms_from_integral(y[comfort_state::SQUARE], duration)),
         };
         (seat_rms, stats)
     } else {
         match case.solver.method {
             // The thesis' RMS: every RK4 sample counts once (spec §7).
-            Method::Rk4 => {
+            Method::Rk4 | Method::Spectral => {
                 let (_, stats) = integrate(
                     &case.solver,
                     &ride,
@@ -286,6 +297,27 @@ pub fn simulate_until(
         }
     };
     Ok(recorder.outcome(&car, equilibrium, seat_rms, comfort_metrics, stats))
+}
+
+/// `case` by the spectral method ([`crate::frequency::spectral`]): its RMS metrics from the road's
+/// spectrum; the frequencies evaluated count as right-hand-side evaluations, the quadrature's
+/// intervals as steps.
+fn spectral_outcome(case: &Case) -> Result<Outcome, Error> {
+    let car = case.model();
+    let model = Linearised::of(&car)?;
+    let spectral = spectral_rms(case, &model)?;
+    Ok(Outcome {
+        metrics: spectral_metrics(case, &model, &spectral),
+        body: *car.body(),
+        seat_arm_m: car.seat_arm_m(),
+        equilibrium: model.equilibrium,
+        stats: Stats {
+            steps: spectral.intervals as u64,
+            accepted: spectral.intervals as u64,
+            rejected: 0,
+            rhs_evals: spectral.evaluations as u64,
+        },
+    })
 }
 
 /// What is recorded of one case at each output point: the seat acceleration's samples (the

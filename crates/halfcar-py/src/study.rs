@@ -25,6 +25,8 @@ const MAX_PROFILE_SAMPLES: usize = 10_000_000;
 
 /// Two float64 arrays of equal length.
 type ArrayPair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
+/// `frf.csv` as columns, and the cases without a response.
+type FrfColumns<'py> = (Bound<'py, PyDict>, Vec<FailedCase>);
 
 /// A validated configuration: its sweep and every case, ready to run.
 #[pyclass(frozen, module = "halfcar._halfcar")]
@@ -198,6 +200,12 @@ impl Study {
     /// the history column names, and the case's metrics.
     fn simulate<'py>(&self, py: Python<'py>) -> Result<Bound<'py, PyDict>, Error> {
         let case = self.single_case("simulate")?;
+        if case.solver.method == halfcar_core::Method::Spectral {
+            return Err(Error::Unsuitable(format!(
+                "{}: `simulate` records a time history, which the spectral method does not make; use solver.method: rk4 or dopri5, or halfcar.run for the spectral RMS",
+                self.inner.source_name
+            )));
+        }
         // Straight into the flat buffers numpy will own: no per-row allocation, no second copy.
         // The bound holds for every run (RK4's grid, Dormand–Prince's step budget), so a history
         // that passes it cannot outgrow it.
@@ -210,7 +218,7 @@ impl Study {
         }
         let expected = match case.solver.method {
             halfcar_core::Method::Rk4 => bound as usize,
-            halfcar_core::Method::Dopri5 => 1024,
+            halfcar_core::Method::Dopri5 | halfcar_core::Method::Spectral => 1024,
         };
         let reserved = expected.min(1 << 16);
         let mut t = Vec::with_capacity(reserved);
@@ -293,6 +301,24 @@ impl Study {
     fn modes<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let table = py.detach(|| table::modes(&self.inner));
         columns(py, &table)
+    }
+
+    /// `frf.csv` of every case as `{column: values}`, and the `(case, status, reason)` of each
+    /// case without a response.
+    fn frf<'py>(&self, py: Python<'py>) -> Result<FrfColumns<'py>, Error> {
+        let Some((table, failures)) = py.detach(|| table::frf_table(&self.inner)) else {
+            return Err(Error::Unsuitable(format!(
+                "the frequency response of {} cases at {} frequencies would hold more than {} rows in memory; sweep fewer cases or frf.points, or write frf.csv with `halfcar frf`, which streams it",
+                self.inner.case_count(),
+                self.inner.frf.points,
+                table::MAX_FRF_ROWS
+            )));
+        };
+        let failures = failures
+            .into_iter()
+            .map(|f| (f.case, f.status.as_str().to_owned(), f.reason))
+            .collect();
+        Ok((columns(py, &table)?, failures))
     }
 
     /// The static equilibrium of the single case.

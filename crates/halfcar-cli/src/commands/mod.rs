@@ -2,6 +2,7 @@
 
 pub mod check;
 pub mod equilibrium;
+pub mod frf;
 pub mod modes;
 pub mod run;
 

@@ -1,9 +1,11 @@
 //! `run.json`: what was run, how, by which version, and what failed.
 
+use std::time::Duration;
+
 use serde_json::{json, Value};
 
 use halfcar_study::keys::SEAT_OFFSET_KEY;
-use halfcar_study::Study;
+use halfcar_study::{CaseFailure, Study};
 
 use crate::output::report::Report;
 
@@ -15,19 +17,7 @@ pub fn describe(study: &Study, report: &Report) -> Value {
         Some(a) => json!(study.axes()[a].labels),
         None => json!(study.first_case().model.seat_offset.as_str()),
     };
-    let failures: Vec<Value> = report
-        .failures
-        .iter()
-        .map(|f| {
-            let labels: serde_json::Map<String, Value> = study
-                .axes()
-                .iter()
-                .zip(study.labels(f.case))
-                .map(|(a, l)| (a.key.clone(), json!(l)))
-                .collect();
-            json!({ "case": f.case, "values": labels, "status": f.status.as_str(), "reason": f.reason })
-        })
-        .collect();
+    let failures = failures_json(study, &report.failures);
     json!({
         "program": "halfcar",
         "version": env!("CARGO_PKG_VERSION"),
@@ -42,5 +32,38 @@ pub fn describe(study: &Study, report: &Report) -> Value {
         "wall_time_s": report.wall_time.as_secs_f64(),
         "failures": failures,
         "resolved": resolved,
+    })
+}
+
+/// One line per failed case: its index, its swept values, status and reason.
+fn failures_json(study: &Study, failures: &[CaseFailure]) -> Vec<Value> {
+    failures
+        .iter()
+        .map(|f| {
+            let labels: serde_json::Map<String, Value> = study
+                .axes()
+                .iter()
+                .zip(study.labels(f.case))
+                .map(|(a, l)| (a.key.clone(), json!(l)))
+                .collect();
+            json!({ "case": f.case, "values": labels, "status": f.status.as_str(), "reason": f.reason })
+        })
+        .collect()
+}
+
+/// `run.json` of `halfcar frf`: what was linearised, at which frequencies, what failed.
+pub fn describe_frf(study: &Study, failures: &[CaseFailure], wall_time: Duration) -> Value {
+    json!({
+        "program": "halfcar",
+        "command": "frf",
+        "version": env!("CARGO_PKG_VERSION"),
+        "config": study.source_name,
+        "frf": study.frf,
+        "sweep": study.axes().iter().map(|a| json!({ "key": a.key, "values": a.labels })).collect::<Vec<_>>(),
+        "case_count": study.case_count(),
+        "failed_count": failures.len(),
+        "wall_time_s": wall_time.as_secs_f64(),
+        "failures": failures_json(study, failures),
+        "resolved": study.resolved(),
     })
 }

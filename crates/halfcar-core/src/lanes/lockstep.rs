@@ -30,10 +30,10 @@ pub const LANES: usize = 4;
 /// The larger group.
 pub const WIDE_LANES: usize = 8;
 
-/// Whether `b` can be integrated together with `a`: both without the ISO 2631 states, and equal
-/// in everything but the battery's position (the solver included).
+/// Whether `b` can be integrated together with `a`: both stepped in time without the ISO 2631
+/// states, and equal in everything but the battery's position (the solver included).
 pub fn can_run_together(a: &Case, b: &Case) -> bool {
-    if a.metrics.iso2631 {
+    if a.metrics.iso2631 || a.solver.method == Method::Spectral {
         return false;
     }
     let mut b = b.clone();

@@ -15,12 +15,9 @@ use crate::lanes::{Lanes, Real};
 pub use crate::road::profile::ProfileRoad;
 use crate::road::profile::Stations;
 pub use crate::road::random::Iso8608Road;
-use crate::road::random::Table;
+use crate::road::random::{Table, TABLE_SPACING_M};
 use crate::validate::{finite, join, positive};
 use crate::Error;
-
-/// Spacing of the table a random road is evaluated from, m (35 nodes per shortest ISO 8608 wave).
-const TABLE_SPACING_M: f64 = 0.01;
 
 /// A road profile, as the configuration describes it (`road.kind` selects the variant).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

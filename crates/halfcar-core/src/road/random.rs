@@ -1,16 +1,23 @@
-//! ISO 8608 random roads: a single track of a given class as a sum of harmonics with seeded random
-//! phases, tabulated along the road for fast, smooth (cubic Hermite) evaluation.
+//! ISO 8608 random roads: a single track of a given class as a sum of harmonics on the road's own
+//! frequency grid, with seeded random phases, tabulated along the road by an inverse real FFT for
+//! fast, smooth (cubic Hermite) evaluation.
 //!
 //! Convention: the displacement PSD is `Gd(n) = Gd(n0) (n/n0)^-2` with `n0 = 0.1 cycles/m` and
 //! `Gd(n0)` the **geometric mean** of the class (ISO 8608:2016 Table 1: A 16, B 64, C 256, D 1024,
 //! E 4096, F 16384, G 65536, H 262144 × 10⁻⁶ m³) — some codes use the class's upper bound instead,
-//! which is twice these. The band `[n1, n2]` is split into harmonics of equal width in log(n); each
-//! carries exactly the power of its band, `A_i²/2 = ∫ Gd dn = Gd(n0) n0² (1/a_i − 1/b_i)`, so the
-//! profile's variance is `Gd(n0) n0² (1/n1 − 1/n2)`. Phases come from SplitMix64, so a seed gives
-//! the same road on every machine.
+//! which is twice these.
+//!
+//! The harmonics sit at `n_k = k / L`, so they are orthogonal over the road's length `L`: harmonic
+//! `k` carries exactly the power of its bin `[(k − ½)/L, (k + ½)/L]` within the band `[n1, n2]`,
+//! `A_k²/2 = ∫ Gd dn = Gd(n0) n0² (1/a_k − 1/b_k)`, and the road's mean square over its length is
+//! the band's, `Gd(n0) n0² (1/n1 − 1/n2)`, whatever the seed (a band reaching below `1/(2L)`, a
+//! wavelength beyond twice the road, loses that part: a road cannot carry it). Phases come from
+//! SplitMix64, so a seed gives the same road on every machine.
 
 use std::f64::consts::PI;
 
+use realfft::num_complex::Complex;
+use realfft::RealFftPlanner;
 use serde::{Deserialize, Serialize};
 
 use crate::validate::{join, positive};
@@ -39,8 +46,10 @@ pub struct Iso8608Road {
     pub band_min_cycles_per_m: f64,
     /// Highest spatial frequency `n2`, cycles/m; > `n1`.
     pub band_max_cycles_per_m: f64,
-    /// Number of harmonics; ≥ 1.
-    pub harmonics: u32,
+    /// No longer a setting: the road carries one harmonic per `1/L` of its band. Refused when
+    /// given, with that explanation.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub harmonics: Option<f64>,
     /// The profile is faded in over this distance from the start (a raised-cosine ramp), so that
     /// the car leaves its static equilibrium smoothly, m; ≥ 0.
     pub fade_in_m: f64,
@@ -55,19 +64,16 @@ impl Default for Iso8608Road {
             length_m: 200.0,
             band_min_cycles_per_m: 0.011,
             band_max_cycles_per_m: 2.83,
-            harmonics: 200,
+            harmonics: None,
             fade_in_m: 5.0,
         }
     }
 }
 
-/// The most harmonics a random road may sum.
-pub const MAX_HARMONICS: u32 = 10_000;
 /// The longest random road, m: its table holds a node every centimetre.
 pub const MAX_LENGTH_M: f64 = 100_000.0;
-/// The most harmonics × metres a random road may ask for: its table is that many sums per
-/// centimetre, 2e9 terms at the most (about ten seconds).
-pub const MAX_HARMONIC_METRES: f64 = 2.0e7;
+/// The table's largest node spacing, m (35 nodes per shortest ISO 8608 wave).
+pub const TABLE_SPACING_M: f64 = 0.01;
 
 impl Iso8608Road {
     /// `Gd(n0)` of the class, m³ (geometric mean).
@@ -116,62 +122,82 @@ impl Iso8608Road {
                 expected: "a finite number > band_min_cycles_per_m",
             });
         }
-        if self.harmonics == 0 || self.harmonics > MAX_HARMONICS {
+        if let Some(harmonics) = self.harmonics {
             return Err(Error::InvalidParameter {
                 path: join(path, "harmonics"),
-                value: f64::from(self.harmonics),
-                expected: "a whole number from 1 to 10000",
+                value: harmonics,
+                expected: "left out: a random road now carries one harmonic per 1/length_m cycles/m of its band, as many as the band holds, so that every realisation has exactly the class's variance",
             });
         }
-        if f64::from(self.harmonics) * self.length_m > MAX_HARMONIC_METRES {
+        if self.band_max_cycles_per_m >= 0.5 / TABLE_SPACING_M {
             return Err(Error::InvalidParameter {
-                path: join(path, "harmonics"),
-                value: f64::from(self.harmonics),
-                expected: "at most 2e7 / length_m: the road's table sums every harmonic at every centimetre, and more would take minutes per case",
+                path: join(path, "band_max_cycles_per_m"),
+                value: self.band_max_cycles_per_m,
+                expected: "below 50 cycles/m, the Nyquist frequency of the road's centimetre table",
             });
         }
         crate::validate::non_negative(&join(path, "fade_in_m"), self.fade_in_m)
     }
 
-    /// The harmonics: spatial frequency (cycles/m), amplitude (m) and phase (rad).
-    pub fn harmonics(&self) -> Vec<(f64, f64, f64)> {
+    /// The harmonics on the road's frequency grid `n_k = k / L`: index `k`, spatial frequency
+    /// (cycles/m), amplitude (m) and phase (rad), one per bin that meets the band.
+    pub fn harmonics(&self) -> Vec<(usize, f64, f64, f64)> {
         let gd = self.gd_n0().unwrap_or(0.0);
-        let (n1, n2) = (self.band_min_cycles_per_m, self.band_max_cycles_per_m);
-        let count = self.harmonics.max(1) as usize;
-        let ratio = (n2 / n1).powf(1.0 / count as f64);
+        let (n1, n2, length) = (
+            self.band_min_cycles_per_m,
+            self.band_max_cycles_per_m,
+            self.length_m,
+        );
+        let first = ((n1 * length - 0.5).ceil().max(1.0)) as usize;
+        let last = ((n2 * length + 0.5).floor()) as usize;
         let mut rng = SplitMix64(self.seed);
-        (0..count)
-            .map(|i| {
-                let (a, b) = (n1 * ratio.powi(i as i32), n1 * ratio.powi(i as i32 + 1));
-                let power = gd * N0 * N0 * (1.0 / a - 1.0 / b);
+        (first..=last)
+            .filter_map(|k| {
+                let a = ((k as f64 - 0.5) / length).max(n1);
+                let b = ((k as f64 + 0.5) / length).min(n2);
                 let phase = 2.0 * PI * rng.unit();
-                ((a * b).sqrt(), (2.0 * power).sqrt(), phase)
+                (b > a).then(|| {
+                    let power = gd * N0 * N0 * (1.0 / a - 1.0 / b);
+                    (k, k as f64 / length, (2.0 * power).sqrt(), phase)
+                })
             })
             .collect()
     }
 
-    /// The road tabulated every `dx` metres from 0 to its end (height and slope at each node).
-    pub fn tabulate(&self, dx: f64) -> Table {
-        let nodes = (self.length_m / dx).ceil() as usize + 2;
-        let mut height = vec![0.0; nodes];
-        let mut slope = vec![0.0; nodes];
-        for (n, amplitude, phase) in self.harmonics() {
-            // cos(2πn x + φ) at x = k dx by rotation: no trigonometry per node.
-            let k_rad = 2.0 * PI * n;
-            let (step_sin, step_cos) = (k_rad * dx).sin_cos();
-            let (mut s, mut c) = phase.sin_cos();
-            for k in 0..nodes {
-                height[k] += amplitude * c;
-                slope[k] -= amplitude * k_rad * s;
-                let (s_next, c_next) = (s * step_cos + c * step_sin, c * step_cos - s * step_sin);
-                s = s_next;
-                c = c_next;
+    /// The road tabulated from 0 to its end at nodes at most `max_dx` apart (height and slope at
+    /// each node): the harmonics summed at every node at once by two inverse real FFTs of
+    /// `N` points over the road's length, then faded in.
+    pub fn tabulate(&self, max_dx: f64) -> Table {
+        // An even number of intervals over one period L, so that the grid's Nyquist bin is real.
+        let intervals = 2 * ((self.length_m / max_dx / 2.0).ceil() as usize).max(1);
+        let dx = self.length_m / intervals as f64;
+        let mut planner = RealFftPlanner::<f64>::new();
+        let inverse = planner.plan_fft_inverse(intervals);
+        let mut height_spectrum = inverse.make_input_vec();
+        let mut slope_spectrum = inverse.make_input_vec();
+        let nyquist = intervals / 2;
+        for (k, n, amplitude, phase) in self.harmonics() {
+            if k >= nyquist {
+                continue;
             }
+            // Σ_k X_k e^{2πi kj/N} + conjugates = Σ_k A_k cos(2π k j/N + φ_k) for X_k = A_k e^{iφ_k}/2;
+            // the slope's spectrum is the height's times i 2π n_k.
+            let x = Complex::from_polar(0.5 * amplitude, phase);
+            height_spectrum[k] = x;
+            slope_spectrum[k] = x * Complex::new(0.0, 2.0 * PI * n);
         }
+        let mut height = inverse.make_output_vec();
+        let mut slope = inverse.make_output_vec();
+        // Both spectra are Hermitian with real end bins, the only condition the transform has.
+        let _ = inverse.process(&mut height_spectrum, &mut height);
+        let _ = inverse.process(&mut slope_spectrum, &mut slope);
+        // The table runs one node past the end (periodically: the road repeats with period L).
+        height.extend_from_within(..2);
+        slope.extend_from_within(..2);
         // Raised-cosine fade-in w(x) = sin²(πx / 2F) on [0, F]: the profile becomes w u.
         let fade = self.fade_in_m;
         if fade > 0.0 {
-            for k in 0..nodes {
+            for k in 0..height.len() {
                 let x = k as f64 * dx;
                 if x < fade {
                     let arg = 0.5 * PI * x / fade;
@@ -270,7 +296,11 @@ mod tests {
         }
         // and by construction, exactly: Σ A²/2
         let road = Iso8608Road::default();
-        let sum: f64 = road.harmonics().iter().map(|(_, a, _)| a * a / 2.0).sum();
+        let sum: f64 = road
+            .harmonics()
+            .iter()
+            .map(|(_, _, a, _)| a * a / 2.0)
+            .sum();
         assert!((sum - road.variance_m2()).abs() < 1e-12 * sum);
         assert!((road.gd_n0().unwrap() - 256e-6).abs() < 1e-18);
     }

@@ -114,7 +114,6 @@ pub(crate) fn deserialize_over<T: Typed>(
 /// The range of a whole-number key, in the words its validation uses.
 fn whole_number_range(field: &str) -> &'static str {
     match field {
-        "harmonics" => "a whole number from 1 to 10000",
         "count" | "max_steps" => "a whole number >= 1",
         "seed" => "a whole number from 0 to 18446744073709551615",
         _ => "a whole number >= 0",

@@ -14,6 +14,7 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use halfcar_core::frequency::FrfSettings;
 use halfcar_core::grid::Grid;
 use halfcar_core::sweep::CaseSource;
 use halfcar_core::{Case, Method};
@@ -29,7 +30,7 @@ use crate::config::profile::Profiles;
 use crate::fingerprint::Fnv1a;
 
 /// The top-level keys a configuration may have.
-pub const TOP_LEVEL_KEYS: [&str; 7] = [
+pub const TOP_LEVEL_KEYS: [&str; 8] = [
     "vehicle",
     "model",
     "road",
@@ -37,7 +38,12 @@ pub const TOP_LEVEL_KEYS: [&str; 7] = [
     "solver",
     "metrics",
     "output",
+    "frf",
 ];
+
+/// The top-level groups that say how to study the cases, not what they are: never swept, and
+/// not part of a case.
+const SETTINGS_KEYS: [&str; 2] = ["output", "frf"];
 
 /// Where and what to write (`output:`); not sweepable.
 #[derive(Clone, Debug, PartialEq, Deserialize, serde::Serialize)]
@@ -78,7 +84,9 @@ pub struct Study {
     grid: Grid,
     /// Output settings.
     pub output: Output,
-    /// The configuration without `output`, each swept key still holding its list.
+    /// Where `halfcar frf` evaluates the frequency response (`frf:`).
+    pub frf: FrfSettings,
+    /// The configuration without `output` and `frf`, each swept key still holding its list.
     document: Node,
     /// The road profiles it names, each read once.
     profiles: Profiles,
@@ -287,19 +295,27 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         .get("output")
         .and_then(|o| o.get("time_history"))
         .and_then(|n| n.location);
-    let output = match root.get("output") {
+    let output: Output = match root.get("output") {
         None => Output::default(),
-        Some(node) => parse_output(node)?,
+        Some(node) => parse_settings(node, "output")?,
     };
-    let axes = find_axes(&root, &["output"])?;
+    let frf: FrfSettings = match root.get("frf") {
+        None => FrfSettings::default(),
+        Some(node) => parse_settings(node, "frf")?,
+    };
+    frf.validate().map_err(|e| core_error(&root, e))?;
+    let axes = find_axes(&root, &SETTINGS_KEYS)?;
     let grid = Grid::new(axes.iter().map(|a| a.values.len()).collect());
     let mut document = root;
-    document.take("output");
+    for key in SETTINGS_KEYS {
+        document.take(key);
+    }
     let mut study = Study {
         source_name: String::new(),
         axes,
         grid,
         output,
+        frf,
         document,
         profiles: Profiles::new(base),
         first: Case::default(),
@@ -334,9 +350,10 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
 pub const MAX_HISTORY_ROWS: usize = 4_000_000;
 
 /// The rows a history of `case` can reach: RK4's grid (plus a point per breakpoint), or
-/// Dormand–Prince's step budget.
+/// Dormand–Prince's step budget; the spectral method has none.
 pub fn history_rows_bound(case: &Case) -> f64 {
     match case.solver.method {
+        Method::Spectral => 0.0,
         Method::Rk4 => {
             let duration = case.road.length_m() / case.speed_m_s();
             duration / case.solver.step_s + 2.0 + case.road_signal().breakpoints().len() as f64
@@ -350,6 +367,13 @@ pub fn history_rows_bound(case: &Case) -> f64 {
 fn check_history_size(study: &Study, at: &Option<Location>) -> Result<(), ConfigError> {
     if !study.output.time_history || study.case_count() != 1 {
         return Ok(());
+    }
+    if study.first.solver.method == Method::Spectral {
+        return Err(ConfigError::new(
+            "output.time_history",
+            *at,
+            "the spectral method computes the RMS metrics from the road's spectrum and has no time history; use solver.method: rk4 or dopri5 for one, or set output.time_history: false",
+        ));
     }
     let rows = history_rows_bound(&study.first);
     if rows > MAX_HISTORY_ROWS as f64 {
@@ -411,17 +435,18 @@ fn reject_non_finite(node: &Node, path: &mut Vec<String>) -> Result<(), ConfigEr
     }
 }
 
-fn parse_output(node: &Node) -> Result<Output, ConfigError> {
+/// A settings group (`output`, `frf`): single values only.
+fn parse_settings<T: deserialize::Typed>(node: &Node, group: &str) -> Result<T, ConfigError> {
     if let Value::Map(entries) = &node.value {
         for (k, v) in entries {
             if matches!(v.value, Value::Seq(_)) {
                 return Err(ConfigError::new(
-                    format!("output.{}", k.name),
+                    format!("{group}.{}", k.name),
                     v.location,
-                    "output settings cannot be swept; give a single value",
+                    format!("{group} settings cannot be swept; give a single value"),
                 ));
             }
         }
     }
-    deserialize_at(node, "output")
+    deserialize_at(node, group)
 }

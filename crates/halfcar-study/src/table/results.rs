@@ -7,12 +7,14 @@ use crate::keys::METHOD_KEY;
 use crate::table::{axis_cell, seat_offset_cell, seat_offset_column, with_comfort, Cell};
 
 /// The metric columns of `results.csv`, after `status`.
-pub const METRIC_COLUMNS: [&str; 14] = [
+pub const METRIC_COLUMNS: [&str; 16] = [
     "seat_acc_rms_m_s2",
     "seat_acc_peak_m_s2",
     "body_pitch_acc_rms_rad_s2",
     "front_suspension_travel_max_m",
     "rear_suspension_travel_max_m",
+    "front_suspension_travel_rms_m",
+    "rear_suspension_travel_rms_m",
     "front_tire_load_rms_ratio",
     "rear_tire_load_rms_ratio",
     "front_tire_lift_off_s",
@@ -62,15 +64,17 @@ pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreErro
             row.push(Cell::Text("ok".into()));
             let c = &o.metrics.chassis;
             row.extend([
-                Cell::Number(o.metrics.seat_acc_rms_m_s2),
-                Cell::Number(o.metrics.seat_acc_peak_m_s2),
-                Cell::Number(c.body_pitch_acc_rms_rad_s2),
-                Cell::Number(c.front_suspension_travel_max_m),
-                Cell::Number(c.rear_suspension_travel_max_m),
-                Cell::Number(c.front_tire_load_rms_ratio),
-                Cell::Number(c.rear_tire_load_rms_ratio),
-                Cell::Number(c.front_tire_lift_off_s),
-                Cell::Number(c.rear_tire_lift_off_s),
+                finite_or_empty(o.metrics.seat_acc_rms_m_s2),
+                finite_or_empty(o.metrics.seat_acc_peak_m_s2),
+                finite_or_empty(c.body_pitch_acc_rms_rad_s2),
+                finite_or_empty(c.front_suspension_travel_max_m),
+                finite_or_empty(c.rear_suspension_travel_max_m),
+                finite_or_empty(c.front_suspension_travel_rms_m),
+                finite_or_empty(c.rear_suspension_travel_rms_m),
+                finite_or_empty(c.front_tire_load_rms_ratio),
+                finite_or_empty(c.rear_tire_load_rms_ratio),
+                finite_or_empty(c.front_tire_lift_off_s),
+                finite_or_empty(c.rear_tire_lift_off_s),
                 Cell::Number(o.body.cg_m),
                 Cell::Number(o.body.pitch_inertia_kg_m2),
                 Cell::Number(o.seat_arm_m),
@@ -87,9 +91,9 @@ pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreErro
         match outcome.as_ref().ok().and_then(|o| o.metrics.comfort) {
             Some(c) => row.extend([
                 Cell::Number(c.wk_rms_m_s2),
-                Cell::Number(c.vdv_m_s1_75),
-                Cell::Number(c.mtvv_m_s2),
-                Cell::Number(c.crest_factor),
+                finite_or_empty(c.vdv_m_s1_75),
+                finite_or_empty(c.mtvv_m_s2),
+                finite_or_empty(c.crest_factor),
                 Cell::Text(c.comfort().into()),
             ]),
             None => row.extend(COMFORT_COLUMNS.iter().map(|_| Cell::Empty)),
@@ -103,4 +107,13 @@ pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreErro
         row.push(Cell::Text(study.first_case().solver.method.as_str().into()));
     }
     row
+}
+
+/// A metric the case's method cannot give (a peak or a dose from a spectrum) is NaN: an empty cell.
+fn finite_or_empty(x: f64) -> Cell {
+    if x.is_finite() {
+        Cell::Number(x)
+    } else {
+        Cell::Empty
+    }
 }

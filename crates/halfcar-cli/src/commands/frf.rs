@@ -1,0 +1,120 @@
+//! `halfcar frf`: the frequency response of every case, linearised at its static equilibrium —
+//! `frf.csv`, `frf.svg` and `run.json`.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::time::Instant;
+
+use anyhow::Context;
+use halfcar_core::sweep::Control;
+use halfcar_study::table::{frf_blocks, frf_columns, Cell};
+use halfcar_study::{CaseFailure, Study};
+
+use crate::commands::{exit, CommandError};
+use crate::output::{directory, frf_figure, progress, run_json, write};
+
+/// Cases computed together between two looks at Ctrl-C: a few hundred milliseconds of work.
+const CHUNK: usize = 256;
+
+/// Writes the frequency response of every case of `config` into `out` (or `output.dir`).
+pub fn frf(config: &Path, out: Option<PathBuf>, quiet: bool) -> Result<u8, CommandError> {
+    let start = Instant::now();
+    let study = Study::from_file(config)?;
+    let (dir, key) = match &out {
+        Some(dir) => (dir.clone(), "--out"),
+        None => (study.output.dir.clone(), "output.dir"),
+    };
+    write::prepare_dir(&dir).map_err(|e| {
+        CommandError::BadInput(format!(
+            "{}: `{key}`: cannot write to the output directory {}: {e}; choose a writable directory",
+            study.source_name,
+            dir.display()
+        ))
+    })?;
+    let _held = directory::hold(&dir).map_err(|e| CommandError::BadInput(e.to_string()))?;
+    let control = Arc::new(Control::new());
+    let handler = Arc::clone(&control);
+    let _ = ctrlc::set_handler(move || handler.cancel());
+
+    let path = dir.join("frf.csv");
+    let mut staged =
+        write::Staged::new(&path).with_context(|| format!("cannot write {}", path.display()))?;
+    let mut failures: Vec<CaseFailure> = Vec::new();
+    let mut figure = frf_figure::Curves::new(&study);
+    let bar = progress::bar(study.case_count(), quiet);
+    {
+        let mut csv = ::csv::Writer::from_writer(staged.writer());
+        csv.write_record(frf_columns(&study))
+            .context("cannot write frf.csv")?;
+        let mut from = 0;
+        while from < study.case_count() {
+            if control.is_cancelled() {
+                // Nothing half-done is left: the staged file is removed when dropped.
+                eprintln!("halfcar: interrupted; frf.csv was not written");
+                return Ok(exit::INTERRUPTED);
+            }
+            let to = (from + CHUNK).min(study.case_count());
+            for (flat, block) in (from..to).zip(frf_blocks(&study, from..to)) {
+                match block {
+                    Ok(rows) => {
+                        figure.add(flat, &rows);
+                        for row in &rows {
+                            csv.write_record(row.iter().map(Cell::to_text))
+                                .context("cannot write frf.csv")?;
+                        }
+                    }
+                    Err(failure) => failures.push(failure),
+                }
+            }
+            if let Some(bar) = &bar {
+                bar.set_position(to as u64);
+            }
+            from = to;
+        }
+        csv.flush().context("cannot write frf.csv")?;
+    }
+    if let Some(bar) = bar {
+        bar.finish_and_clear();
+    }
+    staged
+        .commit()
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    let mut written = vec![path];
+    if study.output.figures {
+        let svg = dir.join("frf.svg");
+        if figure
+            .draw(&svg)
+            .with_context(|| format!("cannot write {}", svg.display()))?
+        {
+            written.push(svg);
+        }
+    }
+    let json = dir.join("run.json");
+    let description = run_json::describe_frf(&study, &failures, start.elapsed());
+    write::json(&json, &description).with_context(|| format!("cannot write {}", json.display()))?;
+    written.push(json);
+    for f in &failures {
+        eprintln!(
+            "halfcar: case {} ({}) has no frequency response: {}",
+            f.case,
+            study.labels(f.case).join(", "),
+            f.reason
+        );
+    }
+    if !quiet {
+        let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
+        eprintln!(
+            "halfcar: frequency response of {} cases at {} frequencies ({:.3}–{} Hz): {}",
+            study.case_count() - failures.len(),
+            study.frf.points,
+            study.frf.min_hz,
+            study.frf.max_hz,
+            names.join(", ")
+        );
+    }
+    Ok(if failures.is_empty() {
+        exit::OK
+    } else {
+        exit::FAILED_CASES
+    })
+}

@@ -1,0 +1,82 @@
+//! `frf.csv`: the frequency response of every case, one block of rows per case.
+
+use halfcar_core::frequency::{frequency_response, Gains, FRF_OUTPUTS};
+use rayon::prelude::*;
+
+use crate::config::Study;
+use crate::failure::CaseFailure;
+use crate::table::{axis_cell, Cell, Table};
+
+/// The columns of `frf.csv`: the swept keys, `frequency_hz`, then `<output>_gain` and
+/// `<output>_phase_deg` of every output.
+pub fn frf_columns(study: &Study) -> Vec<String> {
+    let mut columns: Vec<String> = study.axes().iter().map(|a| a.key.clone()).collect();
+    columns.push("frequency_hz".into());
+    for (name, _) in FRF_OUTPUTS {
+        columns.push(format!("{name}_gain"));
+        columns.push(format!("{name}_phase_deg"));
+    }
+    columns
+}
+
+/// One case's block of `frf.csv`, or why the case has none (no static equilibrium).
+pub fn frf_block(study: &Study, flat: usize) -> Result<Vec<Vec<Cell>>, CaseFailure> {
+    let case = study.case(flat);
+    let frequencies = study.frf.frequencies();
+    let response = frequency_response(&case, study.frf.input, &frequencies)
+        .map_err(|e| CaseFailure::new(flat, &e))?;
+    let index = study.grid().unravel(flat);
+    let keys: Vec<Cell> = (0..study.axes().len())
+        .map(|a| axis_cell(study, a, index[a]))
+        .collect();
+    Ok(frequencies
+        .iter()
+        .zip(&response)
+        .map(|(&f, gains)| row(&keys, f, gains))
+        .collect())
+}
+
+fn row(keys: &[Cell], f: f64, gains: &Gains) -> Vec<Cell> {
+    let mut row = keys.to_vec();
+    row.push(Cell::Number(f));
+    for g in gains {
+        row.push(Cell::Number(g.norm()));
+        row.push(Cell::Number(g.arg().to_degrees()));
+    }
+    row
+}
+
+/// The blocks of cases `range`, computed in parallel, in case order.
+pub fn frf_blocks(
+    study: &Study,
+    range: std::ops::Range<usize>,
+) -> Vec<Result<Vec<Vec<Cell>>, CaseFailure>> {
+    range
+        .into_par_iter()
+        .map(|flat| frf_block(study, flat))
+        .collect()
+}
+
+/// The most rows [`frf_table`] holds in memory (the command line streams any number).
+pub const MAX_FRF_ROWS: usize = 4_000_000;
+
+/// The whole `frf.csv` of `study` in memory, and the cases that have no response; `None` when it
+/// would exceed [`MAX_FRF_ROWS`].
+pub fn frf_table(study: &Study) -> Option<(Table, Vec<CaseFailure>)> {
+    let rows_bound = study.case_count().checked_mul(study.frf.points)?;
+    if rows_bound > MAX_FRF_ROWS {
+        return None;
+    }
+    let mut table = Table {
+        columns: frf_columns(study),
+        rows: Vec::with_capacity(rows_bound),
+    };
+    let mut failures = Vec::new();
+    for block in frf_blocks(study, 0..study.case_count()) {
+        match block {
+            Ok(rows) => table.rows.extend(rows),
+            Err(failure) => failures.push(failure),
+        }
+    }
+    Some((table, failures))
+}

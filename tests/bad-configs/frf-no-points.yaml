@@ -1,0 +1,3 @@
+road: {kind: iso8608}
+solver: {method: spectral}
+frf: {points: 0}

@@ -1,0 +1,1 @@
+frf: {input: sideways}

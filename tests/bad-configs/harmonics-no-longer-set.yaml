@@ -1,0 +1,1 @@
+road: {kind: iso8608, harmonics: 200}

@@ -1,1 +1,0 @@
-road: {kind: iso8608, harmonics: -5}

@@ -1,0 +1,178 @@
+//! The frequency domain from the command line: `halfcar frf` and `solver.method: spectral`.
+
+use std::fs;
+
+use common::{halfcar, read_csv, run_quiet, write_config, SMALL_SWEEP};
+
+mod common;
+
+const OUTPUTS: [&str; 8] = [
+    "seat_acc",
+    "seat_acc_wk",
+    "body_acc",
+    "body_pitch_acc",
+    "front_suspension_travel",
+    "rear_suspension_travel",
+    "front_tire_load",
+    "rear_tire_load",
+];
+
+#[test]
+fn frf_writes_one_block_per_case_with_the_named_columns() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "frf.yaml",
+        &format!("{SMALL_SWEEP}frf: {{ min_hz: 0.5, max_hz: 40, points: 50 }}\n"),
+    );
+    let out = tmp.path().join("out");
+    halfcar()
+        .args(["frf", "--quiet", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(0);
+    let rows = read_csv(&out.join("frf.csv"));
+    let mut expected = vec![
+        "vehicle.battery.position_m".to_owned(),
+        "speed_kmh".to_owned(),
+        "frequency_hz".to_owned(),
+    ];
+    for name in OUTPUTS {
+        expected.push(format!("{name}_gain"));
+        expected.push(format!("{name}_phase_deg"));
+    }
+    assert_eq!(rows[0].iter().collect::<Vec<_>>(), expected);
+    // Four cases of fifty frequencies, log-spaced from 0.5 to 40 Hz, in case order.
+    assert_eq!(rows.len(), 1 + 4 * 50);
+    let f = |r: usize| rows[r][2].parse::<f64>().unwrap();
+    assert_eq!((f(1), f(50), f(51)), (0.5, 40.0, 0.5));
+    assert!((f(2) / f(1) - (80f64).powf(1.0 / 49.0)).abs() < 1e-12);
+    assert_eq!(&rows[51][0], "0.5");
+    assert_eq!(&rows[51][1], "60");
+    for r in 1..rows.len() {
+        for c in 3..rows[r].len() {
+            assert!(
+                rows[r][c].parse::<f64>().unwrap().is_finite(),
+                "row {r} column {c}"
+            );
+        }
+    }
+    let svg = fs::read_to_string(out.join("frf.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("seat acc"));
+    let run: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    assert_eq!(run["command"], "frf");
+    assert_eq!(run["frf"]["points"], 50);
+    assert_eq!(run["frf"]["input"], "wheelbase");
+    assert_eq!(run["case_count"], 4);
+}
+
+#[test]
+fn a_single_axle_input_does_not_depend_on_speed() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "front.yaml",
+        "speed_kmh: [30, 90]\nfrf: { input: front, points: 40 }\n",
+    );
+    let out = tmp.path().join("out");
+    halfcar()
+        .args(["frf", "-q", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&out)
+        .assert()
+        .code(0);
+    let rows = read_csv(&out.join("frf.csv"));
+    for k in 1..=40 {
+        let slow: Vec<&str> = rows[k].iter().skip(1).collect();
+        let fast: Vec<&str> = rows[k + 40].iter().skip(1).collect();
+        assert_eq!(slow, fast, "frequency {k}");
+    }
+}
+
+#[test]
+fn bad_frf_settings_name_the_key_and_what_is_valid() {
+    let tmp = tempfile::tempdir().unwrap();
+    for (text, expected) in [
+        ("frf: { points: 0 }\n", "`frf.points`"),
+        ("frf: { min_hz: 10, max_hz: 5 }\n", "`frf.max_hz`"),
+        ("frf: { input: sideways }\n", "wheelbase"),
+        ("frf: { points: [10, 20] }\n", "cannot be swept"),
+        ("frf: { pionts: 10 }\n", "points"),
+    ] {
+        let config = write_config(tmp.path(), "bad.yaml", text);
+        halfcar()
+            .args(["frf", "--config"])
+            .arg(&config)
+            .arg("--out")
+            .arg(tmp.path().join("out"))
+            .assert()
+            .code(2)
+            .stderr(predicates::str::contains(expected));
+    }
+}
+
+#[test]
+fn a_spectral_run_fills_the_rms_columns_and_leaves_the_time_history_ones_empty() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "spectral.yaml",
+        "vehicle: { battery: { position_m: [0.3, 1.1, 1.9, 2.7] } }\nroad: { kind: iso8608, class: [A, C] }\nspeed_kmh: [40, 80]\nsolver: { method: spectral }\nmetrics: { iso2631: true }\n",
+    );
+    let out = tmp.path().join("out");
+    run_quiet(&config, &out).code(0);
+    let rows = read_csv(&out.join("results.csv"));
+    let column = |name: &str| rows[0].iter().position(|c| c == name).unwrap();
+    assert_eq!(rows.len(), 1 + 16);
+    for row in &rows[1..] {
+        assert_eq!(&row[column("status")], "ok");
+        assert_eq!(&row[column("method")], "spectral");
+        for filled in [
+            "seat_acc_rms_m_s2",
+            "seat_acc_wk_rms_m_s2",
+            "body_pitch_acc_rms_rad_s2",
+            "front_suspension_travel_rms_m",
+            "rear_tire_load_rms_ratio",
+            "comfort",
+        ] {
+            assert!(!row[column(filled)].is_empty(), "{filled}");
+        }
+        for empty in [
+            "seat_acc_peak_m_s2",
+            "front_suspension_travel_max_m",
+            "front_tire_lift_off_s",
+            "seat_vdv_m_s1_75",
+            "seat_mtvv_m_s2",
+            "seat_crest_factor",
+        ] {
+            assert!(row[column(empty)].is_empty(), "{empty}");
+        }
+    }
+    assert!(out.join("optimum.csv").exists());
+}
+
+#[test]
+fn the_spectral_method_refuses_roads_without_a_spectrum_and_time_histories() {
+    let tmp = tempfile::tempdir().unwrap();
+    for (text, expected) in [
+        ("solver: { method: spectral }\n", "road.kind: iso8608"),
+        (
+            "road: { kind: iso8608 }\nsolver: { method: spectral }\noutput: { time_history: true }\n",
+            "no time history",
+        ),
+    ] {
+        let config = write_config(tmp.path(), "bad.yaml", text);
+        halfcar()
+            .args(["run", "--config"])
+            .arg(&config)
+            .arg("--out")
+            .arg(tmp.path().join("out"))
+            .assert()
+            .code(2)
+            .stderr(predicates::str::contains(expected));
+    }
+}
