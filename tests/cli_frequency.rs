@@ -51,10 +51,10 @@ fn frf_writes_one_block_per_case_with_the_named_columns() {
     assert!((f(2) / f(1) - (80f64).powf(1.0 / 49.0)).abs() < 1e-12);
     assert_eq!(&rows[51][0], "0.5");
     assert_eq!(&rows[51][1], "60");
-    for r in 1..rows.len() {
-        for c in 3..rows[r].len() {
+    for (r, row) in rows.iter().enumerate().skip(1) {
+        for (c, cell) in row.iter().enumerate().skip(3) {
             assert!(
-                rows[r][c].parse::<f64>().unwrap().is_finite(),
+                cell.parse::<f64>().unwrap().is_finite(),
                 "row {r} column {c}"
             );
         }

@@ -63,9 +63,9 @@ impl Reduced {
             }
             let factor = m[k + 1][k] / pivot;
             if factor != C::new(0.0, 0.0) {
-                for j in k..N {
-                    let above = m[k][j];
-                    m[k + 1][j] -= factor * above;
+                let (upper, lower) = m.split_at_mut(k + 1);
+                for (below, above) in lower[0][k..].iter_mut().zip(&upper[k][k..]) {
+                    *below -= factor * above;
                 }
                 let above = rhs[k];
                 rhs[k + 1] -= factor * above;

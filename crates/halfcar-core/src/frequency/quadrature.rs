@@ -9,6 +9,7 @@
 
 /// Abscissae of the 15-point Kronrod rule on [−1, 1], non-negative half: the odd entries (1, 3, 5,
 /// 7) are the 7-point Gauss rule's.
+#[allow(clippy::excessive_precision)] // the published 33 digits, as QUADPACK gives them
 const XGK: [f64; 8] = [
     0.991_455_371_120_812_639_206_854_697_526_329,
     0.949_107_912_342_758_524_526_189_684_047_851,
@@ -20,6 +21,7 @@ const XGK: [f64; 8] = [
     0.0,
 ];
 /// Weights of the 15-point Kronrod rule.
+#[allow(clippy::excessive_precision)] // the published 33 digits, as QUADPACK gives them
 const WGK: [f64; 8] = [
     0.022_935_322_010_529_224_963_732_008_058_970,
     0.063_092_092_629_978_553_290_700_663_189_204,
@@ -31,6 +33,7 @@ const WGK: [f64; 8] = [
     0.209_482_141_084_727_828_012_999_174_891_714,
 ];
 /// Weights of the 7-point Gauss rule, at `XGK[1]`, `XGK[3]`, `XGK[5]`, `XGK[7]`.
+#[allow(clippy::excessive_precision)] // the published 33 digits, as QUADPACK gives them
 const WG: [f64; 4] = [
     0.129_484_966_168_869_693_270_611_432_679_082,
     0.279_705_391_489_276_667_901_467_771_423_780,
