@@ -44,6 +44,17 @@ class Results:
     config: Dict[str, Any]
     failures: List[Failure] = field(default_factory=list)
     wall_time_s: float = 0.0
+    swept_keys: List[str] = field(default_factory=list)
+
+    def to_xarray(self) -> Any:
+        """``cases`` as an ``xarray.Dataset``: one dimension per swept key (in sweep order, with
+        the swept values as coordinates), one variable per column of ``results.csv``. Needs the
+        optional ``xarray`` extra (``pip install .[xarray]``)."""
+        import xarray as xr
+
+        if not self.swept_keys:
+            return xr.Dataset({name: ((), values.iloc[0]) for name, values in self.cases.items()})
+        return xr.Dataset.from_dataframe(self.cases.set_index(self.swept_keys))
 
     def __repr__(self) -> str:
         parts = [f"{len(self.cases)} cases", f"{len(self.failures)} failed"]
@@ -73,6 +84,7 @@ def _results(
         config=json.loads(study.resolved_json()),
         failures=failures,
         wall_time_s=time.perf_counter() - started,
+        swept_keys=list(study.axis_keys),
     )
 
 
@@ -90,6 +102,10 @@ def run(
     ``dask.distributed.Client``) the sweep is split into chunks run on the cluster's workers; the
     result is identical to a local run. The GIL is released while cases run, and Ctrl-C stops the
     sweep with ``KeyboardInterrupt``.
+
+    Writes no file (``halfcar run`` writes ``results.csv``, ``optimum.csv``, the figures …): the
+    tables are in the returned :class:`Results`; ``output`` settings other than
+    ``refine_optimum`` are ignored.
     """
     started = time.perf_counter()
     study = load(config)
@@ -147,7 +163,8 @@ class Simulation:
 
 
 def simulate(config: Config) -> Simulation:
-    """Simulates the single case of ``config`` and returns its whole time history."""
+    """Simulates the single case of ``config`` and returns its whole time history (in memory: no
+    ``history.csv`` is written; :meth:`Simulation.to_pandas` gives its columns)."""
     raw = load(config).simulate()
     road = raw["road"]
     return Simulation(
@@ -166,7 +183,7 @@ def simulate(config: Config) -> Simulation:
 
 def equilibrium(config: Config) -> Dict[str, Any]:
     """The static equilibrium of the single case of ``config``, with the keys of
-    ``halfcar equilibrium --json``."""
+    ``halfcar equilibrium --json``. Writes no file."""
     return dict(load(config).equilibrium().items())
 
 
@@ -179,7 +196,8 @@ def road_profile(config: Config) -> "tuple[np.ndarray, np.ndarray]":
 
 def modes(config: Config) -> pd.DataFrame:
     """Natural frequency (Hz), damping ratio and dominant coordinate of every mode of every case of
-    ``config``, linearised at its static equilibrium: the columns of ``modes.csv``."""
+    ``config``, linearised at its static equilibrium: the columns of ``modes.csv`` (none is
+    written)."""
     return _frame(load(config).modes())
 
 

@@ -70,3 +70,25 @@ def test_plot_is_an_attribute_of_the_package_once_imported():
 def test_results_repr_is_one_short_line(sweep_results):
     text = repr(sweep_results)
     assert text == "Results(12 cases, 0 failed, 4 optima, %.2f s)" % sweep_results.wall_time_s
+
+
+def test_to_xarray_has_a_dimension_per_swept_key_and_the_cases_values(sweep_results):
+    ds = sweep_results.to_xarray()
+    assert list(ds.sizes) == ["road.name", "vehicle.battery.position_m", "speed_kmh"]
+    assert dict(ds.sizes) == {"road.name": 2, "vehicle.battery.position_m": 3, "speed_kmh": 2}
+    for _, row in sweep_results.cases.iterrows():
+        value = ds["seat_acc_rms_m_s2"].sel(
+            {
+                "road.name": row["road.name"],
+                "vehicle.battery.position_m": row["vehicle.battery.position_m"],
+                "speed_kmh": row["speed_kmh"],
+            }
+        )
+        assert float(value) == row["seat_acc_rms_m_s2"]
+    assert set(ds.data_vars) == set(sweep_results.cases.columns) - set(sweep_results.swept_keys)
+
+
+def test_a_single_case_becomes_a_dataset_of_scalars():
+    ds = halfcar.run({"speed_kmh": 40, "road": {"kind": "sine", "length_m": 10}}).to_xarray()
+    assert dict(ds.sizes) == {}
+    assert float(ds["seat_acc_rms_m_s2"]) > 0
