@@ -1,6 +1,7 @@
 //! Road inputs (spec §6): the profile as configured, and its time signal at each axle for one speed.
 
 mod breakpoints;
+pub mod iri;
 pub mod profile;
 pub mod random;
 
