@@ -59,7 +59,9 @@ pub use metrics::Metrics;
 pub use model::{HalfCar, ModelOptions, SeatOffset, State, TireContact};
 pub use ode::{OdeSystem, Stats, Stop};
 pub use params::Vehicle;
-pub use road::{Iso8608Road, ProfileRoad, Road, RoadInput, RoadSignal, SineRoad, SineSquaredRoad};
+pub use road::{
+    CrgRoad, Iso8608Road, ProfileRoad, Road, RoadInput, RoadSignal, SineRoad, SineSquaredRoad,
+};
 pub use simulate::{
     simulate, simulate_with_history, Case, History, Method, MetricOptions, Outcome, Solver,
 };

@@ -1,8 +1,11 @@
-//! The International Roughness Index against the golden car's closed-form steady state.
+//! The International Roughness Index against the golden car's closed-form steady state, and the
+//! ISO 8608 class of generated roads recovered from their fitted spectrum.
 
 use std::f64::consts::PI;
 
+use halfcar_core::road::describe::describe;
 use halfcar_core::road::iri::{iri_m_km, BASE_M, C, K1, K2, MU, SPEED_M_S};
+use halfcar_core::{Iso8608Road, Road};
 use nalgebra::Complex;
 
 /// The golden car's suspension rate per road slope at `omega` (rad/s): `(X_s − X_u) / Y`, the
@@ -72,4 +75,28 @@ fn the_iri_does_not_depend_on_the_sampling_within_a_percent() {
         (fine / coarse - 1.0).abs() < 0.01,
         "{fine} against {coarse}"
     );
+}
+
+#[test]
+fn the_class_of_generated_iso_8608_roads_is_recovered_from_their_fitted_spectrum() {
+    // Each class's Gd(n0) is its geometric mean, a factor of two inside either bound, so the
+    // fit must land within a factor of two: on the default 200 m road, for three seeds each.
+    for class in ["A", "B", "C", "D", "E"] {
+        for seed in 1..=3 {
+            let road = Iso8608Road {
+                class: class.into(),
+                seed,
+                ..Iso8608Road::default()
+            };
+            let want = road.gd_n0().unwrap();
+            let d = describe(&Road::Iso8608(road));
+            assert_eq!(d.iso8608_class, class, "seed {seed}: {d:?}");
+            let ratio = d.psd_gd0_m3 / want;
+            assert!(
+                (0.7..1.4).contains(&ratio),
+                "class {class}, seed {seed}: Gd0 ratio {ratio}"
+            );
+            assert_eq!(d.length_m, 200.0);
+        }
+    }
 }

@@ -8,6 +8,7 @@
 //! `halfcar-core`; files, terminals and Python belong to the front ends.
 
 pub mod config;
+pub mod crg;
 pub mod equilibrium;
 pub mod failure;
 pub mod fingerprint;

@@ -1,6 +1,8 @@
 //! Road inputs (spec §6): the profile as configured, and its time signal at each axle for one speed.
 
 mod breakpoints;
+pub mod crg;
+pub mod describe;
 pub mod iri;
 pub mod profile;
 pub mod random;
@@ -13,6 +15,7 @@ use std::sync::Arc;
 
 use crate::lanes::trig;
 use crate::lanes::{Lanes, Real};
+pub use crate::road::crg::CrgRoad;
 pub use crate::road::profile::ProfileRoad;
 use crate::road::profile::Stations;
 pub use crate::road::random::Iso8608Road;
@@ -32,6 +35,8 @@ pub enum Road {
     Iso8608(Iso8608Road),
     /// A measured profile from a CSV file.
     Profile(ProfileRoad),
+    /// A longitudinal cut of an ASAM OpenCRG road surface.
+    Crg(CrgRoad),
 }
 
 /// `u(x) = h sin²(N π x / L_o)` on `0 ≤ x < L_o`, flat after it up to `L` (spec §6).
@@ -120,16 +125,30 @@ impl Road {
                 positive(&join(path, "length_m"), r.length_m)
             }
             Road::Iso8608(r) => r.validate(path),
-            Road::Profile(r) => {
-                if r.stations.positions().len() < 2 {
+            Road::Profile(ProfileRoad {
+                file,
+                stations,
+                length_m,
+                ..
+            })
+            | Road::Crg(CrgRoad {
+                file,
+                stations,
+                length_m,
+                ..
+            }) => {
+                if let Road::Crg(r) = self {
+                    finite(&join(path, "v_m"), r.v_m)?;
+                }
+                if stations.positions().len() < 2 {
                     return Err(Error::InvalidProfile {
-                        file: r.file.clone(),
+                        file: file.clone(),
                         row: 0,
                         reason: "no stations were loaded from this profile".into(),
                     });
                 }
-                match r.length_m {
-                    Some(length) => positive(&join(path, "length_m"), length),
+                match length_m {
+                    Some(length) => positive(&join(path, "length_m"), *length),
                     None => Ok(()),
                 }
             }
@@ -143,6 +162,7 @@ impl Road {
             Road::Sine(r) => r.name.as_deref(),
             Road::Iso8608(r) => r.name.as_deref(),
             Road::Profile(r) => r.name.as_deref(),
+            Road::Crg(r) => r.name.as_deref(),
         }
     }
 
@@ -153,7 +173,9 @@ impl Road {
             Road::Sine(r) => r.amplitude_m.abs(),
             // three standard deviations of the random profile
             Road::Iso8608(r) => 3.0 * r.variance_m2().sqrt(),
-            Road::Profile(r) => r.stations.height_scale_m(),
+            Road::Profile(ProfileRoad { stations, .. }) | Road::Crg(CrgRoad { stations, .. }) => {
+                stations.height_scale_m()
+            }
         }
     }
 
@@ -164,7 +186,9 @@ impl Road {
             Road::Sine(r) => r.wavelength_m,
             Road::Iso8608(r) => 1.0 / r.band_max_cycles_per_m,
             // a segment is the finest feature a linear profile has
-            Road::Profile(r) => r.stations.shortest_spacing_m(),
+            Road::Profile(ProfileRoad { stations, .. }) | Road::Crg(CrgRoad { stations, .. }) => {
+                stations.shortest_spacing_m()
+            }
         }
     }
 
@@ -174,7 +198,12 @@ impl Road {
             Road::SineSquared(r) => r.length_m,
             Road::Sine(r) => r.length_m,
             Road::Iso8608(r) => r.length_m,
-            Road::Profile(r) => r.length_m.unwrap_or_else(|| r.stations.length_m()),
+            Road::Profile(ProfileRoad {
+                stations, length_m, ..
+            })
+            | Road::Crg(CrgRoad {
+                stations, length_m, ..
+            }) => length_m.unwrap_or_else(|| stations.length_m()),
         }
     }
 }
@@ -312,10 +341,12 @@ impl RoadSignal {
                 amplitude: r.amplitude_m,
                 omega: 2.0 * std::f64::consts::PI * speed_m_s / r.wavelength_m,
             },
-            Road::Profile(r) => Shape::Profile {
-                stations: Arc::clone(&r.stations),
-                speed: speed_m_s,
-            },
+            Road::Profile(ProfileRoad { stations, .. }) | Road::Crg(CrgRoad { stations, .. }) => {
+                Shape::Profile {
+                    stations: Arc::clone(stations),
+                    speed: speed_m_s,
+                }
+            }
             Road::Iso8608(r) => Shape::Table {
                 table: Arc::new(r.tabulate(TABLE_SPACING_M)),
                 speed: speed_m_s,

@@ -1,4 +1,4 @@
-//! Reading a measured road profile: a CSV of `x_m,height_m` rows.
+//! Reading measured roads: a CSV of `x_m,height_m` rows, or a cut of an OpenCRG surface.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -6,6 +6,7 @@ use std::sync::{Arc, Mutex};
 
 use halfcar_core::profile_road::Stations;
 
+use crate::crg::{self, Surface};
 use crate::fingerprint::Fnv1a;
 
 /// The stations of the CSV at `path` (named `shown` in messages), or what is wrong with it.
@@ -39,13 +40,15 @@ pub fn read(path: &Path, shown: &str) -> Result<Stations, String> {
     Stations::new(shown, &rows).map_err(|e| e.to_string())
 }
 
-/// Measured road profiles by file name, read on first use and shared by every case (and every
-/// clone of the study) that names them.
+/// Measured road profiles by file name (an OpenCRG cut by file name and offset), read on first
+/// use and shared by every case (and every clone of the study) that names them.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Profiles {
     /// The folder relative file names are taken from.
     base: PathBuf,
     read: Arc<Mutex<BTreeMap<String, Arc<Stations>>>>,
+    /// OpenCRG surfaces by file name: each read once, however many offsets are cut from it.
+    surfaces: Arc<Mutex<BTreeMap<String, Arc<Surface>>>>,
 }
 
 impl Profiles {
@@ -54,6 +57,7 @@ impl Profiles {
         Self {
             base: base.to_path_buf(),
             read: Arc::default(),
+            surfaces: Arc::default(),
         }
     }
 
@@ -68,6 +72,39 @@ impl Profiles {
         let stations = Arc::new(read(&self.base.join(file), file)?);
         cache.insert(file.to_owned(), Arc::clone(&stations));
         Ok(stations)
+    }
+
+    /// The stations of the cut at lateral offset `v_m` of the OpenCRG surface in `file`.
+    pub(crate) fn crg_cut(&self, file: &str, v_m: f64) -> Result<Arc<Stations>, String> {
+        let key = format!("{file} @ v = {v_m:?} m");
+        if let Some(stations) = self.lock_read()?.get(&key) {
+            return Ok(Arc::clone(stations));
+        }
+        let surface = {
+            let mut surfaces = self
+                .surfaces
+                .lock()
+                .map_err(|_| "an OpenCRG reader panicked".to_owned())?;
+            match surfaces.get(file) {
+                Some(surface) => Arc::clone(surface),
+                None => {
+                    let surface = Arc::new(crg::read(&self.base.join(file), file)?);
+                    surfaces.insert(file.to_owned(), Arc::clone(&surface));
+                    surface
+                }
+            }
+        };
+        let stations = Arc::new(crg::cut_stations(&surface, v_m, file)?);
+        self.lock_read()?.insert(key, Arc::clone(&stations));
+        Ok(stations)
+    }
+
+    fn lock_read(
+        &self,
+    ) -> Result<std::sync::MutexGuard<'_, BTreeMap<String, Arc<Stations>>>, String> {
+        self.read
+            .lock()
+            .map_err(|_| "a profile reader panicked".to_owned())
     }
 
     /// Feeds every profile read so far (file name, positions and heights, bit for bit) to `hash`,

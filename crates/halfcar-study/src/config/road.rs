@@ -1,6 +1,6 @@
 //! The `road:` mapping: its `kind` chooses the road, the other keys are that kind's.
 
-use halfcar_core::{ProfileRoad, Road};
+use halfcar_core::{CrgRoad, ProfileRoad, Road};
 
 use crate::config::deserialize::deserialize_at;
 use crate::config::error::ConfigError;
@@ -9,7 +9,7 @@ use crate::config::profile::Profiles;
 use crate::config::suggest::nearest;
 
 /// The road kinds a configuration may name (`road.kind`).
-pub const ROAD_KINDS: [&str; 4] = ["sine_squared", "sine", "iso8608", "profile"];
+pub const ROAD_KINDS: [&str; 5] = ["sine_squared", "sine", "iso8608", "profile", "crg"];
 
 /// A road mapping: `kind` (default `sine_squared`) chooses the profile; the other keys are that
 /// profile's. Parsed here rather than by serde's tagged enum so that errors keep their key path.
@@ -61,6 +61,38 @@ pub(crate) fn parse_road(node: &Node, profiles: &Profiles) -> Result<Road, Confi
                 .stations(&road.file)
                 .map_err(|message| ConfigError::new("road.file", at, message))?;
             Ok(Road::Profile(road))
+        }
+        "crg" => {
+            let mut road: CrgRoad = deserialize_at(&rest, "road")?;
+            let at = node.get("file").and_then(|f| f.location).or(node.location);
+            if road.file.is_empty() {
+                return Err(ConfigError::new(
+                    "road.file",
+                    at,
+                    "a crg road needs `file`: an ASAM OpenCRG surface (.crg), cut at `v_m`",
+                ));
+            }
+            if !road.v_m.is_finite() {
+                let at = node.get("v_m").and_then(|v| v.location).or(at);
+                return Err(ConfigError::new(
+                    "road.v_m",
+                    at,
+                    format!("road.v_m = {} must be a finite lateral offset, m", road.v_m),
+                ));
+            }
+            road.stations = profiles.crg_cut(&road.file, road.v_m).map_err(|message| {
+                let key = if message.contains("road.v_m") {
+                    "road.v_m"
+                } else {
+                    "road.file"
+                };
+                let at = node
+                    .get(key.trim_start_matches("road."))
+                    .and_then(|n| n.location)
+                    .or(at);
+                ConfigError::new(key, at, message)
+            })?;
+            Ok(Road::Crg(road))
         }
         other => {
             let hint = nearest(other, ROAD_KINDS)

@@ -1,0 +1,35 @@
+//! Reading ASAM OpenCRG road surfaces (`road.kind: crg`): all four data formats — LRFI and
+//! LDFI (text), KRBI and KDBI (big-endian binary) — with their `$CT`, `$ROAD_CRG`,
+//! `$ROAD_CRG_OPTS`, `$ROAD_CRG_MODS`, `$ROAD_CRG_MPRO` and `$KD_DEFINITION` blocks.
+//!
+//! What is honoured: the stations (a u channel, or the start and increment), the long sections
+//! (by position or by number), missing values (`GRID_NAN_MODE`, `GRID_NAN_OFFSET`, OpenCRG's
+//! defaults when the file has no modifiers), the reference line's slope and banking (constant
+//! or by channel) and the modifiers that scale the grid, slope, banking, length or width.
+//! Keywords that only place the road in the world (plan position, heading, curvature, absolute
+//! level, reference points, map projection) and the evaluation options leave the cut's heights
+//! relative to its first station unchanged. Anything else — an unknown block, keyword, modifier,
+//! channel or format, or a `$ROAD_CRG_FILE` reference — is refused, with its line.
+
+pub mod header;
+pub mod records;
+pub mod surface;
+
+use std::path::Path;
+
+use halfcar_core::profile_road::Stations;
+
+pub use surface::Surface;
+
+/// The surface in the OpenCRG file at `path` (named `shown` in messages).
+pub fn read(path: &Path, shown: &str) -> Result<Surface, String> {
+    let bytes =
+        std::fs::read(path).map_err(|e| format!("cannot read the OpenCRG file {shown}: {e}"))?;
+    Surface::parse(&bytes, shown)
+}
+
+/// The stations of the cut of `surface` at lateral offset `v_m`, relative to the first.
+pub fn cut_stations(surface: &Surface, v_m: f64, shown: &str) -> Result<Stations, String> {
+    let rows = surface.cut(v_m, shown)?;
+    Stations::new(shown, &rows).map_err(|e| e.to_string())
+}
