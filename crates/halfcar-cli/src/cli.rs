@@ -69,6 +69,16 @@ pub enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Describe the configured road, or each swept road: length, RMS height, International
+    /// Roughness Index (ASTM E1926) and ISO 8608 class of the fitted displacement PSD.
+    Road {
+        /// The YAML configuration.
+        #[arg(long, short, value_name = "FILE")]
+        config: PathBuf,
+        /// Print JSON (one object, or a list where roads are swept) instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
     /// Validate a configuration and print how many cases it expands to; run nothing.
     Check {
         /// The YAML configuration to check.

@@ -10,7 +10,7 @@ use clap::{CommandFactory, Parser};
 
 use crate::cli::{Cli, Command};
 use crate::commands::run::RunOptions;
-use crate::commands::{check, equilibrium, exit, frf, modes, run, CommandError};
+use crate::commands::{check, equilibrium, exit, frf, modes, road, run, CommandError};
 
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -56,6 +56,7 @@ fn dispatch(command: Command) -> Result<u8, CommandError> {
         Command::Check { config } => check::check(&config),
         Command::Frf { config, out, quiet } => frf::frf(&config, out, quiet),
         Command::Modes { config, json, out } => modes::modes(&config, json, out),
+        Command::Road { config, json } => road::road(&config, json),
         Command::Completions { shell } => {
             let mut command = Cli::command();
             clap_complete::generate(shell, &mut command, "halfcar", &mut std::io::stdout());

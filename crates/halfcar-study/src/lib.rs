@@ -14,6 +14,7 @@ pub mod failure;
 pub mod fingerprint;
 pub mod keys;
 pub mod refine;
+pub mod roads;
 pub mod summary;
 pub mod sweep;
 pub mod table;

@@ -4,6 +4,7 @@ pub mod check;
 pub mod equilibrium;
 pub mod frf;
 pub mod modes;
+pub mod road;
 pub mod run;
 
 use halfcar_study::{ConfigError, Study};

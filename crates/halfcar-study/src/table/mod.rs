@@ -14,7 +14,7 @@ pub use history::{history_columns, sample_row, HISTORY_ROAD_COLUMNS};
 pub use modes::{modes, MODE_COLUMNS};
 pub use optimum::optimum;
 pub use position_mean::position_mean;
-pub use results::{result_row, results_columns, COMFORT_COLUMNS, METRIC_COLUMNS};
+pub use results::{result_row, results_columns, COMFORT_COLUMNS, IRI_COLUMN, METRIC_COLUMNS};
 
 use crate::config::node::Value;
 use crate::config::Study;

@@ -4,6 +4,7 @@ use halfcar_core::{Error as CoreError, Outcome};
 
 use crate::config::Study;
 use crate::keys::METHOD_KEY;
+use crate::roads::{road_index, sweeps_roads};
 use crate::table::{axis_cell, seat_offset_cell, seat_offset_column, with_comfort, Cell};
 
 /// The metric columns of `results.csv`, after `status`.
@@ -35,10 +36,17 @@ pub const COMFORT_COLUMNS: [&str; 5] = [
     "comfort",
 ];
 
-/// The column names of `results.csv`: the swept keys, `status`, the metrics, and the seat-offset
-/// mode and method when those are not swept.
+/// The column of the road's International Roughness Index, after the swept keys when roads are
+/// swept (a property of the road, computed once per road).
+pub const IRI_COLUMN: &str = "iri_m_km";
+
+/// The column names of `results.csv`: the swept keys, the road's IRI where roads are swept,
+/// `status`, the metrics, and the seat-offset mode and method when those are not swept.
 pub fn results_columns(study: &Study) -> Vec<String> {
     let mut columns: Vec<String> = study.axes().iter().map(|a| a.key.clone()).collect();
+    if sweeps_roads(study) {
+        columns.push(IRI_COLUMN.into());
+    }
     columns.push("status".into());
     columns.extend(METRIC_COLUMNS.iter().map(|c| c.to_string()));
     if with_comfort(study) {
@@ -59,6 +67,10 @@ pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreErro
     let mut row: Vec<Cell> = (0..study.axes().len())
         .map(|a| axis_cell(study, a, index[a]))
         .collect();
+    if sweeps_roads(study) {
+        let road = &study.road_descriptions()[road_index(study, flat)];
+        row.push(Cell::Number(road.iri_m_km));
+    }
     match outcome {
         Ok(o) => {
             row.push(Cell::Text("ok".into()));
