@@ -246,3 +246,93 @@ fn a_bad_profile_is_bad_input_naming_its_row() {
             "the header must be `x_m,height_m`",
         ));
 }
+
+fn road_json(config: &Path) -> serde_json::Value {
+    let output = halfcar()
+        .args(["road", "--json", "--config"])
+        .arg(config)
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(0), "{output:?}");
+    serde_json::from_slice(&output.stdout).unwrap()
+}
+
+#[test]
+fn road_describes_one_road_as_an_object_and_a_road_list_as_a_list_and_a_table() {
+    let single = road_json(&common::repo_root().join("configs/humps.yaml"));
+    assert_eq!(single["kind"], "sine_squared");
+    assert_eq!(single["length_m"], 140.0);
+    for key in ["rms_height_m", "iri_m_km", "psd_gd0_m3"] {
+        assert!(
+            single[key].as_f64().is_some_and(|x| x > 0.0),
+            "{key}: {single}"
+        );
+    }
+    let list = road_json(&common::repo_root().join("configs/obstacle-study.yaml"));
+    let names: Vec<&str> = list
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["road.name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["bumps", "humps"]);
+    // The humps of the obstacle study are the humps study's road: the same description.
+    assert_eq!(list[1]["iri_m_km"], single["iri_m_km"]);
+    halfcar()
+        .args(["road", "--config"])
+        .arg(common::repo_root().join("configs/iso-roads.yaml"))
+        .assert()
+        .code(0)
+        .stdout(predicates::str::contains(
+            "road.class     kind  length_m  rms_height_m  iri_m_km  iso8608_class  psd_gd0_m3",
+        ))
+        .stdout(predicates::str::is_match(r"\n +D +iso8608 +1000\.00 .* D ").unwrap());
+}
+
+#[test]
+fn results_carry_each_roads_iri_where_roads_are_swept_and_a_crg_road_runs_as_its_profile() {
+    let dir = tempfile::tempdir().unwrap();
+    let sample = common::repo_root().join("tests/data/crg/sine-KRBI.crg");
+    let config = write_config(
+        dir.path(),
+        "roads.yaml",
+        &format!(
+            "road:\n  - {{ name: left, kind: crg, file: '{0}', v_m: 0.5 }}\n  - {{ name: right, kind: crg, file: '{0}', v_m: -0.5 }}\n\
+             speed_kmh: [20, 40]\nvehicle:\n  battery:\n    position_m: [0.5, 1.5]\n",
+            sample.display()
+        ),
+    );
+    run_quiet(&config, dir.path()).code(0);
+    let rows = read_csv(&dir.path().join("results.csv"));
+    let header: Vec<&str> = rows[0].iter().collect();
+    assert_eq!(
+        &header[..5],
+        [
+            "road.name",
+            "speed_kmh",
+            "vehicle.battery.position_m",
+            "iri_m_km",
+            "status"
+        ]
+    );
+    let described = road_json(&config);
+    for row in &rows[1..] {
+        assert_eq!(&row[4], "ok");
+        let road = if &row[0] == "left" { 0 } else { 1 };
+        let iri: f64 = row[3].parse().unwrap();
+        assert_eq!(
+            iri,
+            described[road]["iri_m_km"].as_f64().unwrap(),
+            "{row:?}"
+        );
+    }
+    // The bump on the left half makes the left track rougher.
+    assert!(described[0]["iri_m_km"].as_f64() > described[1]["iri_m_km"].as_f64());
+    // A study of one road has no IRI column.
+    let single = write_config(dir.path(), "one.yaml", SMALL_SWEEP);
+    let out = dir.path().join("one");
+    run_quiet(&single, &out).code(0);
+    assert!(!read_csv(&out.join("results.csv"))[0]
+        .iter()
+        .any(|c| c == "iri_m_km"));
+}

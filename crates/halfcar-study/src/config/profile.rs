@@ -80,23 +80,24 @@ impl Profiles {
         if let Some(stations) = self.lock_read()?.get(&key) {
             return Ok(Arc::clone(stations));
         }
-        let surface = {
-            let mut surfaces = self
-                .surfaces
-                .lock()
-                .map_err(|_| "an OpenCRG reader panicked".to_owned())?;
-            match surfaces.get(file) {
-                Some(surface) => Arc::clone(surface),
-                None => {
-                    let surface = Arc::new(crg::read(&self.base.join(file), file)?);
-                    surfaces.insert(file.to_owned(), Arc::clone(&surface));
-                    surface
-                }
-            }
-        };
+        let surface = self.crg_surface(file)?;
         let stations = Arc::new(crg::cut_stations(&surface, v_m, file)?);
         self.lock_read()?.insert(key, Arc::clone(&stations));
         Ok(stations)
+    }
+
+    /// The OpenCRG surface in `file`, read on first use.
+    pub(crate) fn crg_surface(&self, file: &str) -> Result<Arc<Surface>, String> {
+        let mut surfaces = self
+            .surfaces
+            .lock()
+            .map_err(|_| "an OpenCRG reader panicked".to_owned())?;
+        if let Some(surface) = surfaces.get(file) {
+            return Ok(Arc::clone(surface));
+        }
+        let surface = Arc::new(crg::read(&self.base.join(file), file)?);
+        surfaces.insert(file.to_owned(), Arc::clone(&surface));
+        Ok(surface)
     }
 
     fn lock_read(

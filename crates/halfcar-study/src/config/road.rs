@@ -80,18 +80,24 @@ pub(crate) fn parse_road(node: &Node, profiles: &Profiles) -> Result<Road, Confi
                     format!("road.v_m = {} must be a finite lateral offset, m", road.v_m),
                 ));
             }
-            road.stations = profiles.crg_cut(&road.file, road.v_m).map_err(|message| {
-                let key = if message.contains("road.v_m") {
-                    "road.v_m"
-                } else {
-                    "road.file"
-                };
-                let at = node
-                    .get(key.trim_start_matches("road."))
-                    .and_then(|n| n.location)
-                    .or(at);
-                ConfigError::new(key, at, message)
-            })?;
+            let surface = profiles
+                .crg_surface(&road.file)
+                .map_err(|message| ConfigError::new("road.file", at, message))?;
+            let (right, left) = surface.v_span();
+            if !(right..=left).contains(&road.v_m) {
+                return Err(ConfigError::new(
+                    "road.v_m",
+                    node.get("v_m").and_then(|v| v.location).or(at),
+                    format!(
+                        "v_m = {} m lies outside the surface in {}, whose long sections span \
+                         v = {right} … {left} m (positive to the left); choose an offset within it",
+                        road.v_m, road.file
+                    ),
+                ));
+            }
+            road.stations = profiles
+                .crg_cut(&road.file, road.v_m)
+                .map_err(|message| ConfigError::new("road.file", at, message))?;
             Ok(Road::Crg(road))
         }
         other => {

@@ -167,8 +167,8 @@ impl Surface {
         let (right, left) = self.v_span();
         if !(right..=left).contains(&v_m) {
             return Err(format!(
-                "road.v_m = {v_m} m lies outside the surface in {shown}, whose long sections span \
-                 v = {right} … {left} m; choose an offset within it"
+                "the cut at v = {v_m} m lies outside the surface in {shown}, whose long sections \
+                 span v = {right} … {left} m; choose an offset within it"
             ));
         }
         let nv = self.v.len();

@@ -1,0 +1,1 @@
+road: { kind: crg, file: no-such-road.crg, v_m: 0.0 }

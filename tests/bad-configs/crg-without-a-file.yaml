@@ -1,0 +1,1 @@
+road: { kind: crg, v_m: 0.5 }
