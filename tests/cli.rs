@@ -118,9 +118,20 @@ fn a_diverging_case_is_a_row_with_its_status_and_exit_three() {
         .code(3)
         .stderr(predicates::str::contains("dopri5"));
     let rows = read_csv(&out.join("results.csv"));
-    assert_eq!(&rows[1][1], "ok");
-    assert_eq!(&rows[2][1], "diverged");
-    assert_eq!(&rows[2][2], "");
+    // The swept road key, its road's IRI, then the status and the metrics.
+    let header: Vec<&str> = rows[0].iter().collect();
+    assert_eq!(
+        &header[..4],
+        [
+            "road.amplitude_m",
+            "iri_m_km",
+            "status",
+            "seat_acc_rms_m_s2"
+        ]
+    );
+    assert_eq!(&rows[1][2], "ok");
+    assert_eq!(&rows[2][2], "diverged");
+    assert_eq!(&rows[2][3], "");
     let run: serde_json::Value =
         serde_json::from_str(&fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
     assert_eq!(run["failed_count"], 1);

@@ -201,7 +201,11 @@ fn a_measured_profile_of_the_humps_rides_like_the_humps() {
     let out = tmp.path().join("out");
     run_quiet(&config, &out).code(0);
     let rows = read_csv(&out.join("results.csv"));
-    let rms: Vec<f64> = rows[1..].iter().map(|r| r[2].parse().unwrap()).collect();
+    let at = rows[0]
+        .iter()
+        .position(|c| c == "seat_acc_rms_m_s2")
+        .unwrap();
+    let rms: Vec<f64> = rows[1..].iter().map(|r| r[at].parse().unwrap()).collect();
     assert!((rms[0] - rms[1]).abs() / rms[1] < 1e-3, "{rms:?}");
 }
 

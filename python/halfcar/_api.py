@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import time
 from dataclasses import dataclass, field
-from typing import Any, Callable, Dict, List, Optional
+from typing import Any, Callable, Dict, List, Optional, Union
 
 import numpy as np
 import pandas as pd
@@ -192,6 +192,16 @@ def road_profile(config: Config) -> "tuple[np.ndarray, np.ndarray]":
     height ``u`` (m), sampled every centimetre (finer for finer roads)."""
     x, u = load(config).road_profile()
     return x, u
+
+
+def road(config: Config) -> Union[Dict[str, Any], List[Dict[str, Any]]]:
+    """The road of ``config`` described, with the keys of ``halfcar road --json``: ``kind``,
+    ``length_m``, ``rms_height_m``, ``iri_m_km`` (ASTM E1926), ``iso8608_class`` and
+    ``psd_gd0_m3`` (the displacement PSD at 0.1 cycles/m of the fitted ISO 8608 line). One dict
+    for a single road; where roads are swept (a road list, or swept keys under ``road.``), a
+    list with one dict per road, each also holding its swept road keys. Writes no file."""
+    described: Union[Dict[str, Any], List[Dict[str, Any]]] = json.loads(load(config).road_json())
+    return described
 
 
 def modes(config: Config) -> pd.DataFrame:

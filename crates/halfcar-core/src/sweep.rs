@@ -306,13 +306,16 @@ mod tests {
         });
         let mut done = done.into_inner().unwrap();
         done.sort_unstable();
-        // Every case up to the cancel rode to the end; the cases reported are the first ones.
-        let ridden = done.iter().take_while(|&&(_, ok)| ok).count();
+        // Every case up to the cancel was reported, for units start in case order (a unit that
+        // started before the cancel but ran slower — its worker starved by other tests, say — may
+        // have been stopped mid-road, so which of them rode to the end depends on the timing);
+        // the cancel's own case had finished; and not every case started.
         assert!(
-            ridden >= 18 && done.len() < 60,
-            "{ridden} ridden of {}",
+            done.len() >= 18 && done.len() < 60,
+            "{} reported",
             done.len()
         );
+        assert!(done[17].1, "case 17, whose report cancelled, was stopped");
         let reported: Vec<usize> = done.iter().map(|&(i, _)| i).collect();
         assert_eq!(reported, (0..done.len()).collect::<Vec<_>>());
         assert_eq!(control.done(), done.len());

@@ -321,6 +321,12 @@ impl Study {
         Ok((columns(py, &table)?, failures))
     }
 
+    /// `halfcar road --json` of the study as JSON text: one object, or a list where roads are
+    /// swept (each road described once, with the GIL released).
+    fn road_json(&self, py: Python<'_>) -> String {
+        py.detach(|| halfcar_study::roads::roads_json(&self.inner).to_string())
+    }
+
     /// The static equilibrium of the single case.
     fn equilibrium(&self) -> Result<Equilibrium, Error> {
         let case = self.single_case("equilibrium")?;

@@ -2,8 +2,6 @@
 //! `road.name`, or swept keys under `road.`), each described once (`halfcar road`, and the
 //! `iri_m_km` column of `results.csv` where roads are swept).
 
-use std::sync::{Arc, OnceLock};
-
 use halfcar_core::grid::Grid;
 use halfcar_core::road::describe::{describe, RoadDescription};
 use halfcar_core::Road;
@@ -19,19 +17,15 @@ pub struct StudyRoad {
     pub road: Road,
 }
 
-/// The descriptions of a study's roads, computed on first use and shared by every clone.
-#[derive(Clone, Debug, Default)]
-pub(crate) struct RoadDescriptions(Arc<OnceLock<Vec<RoadDescription>>>);
-
-impl RoadDescriptions {
-    pub(crate) fn get_or_compute(&self, study: &Study) -> &[RoadDescription] {
-        self.0.get_or_init(|| {
-            study_roads(study)
-                .iter()
-                .map(|r| describe(&r.road))
-                .collect()
-        })
-    }
+/// Each of the study's roads described, in the order of [`study_roads`]: computed once, on first
+/// use, and shared by every clone of the study.
+pub fn descriptions(study: &Study) -> &[RoadDescription] {
+    study.road_descriptions.get_or_init(|| {
+        study_roads(study)
+            .iter()
+            .map(|r| describe(&r.road))
+            .collect()
+    })
 }
 
 /// Whether the swept key `key` chooses the road.
@@ -97,7 +91,7 @@ pub fn road_index(study: &Study, flat: usize) -> usize {
 pub fn roads_json(study: &Study) -> serde_json::Value {
     let objects: Vec<serde_json::Value> = study_roads(study)
         .iter()
-        .zip(study.road_descriptions())
+        .zip(descriptions(study))
         .map(|(road, description)| road_json(road, description))
         .collect();
     if sweeps_roads(study) {

@@ -61,7 +61,7 @@ fn every_format_of_one_road_cuts_to_its_heights_within_the_formats_precision() {
         }
         let e = surface.cut(1.01, &name).unwrap_err();
         assert!(
-            e.contains("road.v_m = 1.01 m lies outside the surface"),
+            e.contains("the cut at v = 1.01 m lies outside the surface"),
             "{e}"
         );
         assert!(e.contains("v = -1 … 1 m"), "{e}");

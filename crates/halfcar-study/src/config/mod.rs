@@ -13,6 +13,7 @@ pub mod yaml;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, OnceLock};
 
 use halfcar_core::frequency::FrfSettings;
 use halfcar_core::grid::Grid;
@@ -28,7 +29,6 @@ use crate::config::expand::{find_axes, substitute, Axis};
 use crate::config::node::{Location, Node, Value};
 use crate::config::profile::Profiles;
 use crate::fingerprint::Fnv1a;
-use crate::roads::RoadDescriptions;
 use halfcar_core::road::describe::RoadDescription;
 
 /// The top-level keys a configuration may have.
@@ -96,8 +96,8 @@ pub struct Study {
     first: Case,
     /// Whether any case asks for the ISO 2631-1 metrics.
     comfort: bool,
-    /// Its roads described, on first use.
-    road_descriptions: RoadDescriptions,
+    /// Its roads described, on first use (by [`crate::roads::descriptions`]), shared by clones.
+    pub(crate) road_descriptions: Arc<OnceLock<Vec<RoadDescription>>>,
 }
 
 impl Study {
@@ -169,12 +169,6 @@ impl Study {
     /// Whether any case asks for the ISO 2631-1 metrics (`metrics.iso2631`).
     pub fn has_comfort(&self) -> bool {
         self.comfort
-    }
-
-    /// Each of the study's roads described, in the order of [`crate::roads::study_roads`];
-    /// computed once, on first use.
-    pub fn road_descriptions(&self) -> &[RoadDescription] {
-        self.road_descriptions.get_or_compute(self)
     }
 
     /// Builds and validates case `flat`; an error names the key and, in a sweep, the case.
@@ -330,7 +324,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         profiles: Profiles::new(base),
         first: Case::default(),
         comfort: false,
-        road_descriptions: RoadDescriptions::default(),
+        road_descriptions: Arc::default(),
     };
     // Every case is built and validated now, so that a bad one is reported before anything runs —
     // in parallel, the error reported being the first in sweep order whatever the threads; only

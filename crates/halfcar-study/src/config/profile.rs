@@ -1,6 +1,7 @@
 //! Reading measured roads: a CSV of `x_m,height_m` rows, or a cut of an OpenCRG surface.
 
 use std::collections::BTreeMap;
+use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
@@ -9,12 +10,18 @@ use halfcar_core::profile_road::Stations;
 use crate::crg::{self, Surface};
 use crate::fingerprint::Fnv1a;
 
+/// The most of a profile CSV read, bytes (some ten million stations).
+pub const MAX_PROFILE_BYTES: u64 = 512 << 20;
+
 /// The stations of the CSV at `path` (named `shown` in messages), or what is wrong with it.
 pub fn read(path: &Path, shown: &str) -> Result<Stations, String> {
+    let file = std::fs::File::open(path)
+        .map_err(|e| format!("cannot read the road profile {shown}: {e}"))?;
+    // Through a limit, so that a device or a pipe named as the profile cannot exhaust memory; a
+    // file cut there ends in a short row or an unfinished number, and is refused as such.
     let mut reader = csv::ReaderBuilder::new()
         .trim(csv::Trim::All)
-        .from_path(path)
-        .map_err(|e| format!("cannot read the road profile {shown}: {e}"))?;
+        .from_reader(file.take(MAX_PROFILE_BYTES));
     let headers = reader
         .headers()
         .map_err(|e| format!("{shown}: {e}"))?
@@ -22,9 +29,19 @@ pub fn read(path: &Path, shown: &str) -> Result<Stations, String> {
         .map(str::to_owned)
         .collect::<Vec<_>>();
     if headers != ["x_m", "height_m"] {
+        // What the file has, shown printable and short: it may not be a CSV at all.
+        let found: String = headers
+            .join(",")
+            .chars()
+            .map(|c| if c.is_control() { '?' } else { c })
+            .collect();
+        let shown_found = if found.chars().count() > 60 {
+            format!("{}…", found.chars().take(60).collect::<String>())
+        } else {
+            found
+        };
         return Err(format!(
-            "{shown}: the header must be `x_m,height_m`, not `{}`",
-            headers.join(",")
+            "{shown}: the header must be `x_m,height_m`, not `{shown_found}`"
         ));
     }
     let mut rows = Vec::new();

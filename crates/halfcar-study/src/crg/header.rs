@@ -188,8 +188,8 @@ pub fn parse(bytes: &[u8], shown: &str) -> Result<Header, String> {
         number += 1;
         offset = (end + 1).min(bytes.len());
         let at = |message: String| format!("{shown}, line {number}: {message}");
-        if line.starts_with('$') {
-            let name = line[1..]
+        if let Some(after) = line.strip_prefix('$') {
+            let name = after
                 .split('!')
                 .next()
                 .unwrap_or("")

@@ -15,16 +15,34 @@ pub mod header;
 pub mod records;
 pub mod surface;
 
+use std::io::Read;
 use std::path::Path;
 
 use halfcar_core::profile_road::Stations;
 
 pub use surface::Surface;
 
+/// The largest OpenCRG file read, bytes: 100 km of road every centimetre, 25 long sections wide,
+/// in single precision, with room to spare. Its grid takes at most twice as much memory.
+pub const MAX_FILE_BYTES: u64 = 512 << 20;
+
 /// The surface in the OpenCRG file at `path` (named `shown` in messages).
 pub fn read(path: &Path, shown: &str) -> Result<Surface, String> {
-    let bytes =
-        std::fs::read(path).map_err(|e| format!("cannot read the OpenCRG file {shown}: {e}"))?;
+    let cannot = |e: std::io::Error| format!("cannot read the OpenCRG file {shown}: {e}");
+    let mut bytes = Vec::new();
+    // Read through a limit, so that a device or a pipe named as the file cannot exhaust memory.
+    std::fs::File::open(path)
+        .map_err(cannot)?
+        .take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(format!(
+            "{shown} is larger than {} MiB, the most an OpenCRG road is read from; cut the road \
+             into shorter files",
+            MAX_FILE_BYTES >> 20
+        ));
+    }
     Surface::parse(&bytes, shown)
 }
 

@@ -140,7 +140,7 @@ fn binary_records(
     };
     if format.long {
         let record_bytes = (channels * size).div_ceil(BLOCK) * BLOCK;
-        if data.len() % record_bytes != 0 {
+        if !data.len().is_multiple_of(record_bytes) {
             return Err(format!(
                 "{shown}: the data section ({} bytes) is not a whole number of {}-byte records \
                  ({channels} numbers of {size} bytes, padded to {BLOCK}-byte blocks, {}): record {} \
@@ -156,7 +156,7 @@ fn binary_records(
             .map(|r| r[..channels * size].chunks(size).map(read).collect())
             .collect());
     }
-    if data.len() % size != 0 {
+    if !data.len().is_multiple_of(size) {
         return Err(format!(
             "{shown}: the data section ({} bytes) is not a whole number of {size}-byte numbers ({})",
             data.len(),

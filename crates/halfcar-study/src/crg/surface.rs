@@ -66,7 +66,7 @@ impl Surface {
         let n = records.len();
 
         let (v, sections) = long_sections(&header, shown)?;
-        let u = stations(&header, &records, shown)?;
+        let (u, increment) = stations(&header, &records, shown)?;
         let scale = |key: &str| -> Result<f64, String> {
             match modifier(key) {
                 None => Ok(1.0),
@@ -93,7 +93,9 @@ impl Surface {
         )?;
         let mut reference_z = vec![0.0; n];
         for i in 1..n {
-            reference_z[i] = reference_z[i - 1] + slope[i] * (u[i] - u[i - 1]);
+            // Equally spaced stations step by the increment itself, as the OpenCRG tools do.
+            let du = increment.unwrap_or(u[i] - u[i - 1]);
+            reference_z[i] = reference_z[i - 1] + slope[i] * du;
         }
         if let Some(end) = road("REFERENCE_LINE_END_Z") {
             let start = road("REFERENCE_LINE_START_Z").map_or(0.0, |s| s.value);
@@ -277,8 +279,13 @@ fn long_sections(header: &Header, shown: &str) -> Result<(Vec<f64>, Vec<usize>),
 }
 
 /// The stations' u: the `reference line u` channel, the arc length of the `x`/`y` channels, or
-/// `REFERENCE_LINE_START_U` plus the record index times `REFERENCE_LINE_INCREMENT`.
-fn stations(header: &Header, records: &[Vec<f64>], shown: &str) -> Result<Vec<f64>, String> {
+/// `REFERENCE_LINE_START_U` plus the record index times `REFERENCE_LINE_INCREMENT`; and the
+/// increment, where the stations are equally spaced by construction.
+fn stations(
+    header: &Header,
+    records: &[Vec<f64>],
+    shown: &str,
+) -> Result<(Vec<f64>, Option<f64>), String> {
     let column = |wanted: Channel| header.channels.iter().position(|(c, _)| *c == wanted);
     let get = |key: &str| header.road.get(key).copied();
     let start = get("REFERENCE_LINE_START_U").map_or(0.0, |s| s.value);
@@ -294,7 +301,7 @@ fn stations(header: &Header, records: &[Vec<f64>], shown: &str) -> Result<Vec<f6
             ))
         }
     };
-    let u: Vec<f64> = if let Some(c) = column(Channel::U) {
+    if let Some(c) = column(Channel::U) {
         let u = (0..n)
             .map(|i| value(i, c, "reference line u"))
             .collect::<Result<Vec<_>, _>>()?;
@@ -308,7 +315,7 @@ fn stations(header: &Header, records: &[Vec<f64>], shown: &str) -> Result<Vec<f6
                 ));
             }
         }
-        u
+        Ok((u, None))
     } else if let (Some(cx), Some(cy)) = (column(Channel::X), column(Channel::Y)) {
         // As the reference reader: stations equally spaced along the polyline's length.
         let mut length = 0.0;
@@ -323,12 +330,15 @@ fn stations(header: &Header, records: &[Vec<f64>], shown: &str) -> Result<Vec<f6
                 "{shown}: the reference line's x and y channels do not advance"
             ));
         }
-        (0..n).map(|i| start + i as f64 * increment).collect()
+        Ok((
+            (0..n).map(|i| start + i as f64 * increment).collect(),
+            Some(increment),
+        ))
     } else if column(Channel::X).is_some() != column(Channel::Y).is_some() {
-        return Err(format!(
+        Err(format!(
             "{shown}: the reference line has an x channel or a y channel without the other; \
              give both, or neither"
-        ));
+        ))
     } else {
         let increment = get("REFERENCE_LINE_INCREMENT");
         let step = increment.map_or(DEFAULT_INCREMENT_M, |i| i.value);
@@ -348,9 +358,11 @@ fn stations(header: &Header, records: &[Vec<f64>], shown: &str) -> Result<Vec<f6
                 ));
             }
         }
-        (0..n).map(|i| start + i as f64 * step).collect()
-    };
-    Ok(u)
+        Ok((
+            (0..n).map(|i| start + i as f64 * step).collect(),
+            Some(step),
+        ))
+    }
 }
 
 /// A per-station quantity of the reference line: its channel, or the header's constant (which
@@ -408,7 +420,7 @@ fn missing_mode(mods: Option<&BTreeMap<String, Valued>>, shown: &str) -> Result<
     };
     let offset_value = offset.map_or(0.0, |o| o.value);
     match mode.value {
-        m if m == 0.0 => match offset {
+        0.0 => match offset {
             Some(o) => Err(format!(
                 "{shown}, line {}: GRID_NAN_OFFSET cannot go with GRID_NAN_MODE = 0 (missing \
                  values kept missing)",
@@ -416,8 +428,8 @@ fn missing_mode(mods: Option<&BTreeMap<String, Valued>>, shown: &str) -> Result<
             )),
             None => Ok(Missing::Keep),
         },
-        m if m == 1.0 => Ok(Missing::Set(offset_value)),
-        m if m == 2.0 => Ok(Missing::Extend(offset_value)),
+        1.0 => Ok(Missing::Set(offset_value)),
+        2.0 => Ok(Missing::Extend(offset_value)),
         m => Err(format!(
             "{shown}, line {}: GRID_NAN_MODE = {m}; valid: 0 (keep missing), 1 (set to \
              GRID_NAN_OFFSET), 2 (extend the last value, plus GRID_NAN_OFFSET)",

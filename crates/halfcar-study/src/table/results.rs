@@ -4,7 +4,7 @@ use halfcar_core::{Error as CoreError, Outcome};
 
 use crate::config::Study;
 use crate::keys::METHOD_KEY;
-use crate::roads::{road_index, sweeps_roads};
+use crate::roads::{descriptions, road_index, sweeps_roads};
 use crate::table::{axis_cell, seat_offset_cell, seat_offset_column, with_comfort, Cell};
 
 /// The metric columns of `results.csv`, after `status`.
@@ -68,7 +68,7 @@ pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreErro
         .map(|a| axis_cell(study, a, index[a]))
         .collect();
     if sweeps_roads(study) {
-        let road = &study.road_descriptions()[road_index(study, flat)];
+        let road = &descriptions(study)[road_index(study, flat)];
         row.push(Cell::Number(road.iri_m_km));
     }
     match outcome {
