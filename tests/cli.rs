@@ -287,15 +287,46 @@ fn equilibrium_json_has_the_contract_keys_and_the_spec_values() {
 }
 
 #[test]
-fn equilibrium_of_a_sweep_is_bad_input() {
+fn equilibrium_of_a_sweep_writes_one_row_per_vehicle_as_modes_does() {
     let tmp = tempfile::tempdir().unwrap();
-    let config = write_config(tmp.path(), "sweep.yaml", "speed_kmh: [30, 40]\n");
-    halfcar()
-        .args(["equilibrium", "--config"])
-        .arg(&config)
-        .assert()
-        .code(2)
-        .stderr(predicates::str::contains("single case"));
+    let config = write_config(
+        tmp.path(),
+        "sweep.yaml",
+        "speed_kmh: [30, 40]\nvehicle: {battery: {position_m: [0.5, 1.5, 2.5]}}\n",
+    );
+    let out = tmp.path().join("out");
+    for command in ["equilibrium", "modes"] {
+        halfcar()
+            .args([command, "--config"])
+            .arg(&config)
+            .arg("--out")
+            .arg(&out)
+            .assert()
+            .code(0)
+            .stderr(predicates::str::contains("3 vehicles (6 cases)"));
+    }
+    let rows = read_csv(&out.join("equilibrium.csv"));
+    assert_eq!(&rows[0][0], "vehicle.battery.position_m");
+    assert_eq!(&rows[0][1], "status");
+    assert_eq!(rows.len(), 1 + 3);
+    // The single case at the middle position: the same equilibrium as its row.
+    let single = write_config(
+        tmp.path(),
+        "one.yaml",
+        "vehicle: {battery: {position_m: 1.5}}\n",
+    );
+    let output = halfcar()
+        .args(["equilibrium", "--json", "--config"])
+        .arg(&single)
+        .output()
+        .unwrap();
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let theta_at = rows[0].iter().position(|c| c == "theta_rad").unwrap();
+    assert_eq!(
+        rows[2][theta_at].parse::<f64>().unwrap(),
+        json["theta_rad"].as_f64().unwrap()
+    );
+    assert_eq!(read_csv(&out.join("modes.csv")).len(), 1 + 3 * 7);
 }
 
 #[test]

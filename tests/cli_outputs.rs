@@ -119,12 +119,12 @@ fn modes_json_lists_seven_underdamped_modes_sorted_by_frequency() {
 }
 
 #[test]
-fn modes_of_a_position_sweep_are_written_to_modes_csv() {
+fn modes_of_a_sweep_are_written_to_modes_csv_once_per_vehicle() {
     let tmp = tempfile::tempdir().unwrap();
     let config = write_config(
         tmp.path(),
         "sweep.yaml",
-        "vehicle: {battery: {position_m: [0, 1.5, 3]}}\n",
+        "vehicle: {battery: {position_m: [0, 1.5, 3]}}\nspeed_kmh: [40, 80]\n",
     );
     let out = tmp.path().join("out");
     halfcar()
@@ -135,7 +135,9 @@ fn modes_of_a_position_sweep_are_written_to_modes_csv() {
         .assert()
         .code(0);
     let rows = read_csv(&out.join("modes.csv"));
+    // One row per vehicle and mode: the speed changes no mode, so it is no column.
     assert_eq!(&rows[0][0], "vehicle.battery.position_m");
+    assert_eq!(&rows[0][1], "status");
     assert_eq!(rows.len(), 1 + 3 * 7);
 }
 
@@ -339,4 +341,55 @@ fn results_carry_each_roads_iri_where_roads_are_swept_and_a_crg_road_runs_as_its
     assert!(!read_csv(&out.join("results.csv"))[0]
         .iter()
         .any(|c| c == "iri_m_km"));
+}
+
+#[test]
+fn the_readmes_key_table_is_what_halfcar_keys_prints() {
+    let output = halfcar().arg("keys").output().unwrap();
+    assert_eq!(output.status.code(), Some(0), "{output:?}");
+    let table = String::from_utf8(output.stdout).unwrap();
+    let readme_path = common::repo_root().join("README.md");
+    let readme = fs::read_to_string(&readme_path).unwrap();
+    let (begin, end) = (
+        "<!-- halfcar keys: begin -->\n",
+        "<!-- halfcar keys: end -->",
+    );
+    let start = readme.find(begin).expect("the README's key table begins") + begin.len();
+    let stop = readme.find(end).expect("the README's key table ends");
+    if std::env::var_os("HALFCAR_BLESS").is_some() {
+        fs::write(
+            &readme_path,
+            format!("{}{table}{}", &readme[..start], &readme[stop..]),
+        )
+        .unwrap();
+        return;
+    }
+    assert_eq!(
+        &readme[start..stop],
+        table,
+        "the README's key table is stale: run the tests with HALFCAR_BLESS=1 to rewrite it"
+    );
+    // The JSON has the same keys, each with the fields a tool reads.
+    let output = halfcar().args(["keys", "--json"]).output().unwrap();
+    let keys: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let keys = keys.as_array().unwrap();
+    assert_eq!(keys.len() + 2, table.lines().count());
+    for k in keys {
+        for field in [
+            "key",
+            "road_kind",
+            "unit",
+            "default",
+            "allowed",
+            "description",
+        ] {
+            assert!(k.get(field).is_some(), "{k}: no {field}");
+        }
+    }
+    let battery = keys
+        .iter()
+        .find(|k| k["key"] == "vehicle.battery.position_m")
+        .unwrap();
+    assert_eq!(battery["unit"], "m");
+    assert_eq!(battery["default"], 0.5);
 }

@@ -181,10 +181,15 @@ def simulate(config: Config) -> Simulation:
     )
 
 
-def equilibrium(config: Config) -> Dict[str, Any]:
-    """The static equilibrium of the single case of ``config``, with the keys of
-    ``halfcar equilibrium --json``. Writes no file."""
-    return dict(load(config).equilibrium().items())
+def equilibrium(config: Config) -> Union[Dict[str, Any], pd.DataFrame]:
+    """The static equilibrium of ``config``: for a single case a dict with the keys of
+    ``halfcar equilibrium --json``; for a sweep, as :func:`modes` treats one, a DataFrame with the
+    columns of ``equilibrium.csv`` (one row per distinct vehicle: the swept ``vehicle.`` and
+    ``model.`` keys, ``status``, the coordinates and body properties). Writes no file."""
+    study = load(config)
+    if study.case_count == 1:
+        return dict(study.equilibrium().items())
+    return _frame(study.equilibria())
 
 
 def road_profile(config: Config) -> "tuple[np.ndarray, np.ndarray]":
@@ -205,9 +210,9 @@ def road(config: Config) -> Union[Dict[str, Any], List[Dict[str, Any]]]:
 
 
 def modes(config: Config) -> pd.DataFrame:
-    """Natural frequency (Hz), damping ratio and dominant coordinate of every mode of every case of
-    ``config``, linearised at its static equilibrium: the columns of ``modes.csv`` (none is
-    written)."""
+    """Natural frequency (Hz), damping ratio and dominant coordinate of every mode of every distinct
+    vehicle of ``config`` (the road and speed change no mode), linearised at its static
+    equilibrium: the columns of ``modes.csv`` (none is written)."""
     return _frame(load(config).modes())
 
 

@@ -41,11 +41,13 @@ def test_a_missing_file_is_a_config_error():
         halfcar.run("no/such/config.yaml")
 
 
-def test_simulate_and_equilibrium_need_a_single_case():
+def test_simulate_needs_a_single_case_and_equilibrium_treats_a_sweep_as_modes_does():
     with pytest.raises(halfcar.ConfigError, match="single case"):
         halfcar.simulate({"speed_kmh": [30, 40]})
-    with pytest.raises(halfcar.ConfigError, match="single case"):
-        halfcar.equilibrium({"speed_kmh": [30, 40]})
+    # The speed changes no equilibrium: one vehicle, one row.
+    frame = halfcar.equilibrium({"speed_kmh": [30, 40]})
+    assert len(frame) == 1
+    assert list(frame["status"]) == ["ok"]
 
 
 HARSH = {

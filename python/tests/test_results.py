@@ -142,3 +142,17 @@ def test_modes_are_a_dataframe_with_the_cli_columns(halfcar_bin, tmp_path):
     frame = halfcar.modes(config)
     pd.testing.assert_frame_equal(frame, pd.read_csv(out / "modes.csv"), check_dtype=False, rtol=0, atol=0)
     assert len(frame) == 14 and frame["frequency_hz"].between(1.0, 13.5).all()
+
+
+def test_the_equilibrium_of_a_sweep_is_a_dataframe_with_the_cli_columns(halfcar_bin, tmp_path):
+    config = tmp_path / "e.yaml"
+    config.write_text("vehicle: {battery: {position_m: [0.5, 2.5]}}\nspeed_kmh: [30, 60]\n")
+    out = tmp_path / "out"
+    assert run_cli(halfcar_bin, "equilibrium", "--config", str(config), "--out", str(out)).returncode == 0
+    frame = halfcar.equilibrium(config)
+    assert isinstance(frame, pd.DataFrame)
+    pd.testing.assert_frame_equal(frame, pd.read_csv(out / "equilibrium.csv"), check_dtype=False, rtol=0, atol=0)
+    # one row per vehicle, each the single case's equilibrium
+    assert len(frame) == 2
+    single = halfcar.equilibrium({"vehicle": {"battery": {"position_m": 2.5}}})
+    assert frame["theta_rad"].iloc[1] == single["theta_rad"]

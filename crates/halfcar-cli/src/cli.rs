@@ -33,17 +33,22 @@ pub enum Command {
         #[arg(long)]
         resume: bool,
     },
-    /// Print the static equilibrium of a single-case configuration.
+    /// The static equilibrium: printed for a single case; a swept configuration writes
+    /// equilibrium.csv (one row per distinct vehicle: road and speed change no equilibrium).
     Equilibrium {
-        /// The YAML configuration (one case).
+        /// The YAML configuration.
         #[arg(long, short, value_name = "FILE")]
         config: PathBuf,
-        /// Print JSON instead of a table.
+        /// Print JSON instead of a table (single case).
         #[arg(long)]
         json: bool,
+        /// Output directory for equilibrium.csv (overrides the configuration's output.dir).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
     },
     /// Natural frequencies, damping ratios and dominant coordinates of the model linearised at its
-    /// static equilibrium; a swept configuration writes modes.csv (one row per case and mode).
+    /// static equilibrium; a swept configuration writes modes.csv (one row per distinct vehicle
+    /// and mode: road and speed change no mode).
     Modes {
         /// The YAML configuration.
         #[arg(long, short, value_name = "FILE")]
@@ -76,6 +81,13 @@ pub enum Command {
         #[arg(long, short, value_name = "FILE")]
         config: PathBuf,
         /// Print JSON (one object, or a list where roads are swept) instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Print every configuration key: unit, default, allowed values and what it sets (the
+    /// README's table).
+    Keys {
+        /// Print JSON (a list of keys) instead of a Markdown table.
         #[arg(long)]
         json: bool,
     },

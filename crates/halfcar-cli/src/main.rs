@@ -10,7 +10,7 @@ use clap::{CommandFactory, Parser};
 
 use crate::cli::{Cli, Command};
 use crate::commands::run::RunOptions;
-use crate::commands::{check, equilibrium, exit, frf, modes, road, run, CommandError};
+use crate::commands::{check, equilibrium, exit, frf, keys, modes, road, run, CommandError};
 
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -52,11 +52,12 @@ fn dispatch(command: Command) -> Result<u8, CommandError> {
             quiet,
             resume,
         }),
-        Command::Equilibrium { config, json } => equilibrium::equilibrium(&config, json),
+        Command::Equilibrium { config, json, out } => equilibrium::equilibrium(&config, json, out),
         Command::Check { config } => check::check(&config),
         Command::Frf { config, out, quiet } => frf::frf(&config, out, quiet),
         Command::Modes { config, json, out } => modes::modes(&config, json, out),
         Command::Road { config, json } => road::road(&config, json),
+        Command::Keys { json } => keys::keys(json),
         Command::Completions { shell } => {
             let mut command = Cli::command();
             clap_complete::generate(shell, &mut command, "halfcar", &mut std::io::stdout());

@@ -327,6 +327,12 @@ impl Study {
         py.detach(|| halfcar_study::roads::roads_json(&self.inner).to_string())
     }
 
+    /// `equilibrium.csv` of the study as `{column: values}`: one row per distinct vehicle.
+    fn equilibria<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let table = py.detach(|| table::equilibria(&self.inner));
+        columns(py, &table)
+    }
+
     /// The static equilibrium of the single case.
     fn equilibrium(&self) -> Result<Equilibrium, Error> {
         let case = self.single_case("equilibrium")?;

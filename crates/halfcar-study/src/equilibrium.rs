@@ -10,7 +10,7 @@ use serde::Serialize;
 /// `halfcar equilibrium --json`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct EquilibriumReport {
-    /// Body pitch, rad (positive: nose up).
+    /// Body pitch, rad (positive: the rear up, the nose down).
     pub theta_rad: f64,
     /// Body heave at the CG, m (positive up, from the unloaded position).
     pub y_body_m: f64,

@@ -2,11 +2,11 @@
 //! `road.name`, or swept keys under `road.`), each described once (`halfcar road`, and the
 //! `iri_m_km` column of `results.csv` where roads are swept).
 
-use halfcar_core::grid::Grid;
 use halfcar_core::road::describe::{describe, RoadDescription};
 use halfcar_core::Road;
 
 use crate::config::Study;
+use crate::sub_sweep::SubSweep;
 
 /// One road of a study.
 #[derive(Clone, Debug, PartialEq)]
@@ -33,55 +33,30 @@ pub fn is_road_key(key: &str) -> bool {
     key == "road" || key.starts_with("road.")
 }
 
-/// The indices of the study's axes that choose the road, in axis order.
-pub fn road_axes(study: &Study) -> Vec<usize> {
-    study
-        .axes()
-        .iter()
-        .enumerate()
-        .filter(|(_, a)| is_road_key(&a.key))
-        .map(|(i, _)| i)
-        .collect()
+/// The swept keys that choose the road, and their combinations.
+pub fn road_sweep(study: &Study) -> SubSweep {
+    SubSweep::of(study, is_road_key)
 }
 
 /// Whether the study drives more than one road configuration (some road key is swept).
 pub fn sweeps_roads(study: &Study) -> bool {
-    !road_axes(study).is_empty()
+    !road_sweep(study).axes.is_empty()
 }
 
 /// Every distinct road of the study, in sweep order (the last swept road key fastest).
 pub fn study_roads(study: &Study) -> Vec<StudyRoad> {
-    let axes = road_axes(study);
-    let sub = Grid::new(axes.iter().map(|&a| study.axes()[a].values.len()).collect());
-    (0..sub.len().max(1))
-        .map(|r| {
-            let picked = sub.unravel(r);
-            let mut index = vec![0; study.axes().len()];
-            for (&axis, &i) in axes.iter().zip(&picked) {
-                index[axis] = i;
-            }
-            let keys = axes
-                .iter()
-                .zip(&picked)
-                .map(|(&a, &i)| {
-                    let axis = &study.axes()[a];
-                    (axis.key.clone(), axis.labels[i].clone())
-                })
-                .collect();
-            StudyRoad {
-                keys,
-                road: study.case(study.grid().ravel(&index)).road,
-            }
+    let roads = road_sweep(study);
+    (0..roads.len())
+        .map(|r| StudyRoad {
+            keys: roads.labels(study, r),
+            road: study.case(roads.case_of(study, r)).road,
         })
         .collect()
 }
 
 /// The index in [`study_roads`] of the road case `flat` drives.
 pub fn road_index(study: &Study, flat: usize) -> usize {
-    let axes = road_axes(study);
-    let index = study.grid().unravel(flat);
-    let sub = Grid::new(axes.iter().map(|&a| study.axes()[a].values.len()).collect());
-    sub.ravel(&axes.iter().map(|&a| index[a]).collect::<Vec<_>>())
+    road_sweep(study).combination_of(study, flat)
 }
 
 /// What `halfcar road --json` prints (and `halfcar.road` returns): one object for a study of one

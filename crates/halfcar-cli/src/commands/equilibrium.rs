@@ -1,27 +1,51 @@
-//! `halfcar equilibrium`: the static equilibrium of a single case.
+//! `halfcar equilibrium`: the static equilibrium of a single case, or `equilibrium.csv` of a
+//! sweep (one row per distinct vehicle), as `halfcar modes` treats them.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
+use anyhow::Context;
 use halfcar_study::equilibrium::EquilibriumReport;
-use halfcar_study::Study;
+use halfcar_study::{table, Study};
 
-use crate::commands::{exit, single_case, CommandError};
+use crate::commands::{exit, CommandError};
+use crate::output::write;
 
-/// Prints the equilibrium of the single case of `config`, as JSON or as a table.
-pub fn equilibrium(config: &Path, as_json: bool) -> Result<u8, CommandError> {
+/// Prints the equilibrium of the single case of `config` (as JSON or a table), or writes
+/// `equilibrium.csv` of a sweep into `out` (or the configuration's `output.dir`).
+pub fn equilibrium(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result<u8, CommandError> {
     let study = Study::from_file(config)?;
-    let case = single_case(&study, "halfcar equilibrium")?;
-    let report = EquilibriumReport::of(case)?;
-    if as_json {
-        println!("{}", serde_json::to_string_pretty(&report)?);
-    } else {
-        println!(
-            "static equilibrium (seat_offset: {})",
-            case.model.seat_offset.as_str()
-        );
-        for (key, value, unit) in report.rows() {
-            println!("  {key:<22} {value:>12.6} {unit}");
+    if study.case_count() == 1 {
+        let case = study.first_case();
+        let report = EquilibriumReport::of(case)?;
+        if as_json {
+            println!("{}", serde_json::to_string_pretty(&report)?);
+        } else {
+            println!(
+                "static equilibrium (seat_offset: {})",
+                case.model.seat_offset.as_str()
+            );
+            for (key, value, unit) in report.rows() {
+                println!("  {key:<22} {value:>12.6} {unit}");
+            }
         }
+        return Ok(exit::OK);
     }
+    let dir = out.unwrap_or_else(|| study.output.dir.clone());
+    write::prepare_dir(&dir).map_err(|e| {
+        CommandError::BadInput(format!(
+            "cannot write to the output directory {}: {e}; choose a writable directory",
+            dir.display()
+        ))
+    })?;
+    let table = table::equilibria(&study);
+    let path = dir.join("equilibrium.csv");
+    write::csv(&path, &table).with_context(|| format!("cannot write {}", path.display()))?;
+    eprintln!(
+        "halfcar: static equilibrium of {} vehicle{} ({} cases) in {}",
+        table.rows.len(),
+        if table.rows.len() == 1 { "" } else { "s" },
+        study.case_count(),
+        path.display()
+    );
     Ok(exit::OK)
 }

@@ -3,11 +3,12 @@
 pub mod check;
 pub mod equilibrium;
 pub mod frf;
+pub mod keys;
 pub mod modes;
 pub mod road;
 pub mod run;
 
-use halfcar_study::{ConfigError, Study};
+use halfcar_study::ConfigError;
 
 /// Exit statuses of the interface contract.
 pub mod exit {
@@ -54,20 +55,4 @@ impl From<serde_json::Error> for CommandError {
     fn from(e: serde_json::Error) -> Self {
         CommandError::Other(anyhow::Error::new(e))
     }
-}
-
-/// The single case of `study`, or a refusal naming what it sweeps.
-pub fn single_case<'a>(
-    study: &'a Study,
-    command: &str,
-) -> Result<&'a halfcar_core::Case, CommandError> {
-    if study.case_count() != 1 {
-        return Err(CommandError::BadInput(format!(
-            "{}: `{command}` needs a single case, but this configuration sweeps {} cases over {}; give single values",
-            study.source_name,
-            study.case_count(),
-            study.axis_keys().join(", ")
-        )));
-    }
-    Ok(study.first_case())
 }

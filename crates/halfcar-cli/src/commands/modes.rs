@@ -1,8 +1,10 @@
-//! `halfcar modes`: the modes of the model linearised at its static equilibrium.
+//! `halfcar modes`: the modes of the model linearised at its static equilibrium, of a single case
+//! or of every distinct vehicle of a sweep (`modes.csv`).
 
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
+use halfcar_study::sub_sweep::{is_vehicle_key, SubSweep};
 use halfcar_study::{table, Study};
 
 use crate::commands::{exit, CommandError};
@@ -44,8 +46,10 @@ pub fn modes(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result<u8, C
     let table = table::modes(&study);
     let path = dir.join("modes.csv");
     write::csv(&path, &table).with_context(|| format!("cannot write {}", path.display()))?;
+    let vehicles = SubSweep::of(&study, is_vehicle_key).len();
     eprintln!(
-        "halfcar: modes of {} cases in {}",
+        "halfcar: modes of {vehicles} vehicle{} ({} cases) in {}",
+        if vehicles == 1 { "" } else { "s" },
         study.case_count(),
         path.display()
     );

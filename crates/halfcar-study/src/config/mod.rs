@@ -6,7 +6,7 @@ pub mod error;
 pub mod expand;
 pub mod node;
 mod profile;
-mod road;
+pub(crate) mod road;
 mod suggest;
 pub mod yaml;
 

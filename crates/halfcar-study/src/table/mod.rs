@@ -2,6 +2,7 @@
 //! the modes, a time history — built once, then written as CSV by the command line or handed to
 //! pandas by Python.
 
+mod equilibria;
 mod frf;
 mod history;
 mod modes;
@@ -9,6 +10,7 @@ mod optimum;
 mod position_mean;
 mod results;
 
+pub use equilibria::{equilibria, EQUILIBRIUM_COLUMNS};
 pub use frf::{frf_block, frf_blocks, frf_columns, frf_table, MAX_FRF_ROWS};
 pub use history::{history_columns, sample_row, HISTORY_ROAD_COLUMNS};
 pub use modes::{modes, MODE_COLUMNS};

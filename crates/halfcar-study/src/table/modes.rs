@@ -1,7 +1,8 @@
-//! `modes.csv`: the modes of every case.
+//! `modes.csv`: the modes of every distinct vehicle of a study.
 
 use crate::config::Study;
-use crate::table::{axis_cell, Cell, Table};
+use crate::sub_sweep::{is_vehicle_key, SubSweep};
+use crate::table::{Cell, Table};
 
 /// The columns of `modes.csv` after the swept keys.
 pub const MODE_COLUMNS: [&str; 5] = [
@@ -12,18 +13,21 @@ pub const MODE_COLUMNS: [&str; 5] = [
     "dominant",
 ];
 
-/// `modes.csv`: for every case (swept keys first), each mode's number, natural frequency, damping
-/// ratio and dominant coordinate; a case without an equilibrium has one row with `status`.
+/// `modes.csv`: for every distinct vehicle (the swept `vehicle.` and `model.` keys first: the road,
+/// speed and solver change no mode), each mode's number, natural frequency, damping ratio and
+/// dominant coordinate; a vehicle without an equilibrium has one row with `status`.
 pub fn modes(study: &Study) -> Table {
-    let mut columns: Vec<String> = study.axes().iter().map(|a| a.key.clone()).collect();
+    let vehicles = SubSweep::of(study, is_vehicle_key);
+    let mut columns: Vec<String> = vehicles
+        .axes
+        .iter()
+        .map(|&a| study.axes()[a].key.clone())
+        .collect();
     columns.extend(MODE_COLUMNS.iter().map(|c| c.to_string()));
     let mut rows = Vec::new();
-    for flat in 0..study.case_count() {
-        let case = study.case(flat);
-        let index = study.grid().unravel(flat);
-        let keys: Vec<Cell> = (0..study.axes().len())
-            .map(|a| axis_cell(study, a, index[a]))
-            .collect();
+    for r in 0..vehicles.len() {
+        let case = study.case(vehicles.case_of(study, r));
+        let keys = vehicle_cells(study, &vehicles, r);
         match halfcar_core::modes::modes(&case.model()) {
             Ok(modes) => {
                 for (i, m) in modes.iter().enumerate() {
@@ -40,16 +44,22 @@ pub fn modes(study: &Study) -> Table {
             }
             Err(e) => {
                 let mut row = keys;
-                row.extend([
-                    Cell::Text(e.status().as_str().into()),
-                    Cell::Empty,
-                    Cell::Empty,
-                    Cell::Empty,
-                    Cell::Empty,
-                ]);
+                row.push(Cell::Text(e.status().as_str().into()));
+                row.extend([Cell::Empty, Cell::Empty, Cell::Empty, Cell::Empty]);
                 rows.push(row);
             }
         }
     }
     Table { columns, rows }
+}
+
+/// The cells of vehicle `r`'s swept keys, as `results.csv` writes them.
+pub(crate) fn vehicle_cells(study: &Study, vehicles: &SubSweep, r: usize) -> Vec<Cell> {
+    let flat = vehicles.case_of(study, r);
+    let index = study.grid().unravel(flat);
+    vehicles
+        .axes
+        .iter()
+        .map(|&a| crate::table::axis_cell(study, a, index[a]))
+        .collect()
 }

@@ -1,0 +1,360 @@
+//! The reference of every configuration key (`halfcar keys`): its dotted name, unit, default,
+//! allowed values and meaning. The keys and defaults come from the very structures the loader
+//! fills (each serialised at its default), so the list cannot drift from what is read; the
+//! units and words come from the table below, and a test holds the two together.
+
+use halfcar_core::frequency::FrfSettings;
+use halfcar_core::{Case, CrgRoad, Iso8608Road, ProfileRoad, Road, SineRoad, SineSquaredRoad};
+use serde::Serialize;
+use serde_json::Value;
+
+use crate::config::road::ROAD_KINDS;
+use crate::config::Output;
+
+/// One configuration key.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct KeyReference {
+    /// The dotted key, as in a configuration (`vehicle.battery.position_m`).
+    pub key: String,
+    /// The road kind it belongs to (`road.kind`), for the road's keys.
+    pub road_kind: Option<&'static str>,
+    /// Its unit (`m`, `N/m³`, …); empty for a number without one, a name or a switch.
+    pub unit: &'static str,
+    /// Its default value; `null` when it has none (an optional key).
+    pub default: Value,
+    /// The values it may take, in words.
+    pub allowed: &'static str,
+    /// What it sets.
+    pub description: String,
+}
+
+/// A key's unit, allowed values and meaning.
+struct Words {
+    unit: &'static str,
+    allowed: &'static str,
+    description: &'static str,
+}
+
+const fn words(unit: &'static str, allowed: &'static str, description: &'static str) -> Words {
+    Words {
+        unit,
+        allowed,
+        description,
+    }
+}
+
+/// The words of every key but the springs' and dampers' terms (composed below), by dotted key;
+/// `AXLE` stands for `front` and `rear`. Road keys are `road.<kind>.<key>` here.
+const TABLE: &[(&str, Words)] = &[
+    ("vehicle.wheelbase_m", words("m", "> 0", "wheelbase `l`; every position is measured from the rear axle, forward positive")),
+    ("vehicle.gravity_m_s2", words("m/s²", "≥ 0", "gravitational acceleration")),
+    ("vehicle.chassis.mass_kg", words("kg", "> 0", "chassis mass (the body without the battery)")),
+    ("vehicle.chassis.cg_m", words("m", "finite", "chassis centre of gravity, from the rear axle")),
+    ("vehicle.chassis.pitch_inertia_kg_m2", words("kg·m²", "> 0", "chassis pitch inertia about its own centre of gravity")),
+    ("vehicle.battery.mass_kg", words("kg", "> 0", "battery pack mass")),
+    ("vehicle.battery.position_m", words("m", "within a wheelbase of the axles", "battery centre of gravity from the rear axle: the design variable, usually swept (it may lie outside the wheelbase)")),
+    ("vehicle.battery.pitch_inertia_kg_m2", words("kg·m²", "≥ 0", "battery pitch inertia about its own centre of gravity")),
+    ("vehicle.seat.mass_kg", words("kg", "> 0", "driver and seat mass")),
+    ("vehicle.seat.position_m", words("m", "within a wheelbase of the axles", "seat position from the rear axle")),
+    ("vehicle.AXLE.unsprung_mass_kg", words("kg", "> 0", "AXLE unsprung mass (axle, wheel)")),
+    ("vehicle.AXLE.tire.diameter_m", words("m", "> 0", "AXLE tyre rolling diameter: the wheel's, and the motor's unbalance, rotation speed")),
+    ("vehicle.AXLE.motor.mass_kg", words("kg", "> 0", "AXLE in-wheel motor mass, on its isolator")),
+    ("vehicle.AXLE.motor.unbalance_mass_kg", words("kg", "≥ 0", "AXLE motor's unbalanced rotating mass")),
+    ("vehicle.AXLE.motor.eccentricity_m", words("m", "≥ 0", "AXLE motor's unbalance eccentricity")),
+    ("model.seat_offset", words("", "`signed`, `thesis`", "the seat's lever arm about the body CG: `signed` x_seat − l_CG (physical), `thesis` its absolute value (reproduces the published tables)")),
+    ("model.motor_unbalance", words("", "`true`, `false`", "whether the motors' rotating unbalance excites them")),
+    ("model.tire_contact", words("", "`bilateral`, `unilateral`", "`unilateral`: a tyre can leave the road (no tension)")),
+    ("model.nonlinear", words("", "`true`, `false`", "`false`: the linear half-car (no cubic terms, sin θ ≈ θ)")),
+    ("model.allow_softening", words("", "`true`, `false`", "accept a negative cubic term that softens a spring to zero stiffness within the study's reach")),
+    ("road.kind", words("", "`sine_squared`, `sine`, `iso8608`, `profile`, `crg`", "the road; the keys below belong to one kind each")),
+    ("road.name", words("", "text", "label of the road in the results; required for each road of a road list")),
+    ("road.sine_squared.height_m", words("m", "finite", "obstacle height h")),
+    ("road.sine_squared.count", words("", "whole number ≥ 1", "number N of back-to-back sin² obstacles")),
+    ("road.sine_squared.obstacle_length_m", words("m", "> 0", "length of the section with obstacles (each is L_o / N long)")),
+    ("road.sine_squared.length_m", words("m", "> 0", "road length, flat after the obstacles; the case lasts length / speed")),
+    ("road.sine.amplitude_m", words("m", "finite", "sinusoid amplitude A")),
+    ("road.sine.wavelength_m", words("m", "> 0", "sinusoid wavelength λ")),
+    ("road.sine.length_m", words("m", "> 0", "road length; the case lasts length / speed")),
+    ("road.iso8608.class", words("", "A … H", "ISO 8608 class; the displacement PSD is the class's geometric mean at 0.1 cycles/m, slope −2")),
+    ("road.iso8608.seed", words("", "whole number ≥ 0", "seed of the random phases: the same road on every machine")),
+    ("road.iso8608.length_m", words("m", "> 0, ≤ 100000", "road length")),
+    ("road.iso8608.band_min_cycles_per_m", words("cycles/m", "> 0", "lowest spatial frequency of the road")),
+    ("road.iso8608.band_max_cycles_per_m", words("cycles/m", "> band_min, < 50", "highest spatial frequency of the road")),
+    ("road.iso8608.fade_in_m", words("m", "≥ 0", "distance over which the profile is faded in from level")),
+    ("road.profile.file", words("", "a CSV path", "measured profile, header `x_m,height_m`; relative to the configuration's folder")),
+    ("road.profile.length_m", words("m", "> 0", "how much of the profile to drive (all of it when left out)")),
+    ("road.crg.file", words("", "a .crg path", "ASAM OpenCRG surface (LRFI, LDFI, KRBI or KDBI); relative to the configuration's folder")),
+    ("road.crg.v_m", words("m", "within the surface's long sections", "lateral offset of the cut from the reference line, positive to the left")),
+    ("road.crg.length_m", words("m", "> 0", "how much of the cut to drive (all of it when left out)")),
+    ("speed_kmh", words("km/h", "> 0, ≤ 400", "forward speed V")),
+    ("solver.method", words("", "`rk4`, `dopri5`, `spectral`", "`rk4` fixed step (the thesis'), `dopri5` adaptive Dormand–Prince 5(4), `spectral` the RMS from an ISO 8608 road's spectrum on the linearised model")),
+    ("solver.step_s", words("s", "> 0", "RK4 step")),
+    ("solver.rtol", words("", "> 0", "Dormand–Prince relative tolerance")),
+    ("solver.atol", words("", "> 0", "Dormand–Prince absolute tolerance (in each state's unit)")),
+    ("solver.max_steps", words("", "whole number ≥ 1", "step budget of either integrator (RK4's steps over the road are counted before it runs)")),
+    ("metrics.iso2631", words("", "`true`, `false`", "add the ISO 2631-1 columns: Wk-weighted RMS, VDV, MTVV, crest factor, comfort label")),
+    ("output.dir", words("", "a folder", "where the command line writes (`--out` overrides it); relative to the working directory")),
+    ("output.time_history", words("", "`true`, `false`", "for a single case, also write history.csv and history.svg")),
+    ("output.figures", words("", "`true`, `false`", "draw the SVG figures next to the CSV files")),
+    ("output.refine_optimum", words("", "`true`, `false`", "refine each optimum between grid points by Brent's method (`battery_opt_refined_m`)")),
+    ("frf.min_hz", words("Hz", "> 0", "lowest frequency of `halfcar frf`")),
+    ("frf.max_hz", words("Hz", "> min_hz", "highest frequency of `halfcar frf`")),
+    ("frf.points", words("", "1 … 100000", "number of frequencies, evenly spaced in log")),
+    ("frf.input", words("", "`wheelbase`, `front`, `rear`", "`wheelbase`: both axles over one track, the rear l / V later; `front` or `rear`: that axle alone")),
+];
+
+/// The spring–damper pairs whose linear and cubic terms are keys, by the path before the term.
+const ELEMENTS: &[(&str, &str)] = &[
+    ("vehicle.seat", "seat"),
+    ("vehicle.AXLE.suspension", "AXLE suspension"),
+    ("vehicle.AXLE.tire", "AXLE tyre"),
+    ("vehicle.AXLE.motor.isolator", "AXLE motor isolator"),
+];
+
+/// The terms of a Duffing spring and a cubic damper (spec §3: `f = k δ + k₃ δ³`, `g = c v + c₃ v³`),
+/// with the unit and range the vehicle's validation holds each to.
+const TERMS: &[(&str, &str, &str, &str)] = &[
+    ("spring.linear", "N/m", "> 0", "spring, linear stiffness k"),
+    (
+        "spring.cubic",
+        "N/m³",
+        "finite (a softening one is checked against the study's reach)",
+        "spring, cubic stiffness k₃",
+    ),
+    (
+        "damper.linear",
+        "N·s/m",
+        "≥ 0",
+        "damper, linear coefficient c",
+    ),
+    (
+        "damper.cubic",
+        "N·s³/m³",
+        "≥ 0",
+        "damper, cubic coefficient c₃",
+    ),
+];
+
+/// The road kinds' defaults, in [`ROAD_KINDS`] order.
+fn default_roads() -> [Road; 5] {
+    [
+        Road::SineSquared(SineSquaredRoad::default()),
+        Road::Sine(SineRoad::default()),
+        Road::Iso8608(Iso8608Road::default()),
+        Road::Profile(ProfileRoad::default()),
+        Road::Crg(CrgRoad::default()),
+    ]
+}
+
+/// Keys that a road kind reads but leaves out of its defaults (optional, or no longer set).
+const OPTIONAL_ROAD_KEYS: &[(&str, &str)] = &[("profile", "length_m"), ("crg", "length_m")];
+
+/// Every configuration key, in the order of a configuration: vehicle, model, road (each kind's
+/// keys after `road.kind` and `road.name`), speed, solver, metrics, output, frf.
+pub fn key_reference() -> Vec<KeyReference> {
+    let mut keys = Vec::new();
+    let case = serde_json::to_value(Case::default()).unwrap_or_default();
+    let settings = [
+        (
+            "output",
+            serde_json::to_value(Output::default()).unwrap_or_default(),
+        ),
+        (
+            "frf",
+            serde_json::to_value(FrfSettings::default()).unwrap_or_default(),
+        ),
+    ];
+    let mut leaves = Vec::new();
+    if let Value::Object(map) = &case {
+        for (key, value) in map {
+            if key == "road" {
+                leaves.push(("road.kind".to_owned(), None, Value::from("sine_squared")));
+                leaves.push(("road.name".to_owned(), None, Value::Null));
+                for (kind, road) in ROAD_KINDS.iter().zip(default_roads()) {
+                    let mut road_leaves = Vec::new();
+                    flatten(
+                        "road",
+                        &serde_json::to_value(road).unwrap_or_default(),
+                        &mut road_leaves,
+                    );
+                    for (k, v) in road_leaves {
+                        if k != "road.kind" && k != "road.name" {
+                            leaves.push((k, Some(*kind), v));
+                        }
+                    }
+                    for (_, key) in OPTIONAL_ROAD_KEYS.iter().filter(|(k, _)| k == kind) {
+                        leaves.push((format!("road.{key}"), Some(*kind), Value::Null));
+                    }
+                }
+            } else {
+                let mut flat = Vec::new();
+                flatten(key, value, &mut flat);
+                leaves.extend(flat.into_iter().map(|(k, v)| (k, None, v)));
+            }
+        }
+    }
+    for (name, value) in &settings {
+        let mut flat = Vec::new();
+        flatten(name, value, &mut flat);
+        leaves.extend(flat.into_iter().map(|(k, v)| (k, None, v)));
+    }
+    for (key, road_kind, default) in leaves {
+        let (unit, allowed, description) = words_of(&key, road_kind);
+        keys.push(KeyReference {
+            key,
+            road_kind,
+            unit,
+            default,
+            allowed,
+            description,
+        });
+    }
+    keys
+}
+
+/// The leaves of `value` under `prefix`, as dotted keys.
+fn flatten(prefix: &str, value: &Value, out: &mut Vec<(String, Value)>) {
+    match value {
+        Value::Object(map) => {
+            for (k, v) in map {
+                flatten(&format!("{prefix}.{k}"), v, out);
+            }
+        }
+        leaf => out.push((prefix.to_owned(), leaf.clone())),
+    }
+}
+
+/// The unit, allowed values and description of `key`; empty words for a key the table lacks
+/// (which the tests refuse).
+fn words_of(key: &str, road_kind: Option<&str>) -> (&'static str, &'static str, String) {
+    let (pattern, axle) = match key.split('.').nth(1) {
+        Some(axle @ ("front" | "rear")) if key.starts_with("vehicle.") => {
+            (key.replacen(&format!(".{axle}."), ".AXLE.", 1), axle)
+        }
+        _ => (key.to_owned(), ""),
+    };
+    let pattern = match road_kind {
+        Some(kind) => pattern.replacen("road.", &format!("road.{kind}."), 1),
+        None => pattern,
+    };
+    for &(element, name) in ELEMENTS {
+        for &(term, unit, allowed, what) in TERMS {
+            if pattern == format!("{element}.{term}") {
+                return (
+                    unit,
+                    allowed,
+                    format!("{} {what}", name.replace("AXLE", axle)),
+                );
+            }
+        }
+    }
+    TABLE
+        .iter()
+        .find(|(k, _)| *k == pattern)
+        .map(|(_, w)| (w.unit, w.allowed, w.description.replace("AXLE", axle)))
+        .unwrap_or(("", "", String::new()))
+}
+
+/// The reference as a Markdown table (what `halfcar keys` prints and the README holds).
+pub fn markdown(keys: &[KeyReference]) -> String {
+    let mut text =
+        String::from("| key | unit | default | allowed | what it sets |\n|---|---|---|---|---|\n");
+    for k in keys {
+        let key = match k.road_kind {
+            Some(kind) => format!("`{}` (`kind: {kind}`)", k.key),
+            None => format!("`{}`", k.key),
+        };
+        let default = match &k.default {
+            Value::Null => "—".to_owned(),
+            Value::String(s) if s.is_empty() => "—".to_owned(),
+            Value::String(s) => format!("`{s}`"),
+            other => format!("`{other}`"),
+        };
+        text.push_str(&format!(
+            "| {key} | {} | {default} | {} | {} |\n",
+            k.unit, k.allowed, k.description
+        ));
+    }
+    text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Study;
+
+    #[test]
+    fn every_key_has_a_unit_or_allowed_values_and_a_description() {
+        let keys = key_reference();
+        assert!(keys.len() > 80, "{}", keys.len());
+        for k in &keys {
+            assert!(!k.description.is_empty(), "`{}` has no description", k.key);
+            assert!(
+                !k.allowed.is_empty(),
+                "`{}` says nothing of its values",
+                k.key
+            );
+        }
+    }
+
+    #[test]
+    fn every_entry_of_the_table_is_a_key_the_loader_has() {
+        let keys = key_reference();
+        let listed: Vec<String> = keys
+            .iter()
+            .map(|k| match k.road_kind {
+                Some(kind) => k.key.replacen("road.", &format!("road.{kind}."), 1),
+                None => k.key.clone(),
+            })
+            .collect();
+        for (entry, _) in TABLE {
+            let found = ["front", "rear"]
+                .iter()
+                .any(|axle| listed.contains(&entry.replace("AXLE", axle)));
+            assert!(
+                found,
+                "the table describes `{entry}`, which no configuration has"
+            );
+        }
+    }
+
+    #[test]
+    fn the_loader_accepts_every_key_at_its_default() {
+        let dir = std::env::temp_dir().join(format!("halfcar-keys-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let profile = dir.join("profile.csv");
+        std::fs::write(&profile, "x_m,height_m\n0,0\n10,0.01\n").unwrap();
+        let crg = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../tests/data/crg/sine-LRFI.crg");
+        // Each key set on its own (with its road kind, and the file that kind needs), at its
+        // default or, for an optional key, at a valid value.
+        for k in key_reference() {
+            let value = match (k.key.as_str(), &k.default) {
+                ("road.name", _) => Value::from("a road"),
+                ("road.length_m", Value::Null) => Value::from(5.0),
+                ("road.file", _) => Value::Null,
+                (_, Value::Null) => panic!("`{}` has no default and no value to try", k.key),
+                (_, v) => v.clone(),
+            };
+            let mut path: Vec<&str> = k.key.split('.').collect();
+            let leaf = path.pop().unwrap();
+            let mut node = serde_json::json!({ leaf: value });
+            match k.road_kind {
+                Some("profile") => node["file"] = Value::from(profile.display().to_string()),
+                Some("crg") => node["file"] = Value::from(crg.display().to_string()),
+                _ => {}
+            }
+            if let Some(kind) = k.road_kind {
+                node["kind"] = Value::from(kind);
+            }
+            for part in path.iter().rev() {
+                node = serde_json::json!({ *part: node });
+            }
+            let text = serde_json::to_string(&node).unwrap();
+            if let Err(e) = Study::from_yaml(&text, "<key>") {
+                panic!("`{}` in {text}: {e}", k.key);
+            }
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
