@@ -365,3 +365,91 @@ fn a_single_case_with_time_history_writes_history_csv() {
     assert_eq!(rows.len(), 1 + 2001);
     assert_eq!(&rows[2001][0], "0.2");
 }
+
+#[test]
+fn a_sweep_with_time_history_writes_one_history_per_case_and_an_index() {
+    let tmp = tempfile::tempdir().unwrap();
+    let road = "road: {length_m: 2, obstacle_length_m: 2, count: 1}\n";
+    let thinned = "output: {time_history: true, history_every_s: 0.01}\n";
+    let config = write_config(
+        tmp.path(),
+        "sweep.yaml",
+        &format!("{road}speed_kmh: [36, 72]\nvehicle: {{battery: {{position_m: [0.5, 1.5]}}}}\n{thinned}"),
+    );
+    let out = tmp.path().join("out");
+    run_quiet(&config, &out).code(0);
+    let results = read_csv(&out.join("results.csv"));
+    let index = read_csv(&out.join("history").join("index.csv"));
+    assert_eq!(
+        index[0].iter().collect::<Vec<_>>(),
+        ["file", "speed_kmh", "vehicle.battery.position_m"]
+    );
+    assert_eq!(index.len(), results.len());
+    for (case, (entry, result)) in index.iter().zip(&results).enumerate().skip(1) {
+        assert_eq!(&entry[0], format!("case-{case:04}.csv"));
+        // The swept values, as results.csv gives them in the same row.
+        assert_eq!(&entry[1], &result[0]);
+        assert_eq!(&entry[2], &result[1]);
+        // 2 m at 36 km/h is 0.2 s, at 72 km/h 0.1 s: a row every 10 ms from 0 to the end.
+        let history = read_csv(&out.join("history").join(&entry[0]));
+        let (rows, end) = if &entry[1] == "36" {
+            (21, "0.2")
+        } else {
+            (11, "0.1")
+        };
+        assert_eq!(history.len(), 1 + rows, "{}", &entry[0]);
+        assert_eq!(&history[rows][0], end);
+        assert_eq!(&history[2][0], "0.01");
+    }
+
+    // Each history is its case's: the last case run alone writes the same file.
+    let single = write_config(
+        tmp.path(),
+        "single.yaml",
+        &format!("{road}speed_kmh: 72\nvehicle: {{battery: {{position_m: 1.5}}}}\n{thinned}"),
+    );
+    let alone = tmp.path().join("alone");
+    run_quiet(&single, &alone).code(0);
+    assert_eq!(
+        fs::read(alone.join("history.csv")).unwrap(),
+        fs::read(out.join("history").join("case-0004.csv")).unwrap()
+    );
+
+    // A later run into the same directory without histories removes the earlier ones, and only
+    // those.
+    fs::write(out.join("history").join("notes.txt"), "mine").unwrap();
+    let plain = write_config(
+        tmp.path(),
+        "plain.yaml",
+        &format!("{road}speed_kmh: [36, 72]\n"),
+    );
+    run_quiet(&plain, &out).code(0);
+    let left: Vec<String> = fs::read_dir(out.join("history"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(left, ["notes.txt"]);
+}
+
+#[test]
+fn a_history_is_written_compactly() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "one.yaml",
+        "road: {length_m: 2, obstacle_length_m: 2, count: 1}\nspeed_kmh: 36\noutput: {time_history: true}\n",
+    );
+    let out = tmp.path().join("out");
+    run_quiet(&config, &out).code(0);
+    for row in read_csv(&out.join("history.csv")).iter().skip(1) {
+        for (i, field) in row.iter().enumerate() {
+            let mantissa = field.split('e').next().unwrap();
+            let digits = mantissa
+                .trim_start_matches(['-', '0', '.'])
+                .replace('.', "");
+            let most = if i == 0 { 10 } else { 7 };
+            assert!(digits.len() <= most, "column {i}: {field}");
+            assert!(field.parse::<f64>().is_ok(), "column {i}: {field}");
+        }
+    }
+}

@@ -41,9 +41,11 @@ fn a_position_sweep_draws_its_figures_and_figures_false_turns_them_off() {
     run_quiet(&config, &out).code(0);
     assert_svg(&out.join("rms_vs_position.svg"));
     assert_svg(&out.join("optimum.svg"));
-    assert!(fs::read_to_string(out.join("rms_vs_position.svg"))
-        .unwrap()
-        .contains("battery position"));
+    assert_svg(&out.join("position_mean.svg"));
+    let rms = fs::read_to_string(out.join("rms_vs_position.svg")).unwrap();
+    assert!(rms.contains("battery position"));
+    // The curves are told apart by the swept key's name and unit.
+    assert!(rms.contains("speed = 30 km/h") && rms.contains("speed = 60 km/h"));
 
     let off = write_config(
         tmp.path(),
@@ -54,6 +56,69 @@ fn a_position_sweep_draws_its_figures_and_figures_false_turns_them_off() {
     run_quiet(&off, &out).code(0);
     assert!(!out.join("rms_vs_position.svg").exists());
     assert!(out.join("results.csv").exists());
+}
+
+/// The text of every `<text>` element of an SVG file.
+fn svg_texts(path: &Path) -> Vec<String> {
+    let svg = fs::read_to_string(path).unwrap();
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let start = t.find('>')? + 1;
+            let end = t.find("</text>")?;
+            Some(t[start..end].trim().to_string())
+        })
+        .collect()
+}
+
+#[test]
+fn figures_read_at_a_glance_round_ticks_units_in_titles_and_optima_at_the_edge_flagged() {
+    let tmp = tempfile::tempdir().unwrap();
+    // A stiffness sweep over three speeds and five positions; at 30 km/h over these humps the
+    // best lies inside the range, at 90 km/h at its rear end.
+    let config = write_config(
+        tmp.path(),
+        "stiffness.yaml",
+        "vehicle: {battery: {position_m: {from: -0.4, to: 1.6, step: 0.5}}, front: {suspension: {spring: {linear: [40000, 61000]}}}}\n\
+         road: {count: 2, obstacle_length_m: 10, length_m: 20}\nspeed_kmh: [30, 60, 90]\n",
+    );
+    let out = tmp.path().join("out");
+    run_quiet(&config, &out).code(0);
+    let texts = svg_texts(&out.join("rms_vs_position.svg"));
+    assert!(
+        texts
+            .iter()
+            .any(|t| t == "front suspension spring linear = 40000 N/m"),
+        "{texts:?}"
+    );
+    for t in &texts {
+        let number = t.trim();
+        if let Ok(v) = number.parse::<f64>() {
+            // No "30.000", no "-0.0": ticks carry the decimals their step needs.
+            assert!(
+                !number.ends_with(".000") && number != "-0.0" && number != "-0",
+                "tick {number}"
+            );
+            assert!(v.is_finite());
+        }
+    }
+    let optimum = read_csv(&out.join("optimum.csv"));
+    let best = optimum[0]
+        .iter()
+        .position(|c| c == "battery_opt_m")
+        .unwrap();
+    let at_edge = optimum
+        .iter()
+        .skip(1)
+        .any(|row| &row[best] == "-0.4" || &row[best] == "1.6");
+    let flagged = texts
+        .iter()
+        .any(|t| t.contains("at an end of the swept positions"));
+    assert_eq!(
+        at_edge, flagged,
+        "an optimum at the range's end is flagged, and only then"
+    );
+    assert!(texts.iter().any(|t| t == "least of each curve") || at_edge);
 }
 
 #[test]

@@ -163,8 +163,10 @@ class Simulation:
 
 
 def simulate(config: Config) -> Simulation:
-    """Simulates the single case of ``config`` and returns its whole time history (in memory: no
-    ``history.csv`` is written; :meth:`Simulation.to_pandas` gives its columns)."""
+    """Simulates the single case of ``config`` and returns its time history (in memory: no
+    ``history.csv`` is written; :meth:`Simulation.to_pandas` gives its columns): every output
+    point, or one at most every ``output.history_every_s`` seconds and the last, as the command
+    line's files."""
     raw = load(config).simulate()
     road = raw["road"]
     return Simulation(

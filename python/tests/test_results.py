@@ -99,6 +99,20 @@ def test_simulate_shapes_units_and_rms_agree_with_run():
     assert list(frame.columns)[:2] == ["t_s", "y_rear_motor_m"] and frame.shape == (n, 26)
 
 
+def test_simulate_thins_its_rows_as_history_every_s_says_and_keeps_the_points_it_keeps():
+    config = {"road": {"length_m": 20, "obstacle_length_m": 10, "count": 2}, "speed_kmh": 36}
+    full = halfcar.simulate(config)
+    thinned = halfcar.simulate({**config, "output": {"history_every_s": 0.01}})
+    # 2 s at a row every 10 ms: 201 rows, the first and the last point included.
+    assert len(thinned.t) == 201
+    assert thinned.t[0] == 0.0 and thinned.t[-1] == full.t[-1]
+    # Every 100th point of the 0.1 ms ride, exactly as computed.
+    assert np.array_equal(thinned.t, full.t[::100])
+    assert np.array_equal(thinned.states, full.states[::100])
+    assert np.array_equal(thinned.accelerations, full.accelerations[::100])
+    assert thinned.seat_acc_rms_m_s2 == full.seat_acc_rms_m_s2
+
+
 def test_progress_reports_every_case_up_to_the_total(small_sweep):
     calls = []
     halfcar.run(small_sweep, progress=lambda done, total: calls.append((done, total)))

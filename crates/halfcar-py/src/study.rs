@@ -8,7 +8,9 @@ use halfcar_study::config::{history_rows_bound, MAX_HISTORY_ROWS};
 use halfcar_study::equilibrium::EquilibriumReport;
 use halfcar_study::summary::Summary;
 use halfcar_study::sweep::{sweep, watched, Finished, Watch};
+use halfcar_study::table::sample_row;
 use halfcar_study::table::{self, Table};
+use halfcar_study::thinning::Thinning;
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -195,7 +197,8 @@ impl Study {
         Ok(out)
     }
 
-    /// Simulates the single case with its whole time history (GIL released). Returns a dict of
+    /// Simulates the single case with its time history (GIL released), a row at most every
+    /// `output.history_every_s` (every output point by default). Returns a dict of
     /// `t` (n), `states` (n × 14), `accelerations` (n × 7), `road` (n × 4: u_F, u_R, u̇_F, u̇_R),
     /// the history column names, and the case's metrics.
     fn simulate<'py>(&self, py: Python<'py>) -> Result<Bound<'py, PyDict>, Error> {
@@ -228,13 +231,29 @@ impl Study {
         let outcome = py.detach(|| {
             watched(
                 |stop| {
-                    simulate_until(case, stop, |s| {
-                        t.push(s.t);
-                        states.extend(s.state.iter());
-                        accelerations.extend(s.derivative.iter().skip(dof::VELOCITY));
-                        let r = s.road();
-                        road.extend([r.front, r.rear, r.front_rate, r.rear_rate]);
-                    })
+                    let mut keep = |row: &[f64; 26]| {
+                        t.push(row[0]);
+                        states.extend_from_slice(&row[1..15]);
+                        accelerations.extend_from_slice(&row[15..22]);
+                        road.extend_from_slice(&row[22..]);
+                    };
+                    // `output.history_every_s` thins the rows as in the command line's files,
+                    // the ride's last point kept.
+                    let mut thinning = Thinning::every(self.inner.output.history_every_s);
+                    let mut last_unkept = None;
+                    let outcome = simulate_until(case, stop, |s| {
+                        let row = sample_row(s);
+                        if thinning.keeps(s.t) {
+                            keep(&row);
+                            last_unkept = None;
+                        } else {
+                            last_unkept = Some(row);
+                        }
+                    });
+                    if let Some(row) = &last_unkept {
+                        keep(row);
+                    }
+                    outcome
                 },
                 &mut check_signals,
             )

@@ -94,7 +94,8 @@ const TABLE: &[(&str, Words)] = &[
     ("solver.max_steps", words("", "whole number ≥ 1", "step budget of either integrator (RK4's steps over the road are counted before it runs)")),
     ("metrics.iso2631", words("", "`true`, `false`", "add the ISO 2631-1 columns: Wk-weighted RMS, VDV, MTVV, crest factor, comfort label")),
     ("output.dir", words("", "a folder", "where the command line writes (`--out` overrides it); relative to the working directory")),
-    ("output.time_history", words("", "`true`, `false`", "for a single case, also write history.csv and history.svg")),
+    ("output.time_history", words("", "`true`, `false`", "also write the time history: history.csv and history.svg for a single case; for a sweep history/case-0001.csv, … (numbered as the rows of results.csv) and history/index.csv")),
+    ("output.history_every_s", words("s", "≥ 0", "least time between two rows of a history, thinning it (0: every output point)")),
     ("output.figures", words("", "`true`, `false`", "draw the SVG figures next to the CSV files")),
     ("output.refine_optimum", words("", "`true`, `false`", "refine each optimum between grid points by Brent's method (`battery_opt_refined_m`)")),
     ("frf.min_hz", words("Hz", "> 0", "lowest frequency of `halfcar frf`")),
@@ -212,6 +213,20 @@ pub fn key_reference() -> Vec<KeyReference> {
     keys
 }
 
+/// The unit of the configuration key `key` (dotted, as swept: `road.amplitude_m`), empty for a
+/// key without one or not known.
+pub fn unit_of(key: &str) -> &'static str {
+    let (unit, _, _) = words_of(key, None);
+    if !unit.is_empty() || !key.starts_with("road.") {
+        return unit;
+    }
+    ROAD_KINDS
+        .iter()
+        .map(|kind| words_of(key, Some(kind)).0)
+        .find(|u| !u.is_empty())
+        .unwrap_or("")
+}
+
 /// The leaves of `value` under `prefix`, as dotted keys.
 fn flatten(prefix: &str, value: &Value, out: &mut Vec<(String, Value)>) {
     match value {
@@ -282,6 +297,22 @@ pub fn markdown(keys: &[KeyReference]) -> String {
 mod tests {
     use super::*;
     use crate::Study;
+
+    #[test]
+    fn a_swept_key_has_the_unit_of_its_reference() {
+        assert_eq!(unit_of("speed_kmh"), "km/h");
+        assert_eq!(unit_of("road.amplitude_m"), "m");
+        assert_eq!(unit_of("road.class"), "");
+        assert_eq!(unit_of("vehicle.rear.suspension.spring.linear"), "N/m");
+        assert_eq!(
+            unit_of("vehicle.front.motor.isolator.damper.cubic"),
+            "N·s³/m³"
+        );
+        assert_eq!(unit_of("no.such.key"), "");
+        for k in key_reference() {
+            assert_eq!(unit_of(&k.key), k.unit, "{}", k.key);
+        }
+    }
 
     #[test]
     fn every_key_has_a_unit_or_allowed_values_and_a_description() {

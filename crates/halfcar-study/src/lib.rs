@@ -20,6 +20,7 @@ pub mod sub_sweep;
 pub mod summary;
 pub mod sweep;
 pub mod table;
+pub mod thinning;
 
 pub use config::error::ConfigError;
 pub use config::{CaseRange, Output, Study};

@@ -156,21 +156,30 @@ where
     })
 }
 
-/// The single case of a study, with `observe` called at every output point (to stream its time
-/// history, say): its row, or `None` when `stop` ended it.
-pub fn single_observed(
+/// Case `flat` of a study, with `observe` called at every output point (to stream its time
+/// history, say): its row, or `None` when `stop` ended it. Lanes and single runs are
+/// bit-identical, so the row is the one the sweep gave.
+pub fn observed(
     study: &Study,
+    flat: usize,
     stop: Stop<'_>,
     observe: impl FnMut(&Sample),
 ) -> Option<Finished> {
-    let result = simulate_until(study.first_case(), stop, observe);
+    let built;
+    let case = if flat == 0 {
+        study.first_case()
+    } else {
+        built = study.case(flat);
+        &built
+    };
+    let result = simulate_until(case, stop, observe);
     if matches!(&result, Err(e) if e.status() == Status::Stopped) {
         return None;
     }
     Some(Finished {
-        case: 0,
-        row: result_row(study, 0, &result),
-        failure: result.as_ref().err().map(|e| CaseFailure::new(0, e)),
+        case: flat,
+        row: result_row(study, flat, &result),
+        failure: result.as_ref().err().map(|e| CaseFailure::new(flat, e)),
     })
 }
 

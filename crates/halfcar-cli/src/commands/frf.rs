@@ -11,7 +11,8 @@ use halfcar_study::table::{frf_blocks, frf_columns, Cell};
 use halfcar_study::{CaseFailure, Study};
 
 use crate::commands::{exit, CommandError};
-use crate::output::{directory, frf_figure, progress, run_json, write};
+use crate::output::figures::frf as frf_figure;
+use crate::output::{directory, progress, run_json, write};
 
 /// Cases computed together between two looks at Ctrl-C: a few hundred milliseconds of work.
 const CHUNK: usize = 256;

@@ -88,23 +88,41 @@ pub fn run(options: RunOptions) -> Result<u8, CommandError> {
     })?;
     if !report.is_complete(&study) {
         eprintln!(
-            "halfcar: interrupted after {} of {} cases; they are kept in {}. Continue with: halfcar run --config {}{} --resume",
+            "halfcar: interrupted after {} of {} cases; they are kept in {}. Continue with: {}",
             report.done(),
             study.case_count(),
             dir.join(partial::RESULTS).display(),
-            options.config.display(),
-            if key == "--out" { format!(" --out {}", dir.display()) } else { String::new() }
+            resume_command(&options, &dir, key)
         );
         return Ok(exit::INTERRUPTED);
+    }
+    if study.case_count() > 1 && study.output.time_history {
+        let folder = dir.join(history::HISTORY_DIR);
+        let complete = history::write_case_histories(
+            &dir,
+            &study,
+            options.threads,
+            &control,
+            options.quiet,
+        )
+        .with_context(|| format!("cannot write the time histories to {}", folder.display()))?;
+        if !complete {
+            eprintln!(
+                "halfcar: interrupted while writing the time histories; every case is kept in {}, the histories written so far in {}. Finish with: {}",
+                dir.join(partial::RESULTS).display(),
+                folder.display(),
+                resume_command(&options, &dir, key)
+            );
+            return Ok(exit::INTERRUPTED);
+        }
     }
     let Some(summary) = write_outputs(&dir, &study, &report, &control)
         .with_context(|| format!("cannot write the results to {}", dir.display()))?
     else {
         eprintln!(
-            "halfcar: interrupted while refining the optima; every case is kept in {}. Finish with: halfcar run --config {}{} --resume",
+            "halfcar: interrupted while refining the optima; every case is kept in {}. Finish with: {}",
             dir.join(partial::RESULTS).display(),
-            options.config.display(),
-            if key == "--out" { format!(" --out {}", dir.display()) } else { String::new() }
+            resume_command(&options, &dir, key)
         );
         return Ok(exit::INTERRUPTED);
     };
@@ -117,6 +135,20 @@ pub fn run(options: RunOptions) -> Result<u8, CommandError> {
     } else {
         exit::OK
     })
+}
+
+/// The command that continues this run where it stopped: the same configuration and, when it was
+/// given on the command line (`key` is `--out`), the same directory.
+fn resume_command(options: &RunOptions, dir: &Path, key: &str) -> String {
+    let out = if key == "--out" {
+        format!(" --out {}", dir.display())
+    } else {
+        String::new()
+    };
+    format!(
+        "halfcar run --config {}{out} --resume",
+        options.config.display()
+    )
 }
 
 /// Runs every case of `study` after the `previous.done` already run, streaming each row to

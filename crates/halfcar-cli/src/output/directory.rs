@@ -4,20 +4,21 @@ use std::fs::{self, File, OpenOptions, TryLockError};
 use std::io;
 use std::path::{Path, PathBuf};
 
-use crate::output::partial;
+use crate::output::{history, partial};
 
 /// The lock file a run holds in its output directory.
 pub const LOCK: &str = ".halfcar.lock";
 
 /// Every file a `halfcar run` may write into its directory, `run.json` first: a directory whose
 /// `run.json` is missing holds no complete run.
-pub const RUN_OUTPUTS: [&str; 11] = [
+pub const RUN_OUTPUTS: [&str; 12] = [
     "run.json",
     "results.csv",
     "optimum.csv",
     "position_mean.csv",
     "history.csv",
     "rms_vs_position.svg",
+    "position_mean.svg",
     "optimum.svg",
     "optimum_histogram.svg",
     "history.svg",
@@ -77,5 +78,5 @@ pub fn clear_earlier_run(dir: &Path) -> io::Result<()> {
             fs::remove_file(&path)?;
         }
     }
-    Ok(())
+    history::clear_earlier_histories(dir)
 }

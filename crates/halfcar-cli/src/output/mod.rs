@@ -2,7 +2,6 @@
 
 pub mod directory;
 pub mod figures;
-pub mod frf_figure;
 pub mod history;
 pub mod partial;
 pub mod progress;

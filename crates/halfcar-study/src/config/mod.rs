@@ -4,11 +4,16 @@ mod case;
 mod deserialize;
 pub mod error;
 pub mod expand;
+mod history;
 pub mod node;
 mod profile;
 pub(crate) mod road;
 mod suggest;
 pub mod yaml;
+
+pub use history::{
+    history_rows_bound, thinned_rows_bound, MAX_HISTORY_ROWS, MAX_SWEEP_HISTORY_ROWS,
+};
 
 use std::ops::Range;
 use std::path::{Path, PathBuf};
@@ -18,7 +23,7 @@ use std::sync::{Arc, OnceLock};
 use halfcar_core::frequency::FrfSettings;
 use halfcar_core::grid::Grid;
 use halfcar_core::sweep::CaseSource;
-use halfcar_core::{Case, Method};
+use halfcar_core::Case;
 use rayon::prelude::*;
 use serde::Deserialize;
 
@@ -26,7 +31,7 @@ use crate::config::case::deserialize_case;
 use crate::config::deserialize::{core_error, deserialize_at, unknown_key};
 use crate::config::error::ConfigError;
 use crate::config::expand::{find_axes, substitute, Axis};
-use crate::config::node::{Location, Node, Value};
+use crate::config::node::{Node, Value};
 use crate::config::profile::Profiles;
 use crate::fingerprint::Fnv1a;
 use halfcar_core::road::describe::RoadDescription;
@@ -53,8 +58,11 @@ const SETTINGS_KEYS: [&str; 2] = ["output", "frf"];
 pub struct Output {
     /// Output directory; the command line's `--out` overrides it.
     pub dir: PathBuf,
-    /// For a single case, also write `history.csv` (and `history.svg`).
+    /// Also write the time history: `history.csv` (and `history.svg`) for a single case,
+    /// `history/case-0001.csv`, … with `history/index.csv` for a sweep.
     pub time_history: bool,
+    /// The least time between two rows of a history (s); 0 keeps every output point.
+    pub history_every_s: f64,
     /// Draw the study's figures as SVG next to the CSV files.
     pub figures: bool,
     /// Refine each optimum between the grid's neighbours by Brent's method (a few more
@@ -67,6 +75,7 @@ impl Default for Output {
         Self {
             dir: PathBuf::from("out"),
             time_history: false,
+            history_every_s: 0.0,
             figures: true,
             refine_optimum: true,
         }
@@ -295,10 +304,15 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         }
     }
     reject_non_finite(&root, &mut Vec::new())?;
-    let root_output_location = root
-        .get("output")
-        .and_then(|o| o.get("time_history"))
-        .and_then(|n| n.location);
+    let output_location = |key: &str| {
+        root.get("output")
+            .and_then(|o| o.get(key))
+            .and_then(|n| n.location)
+    };
+    let history_locations = [
+        output_location("time_history"),
+        output_location("history_every_s"),
+    ];
     let output: Output = match root.get("output") {
         None => Output::default(),
         Some(node) => parse_settings(node, "output")?,
@@ -346,51 +360,8 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         return Err(e);
     }
     study.comfort = comfort.into_inner();
-    check_history_size(&study, &root_output_location)?;
+    history::check(&study, history_locations)?;
     Ok(study)
-}
-
-/// The most rows a single case's time history may hold (26 numbers each: about 830 MB), in the
-/// command line's `history.csv` and in Python's `simulate` alike; twice the default step budget.
-pub const MAX_HISTORY_ROWS: usize = 4_000_000;
-
-/// The rows a history of `case` can reach: RK4's grid (plus a point per breakpoint), or
-/// Dormand–Prince's step budget; the spectral method has none.
-pub fn history_rows_bound(case: &Case) -> f64 {
-    match case.solver.method {
-        Method::Spectral => 0.0,
-        Method::Rk4 => {
-            let duration = case.road.length_m() / case.speed_m_s();
-            duration / case.solver.step_s + 2.0 + case.road_signal().breakpoints().len() as f64
-        }
-        Method::Dopri5 => case.solver.max_steps as f64 + 1.0,
-    }
-}
-
-/// `output.time_history` is refused up front where the history could outgrow
-/// [`MAX_HISTORY_ROWS`].
-fn check_history_size(study: &Study, at: &Option<Location>) -> Result<(), ConfigError> {
-    if !study.output.time_history || study.case_count() != 1 {
-        return Ok(());
-    }
-    if study.first.solver.method == Method::Spectral {
-        return Err(ConfigError::new(
-            "output.time_history",
-            *at,
-            "the spectral method computes the RMS metrics from the road's spectrum and has no time history; use solver.method: rk4 or dopri5 for one, or set output.time_history: false",
-        ));
-    }
-    let rows = history_rows_bound(&study.first);
-    if rows > MAX_HISTORY_ROWS as f64 {
-        return Err(ConfigError::new(
-            "output.time_history",
-            *at,
-            format!(
-                "this case's history could reach {rows:.3e} rows, more than the {MAX_HISTORY_ROWS} a history may hold; shorten the road (`road.length_m`), coarsen `solver.step_s` (RK4) or lower `solver.max_steps` (Dormand–Prince)"
-            ),
-        ));
-    }
-    Ok(())
 }
 
 impl CaseSource for Study {

@@ -12,7 +12,10 @@ mod results;
 
 pub use equilibria::{equilibria, EQUILIBRIUM_COLUMNS};
 pub use frf::{frf_block, frf_blocks, frf_columns, frf_table, MAX_FRF_ROWS};
-pub use history::{history_columns, sample_row, HISTORY_ROAD_COLUMNS};
+pub use history::{
+    case_history_name, history_columns, history_index_columns, history_index_row, sample_row,
+    write_compact, HISTORY_DIGITS, HISTORY_ROAD_COLUMNS, HISTORY_TIME_DIGITS,
+};
 pub use modes::{modes, MODE_COLUMNS};
 pub use optimum::optimum;
 pub use position_mean::position_mean;

@@ -5,28 +5,15 @@ use std::io;
 use std::path::Path;
 
 use halfcar_core::frequency::FRF_OUTPUTS;
-use halfcar_study::table::Cell;
+use halfcar_study::table::{write_compact, Cell};
 use halfcar_study::Study;
 use plotters::prelude::*;
 
+use crate::output::figures::style::{colour, key_value, COLOURS};
 use crate::output::write;
 
 /// More curves than this in one panel cannot be told apart.
-pub const MAX_CURVES: usize = 10;
-
-/// Ten colours that stay apart on white (the common "category 10" cycle).
-const COLOURS: [RGBColor; MAX_CURVES] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(127, 127, 127),
-    RGBColor(188, 189, 34),
-    RGBColor(23, 190, 207),
-];
+pub const MAX_CURVES: usize = COLOURS.len();
 
 /// A panel's gains below this fraction of its largest are not shown (they are many decades down,
 /// where the model's linearisation says nothing a ride engineer uses).
@@ -96,7 +83,7 @@ impl<'a> Curves<'a> {
 
     fn render(&self) -> Result<String, Box<dyn std::error::Error>> {
         let (columns, rows) = (2, FRF_OUTPUTS.len().div_ceil(2));
-        let legend_height = 28 * self.curves.len().div_ceil(2) as u32 + 20;
+        let legend_height = 28 * self.curves.len().div_ceil(self.legend_columns()) as u32 + 20;
         let (width, height) = (1100, 300 * rows as u32 + 50 + legend_height);
         let mut svg = String::new();
         {
@@ -164,7 +151,7 @@ impl<'a> Curves<'a> {
             .y_label_formatter(&|v| compact(*v))
             .draw()?;
         for (i, curve) in self.curves.iter().enumerate() {
-            let color = COLOURS[i % MAX_CURVES].to_rgba();
+            let color = colour(i).to_rgba();
             chart.draw_series(LineSeries::new(
                 curve.gains[k]
                     .iter()
@@ -183,6 +170,15 @@ impl<'a> Curves<'a> {
         Ok(())
     }
 
+    /// Two columns of case labels, or one where a label would not fit half the width.
+    fn legend_columns(&self) -> usize {
+        if self.curves.iter().any(|c| c.label.chars().count() > 56) {
+            1
+        } else {
+            2
+        }
+    }
+
     fn legend<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, plotters::coord::Shift>,
@@ -197,8 +193,12 @@ impl<'a> Curves<'a> {
             style.clone(),
         ))?;
         for (i, curve) in self.curves.iter().enumerate() {
-            let color = COLOURS[i % MAX_CURVES].to_rgba();
-            let (x, y) = (20 + 540 * (i % 2) as i32, 26 + 28 * (i / 2) as i32);
+            let color = colour(i).to_rgba();
+            let columns = self.legend_columns();
+            let (x, y) = (
+                20 + 540 * (i % columns) as i32,
+                26 + 28 * (i / columns) as i32,
+            );
             area.draw(&PathElement::new(
                 vec![(x, y + 8), (x + 30, y + 8)],
                 color.stroke_width(3),
@@ -209,21 +209,13 @@ impl<'a> Curves<'a> {
     }
 }
 
-/// `battery.position_m = 1.1, speed_kmh = 30`: the case's swept values under their keys' last two
-/// parts.
+/// `battery position = 1.1 m, speed = 30 km/h`: the case's swept values under their keys' names.
 fn case_label(study: &Study, flat: usize) -> String {
     let parts: Vec<String> = study
         .axes()
         .iter()
         .zip(study.labels(flat))
-        .map(|(axis, label)| {
-            let segments: Vec<&str> = axis.key.rsplitn(3, '.').collect();
-            let short = match segments.as_slice() {
-                [last, parent, ..] => format!("{parent}.{last}"),
-                _ => axis.key.clone(),
-            };
-            format!("{short} = {label}")
-        })
+        .map(|(axis, label)| key_value(&axis.key, label))
         .collect();
     if parts.is_empty() {
         study.source_name.clone()
@@ -232,17 +224,9 @@ fn case_label(study: &Study, flat: usize) -> String {
     }
 }
 
-/// A tick label without trailing zeros: 0.1, 1, 10, 2e+03 → "2000", 1e-05.
+/// A log axis' tick label in its shortest form: 0.1, 1, 10, 2000, 1e-5 (as the other figures').
 fn compact(v: f64) -> String {
-    if v == 0.0 {
-        return "0".into();
-    }
-    let magnitude = v.abs().log10();
-    if (-3.0..5.0).contains(&magnitude) {
-        let text = format!("{v:.4}");
-        let text = text.trim_end_matches('0').trim_end_matches('.');
-        text.to_owned()
-    } else {
-        format!("{v:.0e}")
-    }
+    let mut text = String::new();
+    write_compact(&mut text, v, 3);
+    text
 }
