@@ -41,8 +41,9 @@ pub fn print(study: &Study, report: &Report, summary: &Summary, dir: &Path) {
                 .iter()
                 .map(|(key, value)| format!("{key} = {value}"))
                 .collect();
+            // To the millimetre: the refinement's last digits say nothing a designer uses.
             eprintln!(
-                "  best battery position {} m (RMS {:.4} m/s^2){}{}",
+                "  best battery position {:.3} m (RMS {:.4} m/s^2){}{}",
                 b.position_m,
                 b.rms_m_s2,
                 if scenario.is_empty() { "" } else { " for " },
