@@ -161,7 +161,8 @@ pub fn draw(path: &Path, figure: &Figure, panels: &[Panel]) -> io::Result<()> {
     let (panel_w, panel_h, font) = panel_size(count);
     let labels = legend_labels(panels);
     let marks = mark_kinds(panels);
-    let width = panel_w * columns as u32;
+    // Wide enough for the title too (about 11 px a character at its size).
+    let width = (panel_w * columns as u32).max(11 * figure.title.chars().count() as u32 + 40);
     let legend = Legend::lay_out(&labels, &marks, width);
     let height = panel_h * rows as u32 + 44 + legend.height;
     let y_ranges = y_ranges(figure, panels, columns);

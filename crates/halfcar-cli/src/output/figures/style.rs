@@ -32,6 +32,10 @@ const UNIT_ENDINGS: [&str; 6] = ["_kg_m2", "_kmh", "_hz", "_kg", "_m", "_s"];
 /// A key as a figure says it: without its group and its unit ending, in words
 /// (`vehicle.battery.position_m` → "battery position").
 pub fn key_name(key: &str) -> String {
+    // A road list is swept by its roads' names: the road is what varies.
+    if key == "road.name" {
+        return "road".into();
+    }
     let mut name = key;
     for group in GROUPS {
         if let Some(rest) = name.strip_prefix(group) {
@@ -81,6 +85,7 @@ mod tests {
             "front suspension spring linear = 40000 N/m"
         );
         assert_eq!(key_value("road", "city"), "road = city");
+        assert_eq!(key_value("road.name", "humps"), "road = humps");
         assert_eq!(
             key_value("model.seat_offset", "signed"),
             "seat offset = signed"
