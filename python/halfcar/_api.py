@@ -75,7 +75,8 @@ def _results(
     threads: Optional[int] = None,
 ) -> Results:
     cases = _frame(columns)
-    rms = np.ascontiguousarray(cases[RMS], dtype=float)
+    # The column the optima minimise: `output.objective` (the seat RMS by default).
+    rms = np.ascontiguousarray(cases[study.objective], dtype=float)
     reduced = study.reductions(rms, threads)
     return Results(
         cases=cases,

@@ -55,6 +55,28 @@ def test_run_equals_the_cli_results_csv_row_for_row(halfcar_bin, small_sweep, tm
     )
 
 
+def test_output_objective_ranks_the_python_optima_as_the_cli_does(halfcar_bin, tmp_path):
+    config = tmp_path / "wk.yaml"
+    config.write_text(
+        SMALL_SWEEP + "metrics: {iso2631: true}\noutput: {objective: seat_acc_wk_rms_m_s2}\n"
+    )
+    out = tmp_path / "out"
+    assert run_cli(halfcar_bin, "run", "-q", "--config", str(config), "--out", str(out)).returncode == 0
+    res = halfcar.run(config)
+    cli = pd.read_csv(out / "optimum.csv")
+    pd.testing.assert_frame_equal(res.optimum, cli, check_dtype=False, rtol=0, atol=0)
+    assert set(res.optimum["objective"]) == {"seat_acc_wk_rms_m_s2"}
+    # Each scenario's best is the least Wk-weighted RMS of its row of results.
+    for _, row in res.optimum.iterrows():
+        at_speed = res.cases[res.cases["speed_kmh"] == row["speed_kmh"]]
+        best = at_speed.loc[at_speed["seat_acc_wk_rms_m_s2"].idxmin()]
+        assert row["battery_opt_m"] == best["vehicle.battery.position_m"]
+        assert row["seat_acc_wk_rms_m_s2_min"] == best["seat_acc_wk_rms_m_s2"]
+    pd.testing.assert_frame_equal(
+        res.position_mean, pd.read_csv(out / "position_mean.csv"), check_dtype=False, rtol=0, atol=0
+    )
+
+
 def test_a_yaml_string_a_dict_and_a_path_are_the_same_configuration(small_sweep):
     from_path = halfcar.run(small_sweep).cases
     from_text = halfcar.run(SMALL_SWEEP).cases

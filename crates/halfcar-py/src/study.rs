@@ -95,6 +95,12 @@ impl Study {
     }
 
     /// The column names of `results.csv`.
+    /// The `results.csv` column the optima and position means minimise (`output.objective`).
+    #[getter]
+    fn objective(&self) -> String {
+        self.inner.output.objective.clone()
+    }
+
     #[getter]
     fn columns(&self) -> Vec<String> {
         table::results_columns(&self.inner)

@@ -14,6 +14,7 @@ pub mod failure;
 pub mod fingerprint;
 pub mod key_reference;
 pub mod keys;
+pub mod objective;
 pub mod refine;
 pub mod roads;
 pub mod sub_sweep;

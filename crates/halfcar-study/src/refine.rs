@@ -1,4 +1,5 @@
-//! The continuous optimum: the grid's best battery position refined by Brent's method on the
+//! The continuous optimum: the grid's best battery position refined by Brent's method (minimising
+//! `output.objective`) on the
 //! interval between its neighbours (their three simulated values seeding its first parabola),
 //! each scenario in parallel.
 
@@ -10,6 +11,7 @@ use rayon::prelude::*;
 
 use crate::config::Study;
 use crate::keys::POSITION_KEY;
+use crate::objective::objective_value;
 
 /// Tolerance on the refined position, m: a millimetre is finer than a battery can be placed.
 pub const POSITION_TOLERANCE_M: f64 = 1e-3;
@@ -21,7 +23,7 @@ pub const MAX_EVALUATIONS: usize = 40;
 pub struct Refined {
     /// The refined best battery position, m.
     pub position_m: f64,
-    /// Its seat-acceleration RMS, m/s².
+    /// Its objective (`output.objective`; the seat-acceleration RMS by default, m/s²).
     pub rms_m_s2: f64,
 }
 
@@ -69,9 +71,8 @@ fn refine_lines(study: &Study, rms: &[Option<f64>], stop: Stop<'_>) -> Vec<Optio
             let rms_at = |x: f64| {
                 let mut case = template.clone();
                 case.vehicle.battery.position_m = x;
-                simulate_until(&case, stop, |_| {})
-                    .ok()
-                    .map(|o| o.metrics.seat_acc_rms_m_s2)
+                let outcome = simulate_until(&case, stop, |_| {}).ok()?;
+                objective_value(study, points[best].1, outcome)
             };
             let neighbour = |i: usize| Some((points[i].0, values[i]?));
             let at_best = (points[best].0, best_rms);

@@ -1,9 +1,11 @@
-//! What a whole sweep adds up to, computed once per run from each case's seat-acceleration RMS:
+//! What a whole sweep adds up to, computed once per run from each case's objective
+//! (`output.objective`; the seat-acceleration RMS by default):
 //! the refined optimum of every scenario, `optimum.csv` and `position_mean.csv`.
 
 use halfcar_core::ode::Stop;
 
 use crate::config::Study;
+use crate::objective::optimum_value_columns;
 use crate::refine::{refine, Refined};
 use crate::table::{optimum, position_mean, Table};
 
@@ -17,6 +19,8 @@ pub struct Summary {
     pub optimum: Option<Table>,
     /// `position_mean.csv`, when the battery position and the speed are swept.
     pub position_mean: Option<Table>,
+    /// The column ranked (`output.objective`).
+    pub objective: String,
 }
 
 /// One best battery position of [`Summary::best_positions`].
@@ -26,7 +30,7 @@ pub struct BestPosition {
     pub scenario: Vec<(String, String)>,
     /// The best position, m: refined when the refinement ran, else the grid's.
     pub position_m: f64,
-    /// Its seat-acceleration RMS, m/s².
+    /// Its objective (the seat-acceleration RMS by default, m/s²).
     pub rms_m_s2: f64,
 }
 
@@ -48,6 +52,7 @@ impl Summary {
             optimum: optimum(study, rms, refined.as_deref()),
             position_mean: position_mean(study, rms),
             refined,
+            objective: study.output.objective.clone(),
         }
     }
 
@@ -57,11 +62,11 @@ impl Summary {
             return Vec::new();
         };
         let at = |name: &str| table.columns.iter().position(|c| c == name);
-        let (Some(grid), Some(grid_rms)) = (at("battery_opt_m"), at("seat_acc_rms_min_m_s2"))
-        else {
+        let (at_min, at_refined) = optimum_value_columns(&self.objective);
+        let (Some(grid), Some(grid_rms)) = (at("battery_opt_m"), at(&at_min)) else {
             return Vec::new();
         };
-        let refined = at("battery_opt_refined_m").zip(at("seat_acc_rms_refined_m_s2"));
+        let refined = at("battery_opt_refined_m").zip(at(&at_refined));
         table
             .rows
             .iter()

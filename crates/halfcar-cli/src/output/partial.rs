@@ -228,12 +228,13 @@ pub fn load(dir: &Path, study: &Study) -> Result<Partial, ResumeError> {
     })
 }
 
-/// Each case's seat-acceleration RMS from the complete `checkpoint` in `dir` (`None` for a failed
-/// case): the one number per case the summaries need.
+/// Each case's objective (`output.objective`; the seat-acceleration RMS by default) from the
+/// complete `checkpoint` in `dir` (`None` for a failed case): the one number per case the
+/// summaries need.
 pub fn rms_values(dir: &Path, study: &Study, checkpoint: &Partial) -> io::Result<Vec<Option<f64>>> {
     let columns = table::results_columns(study);
     let at = |name: &str| columns.iter().position(|c| c == name).map(|k| k + 1);
-    let (rms_at, status_at) = (at("seat_acc_rms_m_s2"), at("status"));
+    let (rms_at, status_at) = (at(&study.output.objective), at("status"));
     let file = File::open(dir.join(RESULTS))?;
     let mut reader = csv::Reader::from_reader(file.take(checkpoint.bytes));
     let mut rms = Vec::with_capacity(checkpoint.done);

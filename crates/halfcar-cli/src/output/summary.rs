@@ -43,8 +43,9 @@ pub fn print(study: &Study, report: &Report, summary: &Summary, dir: &Path) {
                 .collect();
             // To the millimetre: the refinement's last digits say nothing a designer uses.
             eprintln!(
-                "  best battery position {:.3} m (RMS {:.4} m/s^2){}{}",
+                "  best battery position {:.3} m ({} = {:.4}){}{}",
                 b.position_m,
+                summary.objective,
                 b.rms_m_s2,
                 if scenario.is_empty() { "" } else { " for " },
                 scenario.join(", ")

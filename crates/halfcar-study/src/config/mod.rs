@@ -6,9 +6,11 @@ pub mod error;
 pub mod expand;
 mod history;
 pub mod node;
+pub(crate) mod objective;
 mod profile;
 pub(crate) mod road;
 mod suggest;
+pub mod weights;
 pub mod yaml;
 
 pub use history::{
@@ -33,11 +35,12 @@ use crate::config::error::ConfigError;
 use crate::config::expand::{find_axes, substitute, Axis};
 use crate::config::node::{Node, Value};
 use crate::config::profile::Profiles;
+use crate::config::weights::Weights;
 use crate::fingerprint::Fnv1a;
 use halfcar_core::road::describe::RoadDescription;
 
 /// The top-level keys a configuration may have.
-pub const TOP_LEVEL_KEYS: [&str; 8] = [
+pub const TOP_LEVEL_KEYS: [&str; 9] = [
     "vehicle",
     "model",
     "road",
@@ -46,11 +49,12 @@ pub const TOP_LEVEL_KEYS: [&str; 8] = [
     "metrics",
     "output",
     "frf",
+    "weights",
 ];
 
 /// The top-level groups that say how to study the cases, not what they are: never swept, and
 /// not part of a case.
-const SETTINGS_KEYS: [&str; 2] = ["output", "frf"];
+const SETTINGS_KEYS: [&str; 3] = ["output", "frf", "weights"];
 
 /// Where and what to write (`output:`); not sweepable.
 #[derive(Clone, Debug, PartialEq, Deserialize, serde::Serialize)]
@@ -68,6 +72,9 @@ pub struct Output {
     /// Refine each optimum between the grid's neighbours by Brent's method (a few more
     /// simulations per scenario) and report it in `optimum.csv`.
     pub refine_optimum: bool,
+    /// The `results.csv` column the optima, the refinement, the position means and the figures
+    /// minimise.
+    pub objective: String,
 }
 
 impl Default for Output {
@@ -78,6 +85,7 @@ impl Default for Output {
             history_every_s: 0.0,
             figures: true,
             refine_optimum: true,
+            objective: objective::DEFAULT_OBJECTIVE.to_owned(),
         }
     }
 }
@@ -105,6 +113,8 @@ pub struct Study {
     first: Case,
     /// Whether any case asks for the ISO 2631-1 metrics.
     comfort: bool,
+    /// How much each value of a swept key counts in the position means (`weights:`).
+    weights: Weights,
     /// Its roads described, on first use (by [`crate::roads::descriptions`]), shared by clones.
     pub(crate) road_descriptions: Arc<OnceLock<Vec<RoadDescription>>>,
 }
@@ -173,6 +183,11 @@ impl Study {
     /// Case 0 (the only one of a study that sweeps nothing).
     pub fn first_case(&self) -> &Case {
         &self.first
+    }
+
+    /// How much each value of a swept key counts in the position means (`weights:`).
+    pub fn weights(&self) -> &Weights {
+        &self.weights
     }
 
     /// Whether any case asks for the ISO 2631-1 metrics (`metrics.iso2631`).
@@ -313,6 +328,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         output_location("time_history"),
         output_location("history_every_s"),
     ];
+    let objective_location = output_location("objective");
     let output: Output = match root.get("output") {
         None => Output::default(),
         Some(node) => parse_settings(node, "output")?,
@@ -323,6 +339,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     };
     frf.validate().map_err(|e| core_error(&root, e))?;
     let axes = find_axes(&root, &SETTINGS_KEYS)?;
+    let weights = weights::parse(root.get("weights"), &axes)?;
     let grid = Grid::new(axes.iter().map(|a| a.values.len()).collect());
     let mut document = root;
     for key in SETTINGS_KEYS {
@@ -338,6 +355,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         profiles: Profiles::new(base),
         first: Case::default(),
         comfort: false,
+        weights,
         road_descriptions: Arc::default(),
     };
     // Every case is built and validated now, so that a bad one is reported before anything runs —
@@ -361,6 +379,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     }
     study.comfort = comfort.into_inner();
     history::check(&study, history_locations)?;
+    objective::check(&study, objective_location)?;
     Ok(study)
 }
 

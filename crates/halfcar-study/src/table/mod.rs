@@ -18,7 +18,7 @@ pub use history::{
 };
 pub use modes::{modes, MODE_COLUMNS};
 pub use optimum::optimum;
-pub use position_mean::position_mean;
+pub use position_mean::{averaged_axes, position_mean};
 pub use results::{result_row, results_columns, COMFORT_COLUMNS, IRI_COLUMN, METRIC_COLUMNS};
 
 use crate::config::node::Value;

@@ -4,13 +4,15 @@ use halfcar_core::grid::argmin;
 
 use crate::config::Study;
 use crate::keys::POSITION_KEY;
+use crate::objective::optimum_value_columns;
 use crate::refine::Refined;
 use crate::table::{axis_cell, seat_offset_cell, seat_offset_column, Cell, Table};
 
 /// `optimum.csv` when the battery position is swept: for every combination of the other swept keys
-/// (in sweep order), the position with the lowest seat-acceleration RMS. Failed cases never win;
+/// (in sweep order), the position with the lowest objective (`output.objective`, named in the last
+/// column `objective`; the seat-acceleration RMS by default). Failed cases never win;
 /// `failed_cases` counts them.
-/// `rms` holds one value per case, `None` where the case failed; `refined`, when given, the
+/// `rms` holds each case's objective, `None` where the case failed; `refined`, when given, the
 /// continuous optimum of each line (`battery_opt_refined_m`, `seat_acc_rms_refined_m_s2`).
 pub fn optimum(
     study: &Study,
@@ -23,14 +25,16 @@ pub fn optimum(
         .iter()
         .map(|&a| study.axes()[a].key.clone())
         .collect();
-    columns.extend(["battery_opt_m", "seat_acc_rms_min_m_s2", "failed_cases"].map(String::from));
+    let (at_min, at_refined) = optimum_value_columns(&study.output.objective);
+    columns.extend(["battery_opt_m".into(), at_min, "failed_cases".into()]);
     if refined.is_some() {
-        columns.extend(["battery_opt_refined_m", "seat_acc_rms_refined_m_s2"].map(String::from));
+        columns.extend(["battery_opt_refined_m".into(), at_refined]);
     }
     let with_seat = seat_offset_column(study);
     if with_seat {
         columns.push("seat_offset".into());
     }
+    columns.push("objective".into());
     let rows = study
         .grid()
         .lines_along(position)
@@ -62,6 +66,7 @@ pub fn optimum(
             if with_seat {
                 row.push(seat_offset_cell(study));
             }
+            row.push(Cell::Text(study.output.objective.clone()));
             row
         })
         .collect();

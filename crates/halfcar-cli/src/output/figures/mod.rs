@@ -17,7 +17,7 @@ use std::path::{Path, PathBuf};
 use halfcar_core::History;
 use halfcar_study::keys::POSITION_KEY;
 use halfcar_study::summary::Summary;
-use halfcar_study::table::Cell;
+use halfcar_study::table::{averaged_axes, Cell};
 use halfcar_study::Study;
 
 /// The sinusoid's keys, for the figures of a wavelength sweep.
@@ -45,7 +45,19 @@ pub fn draw(
     keep(position::rms_vs_position(&path, study, rms)?, path);
     if let Some(mean) = &summary.position_mean {
         let path = dir.join("position_mean.svg");
-        keep(position::position_mean(&path, mean)?, path);
+        let averaged: Vec<String> = averaged_axes(study)
+            .into_iter()
+            .map(|a| style::key_name(&study.axes()[a].key))
+            .collect();
+        let over = if study.weights().any() {
+            format!("weighted over {}", averaged.join(" and "))
+        } else {
+            format!("averaged over {}", averaged.join(" and "))
+        };
+        keep(
+            position::position_mean(&path, mean, &summary.objective, &over)?,
+            path,
+        );
     }
     if let Some(optimum) = &summary.optimum {
         let range = swept_positions(study);

@@ -15,7 +15,7 @@ use halfcar_study::Study;
 use crate::output::figures::panels::{
     self, plot_error, Figure, Mark, MarkKind, Panel, Series, SharedY,
 };
-use crate::output::figures::style::{key_axis, key_value};
+use crate::output::figures::style::{key_axis, key_value, metric_words};
 use crate::output::figures::{numeric, swept_positions, AMPLITUDE_KEY, MAX_PANELS, WAVELENGTH_KEY};
 use crate::output::write;
 
@@ -100,8 +100,17 @@ pub fn optimum(path: &Path, optimum: &Table, positions: Vec<f64>) -> io::Result<
     } else {
         "of the grid"
     };
+    let by = column("objective")
+        .and_then(|c| {
+            optimum
+                .rows
+                .first()
+                .map(|row| metric_words(&row[c].to_text()))
+        })
+        .map(|words| format!(" by {words}"))
+        .unwrap_or_default();
     let figure = Figure {
-        title: format!("Best battery position ({what})"),
+        title: format!("Best battery position{by} ({what})"),
         x: key_axis(&optimum.columns[x]),
         y: "best battery position from the rear axle (m)".into(),
         log_x,

@@ -1,4 +1,4 @@
-//! `rms_vs_position.svg` (each case's seat RMS against battery position, a curve per speed, a
+//! `rms_vs_position.svg` (each case's objective, the seat RMS by default, against battery position, a curve per speed, a
 //! panel per combination of the other swept keys) and `position_mean.svg` (the RMS averaged over
 //! the speeds: the study's headline answer), each curve's least value marked.
 
@@ -6,11 +6,12 @@ use std::io;
 use std::path::Path;
 
 use halfcar_study::keys::{POSITION_KEY, SPEED_KEY};
+use halfcar_study::objective::mean_column;
 use halfcar_study::table::Table;
 use halfcar_study::Study;
 
 use crate::output::figures::panels::{self, Figure, Panel, Series, SharedY};
-use crate::output::figures::style::{key_name, key_value};
+use crate::output::figures::style::{key_name, key_value, metric_axis, metric_title};
 use crate::output::figures::{axis_value, numeric, MAX_PANELS};
 
 /// The x axis of both figures.
@@ -126,13 +127,15 @@ pub fn rms_vs_position(path: &Path, study: &Study, rms: &[Option<f64>]) -> io::R
         .last()
         .map_or(1, |&a| study.axes()[a].values.len());
     let columns = columns(panel_axes.len(), last, panels.len());
+    let objective = &study.output.objective;
     let figure = Figure {
         title: format!(
-            "Seat acceleration RMS against battery position{}",
+            "{} against battery position{}",
+            metric_title(objective),
             title_suffix(panels.len(), columns)
         ),
         x: POSITION_AXIS.into(),
-        y: "seat acceleration RMS (m/s²)".into(),
+        y: metric_axis(objective),
         log_x: false,
         dots: true,
         columns,
@@ -144,9 +147,9 @@ pub fn rms_vs_position(path: &Path, study: &Study, rms: &[Option<f64>]) -> io::R
 
 /// `position_mean.csv` drawn: the mean RMS over the speeds against battery position, a curve per
 /// value of the last other key (a road, say) when it has few, a panel per combination of the rest.
-pub fn position_mean(path: &Path, mean: &Table) -> io::Result<bool> {
+pub fn position_mean(path: &Path, mean: &Table, objective: &str, over: &str) -> io::Result<bool> {
     let column = |name: &str| mean.columns.iter().position(|c| c == name);
-    let (Some(position), Some(value)) = (column(POSITION_KEY), column("seat_acc_rms_mean_m_s2"))
+    let (Some(position), Some(value)) = (column(POSITION_KEY), column(&mean_column(objective)))
     else {
         return Ok(false);
     };
@@ -191,17 +194,18 @@ pub fn position_mean(path: &Path, mean: &Table) -> io::Result<bool> {
     };
     let last = panel_keys.last().map_or(1, |&c| distinct(c));
     let columns = columns(panel_keys.len(), last, panels.len());
-    let over = match curve {
+    let curves = match curve {
         Some(c) if panels.len() == 1 => format!(", a curve per {}", key_name(&mean.columns[c])),
         _ => String::new(),
     };
     let figure = Figure {
         title: format!(
-            "Seat acceleration RMS averaged over the speeds{over}{}",
+            "{} {over}{curves}{}",
+            metric_title(objective),
             title_suffix(panels.len(), columns)
         ),
         x: POSITION_AXIS.into(),
-        y: "mean seat acceleration RMS (m/s²)".into(),
+        y: format!("mean {}", metric_axis(objective)),
         log_x: false,
         dots: true,
         columns,

@@ -71,6 +71,84 @@ pub fn key_axis(key: &str) -> String {
     }
 }
 
+/// The words and unit of a `results.csv` metric a figure draws (`output.objective`).
+const METRIC_WORDS: [(&str, &str, &str); 15] = [
+    ("seat_acc_rms_m_s2", "seat acceleration RMS", "m/s²"),
+    ("seat_acc_peak_m_s2", "seat acceleration peak", "m/s²"),
+    (
+        "body_pitch_acc_rms_rad_s2",
+        "body pitch acceleration RMS",
+        "rad/s²",
+    ),
+    (
+        "front_suspension_travel_max_m",
+        "front suspension travel, largest",
+        "m",
+    ),
+    (
+        "rear_suspension_travel_max_m",
+        "rear suspension travel, largest",
+        "m",
+    ),
+    (
+        "front_suspension_travel_rms_m",
+        "front suspension travel RMS",
+        "m",
+    ),
+    (
+        "rear_suspension_travel_rms_m",
+        "rear suspension travel RMS",
+        "m",
+    ),
+    (
+        "front_tire_load_rms_ratio",
+        "front dynamic tyre load RMS over static",
+        "",
+    ),
+    (
+        "rear_tire_load_rms_ratio",
+        "rear dynamic tyre load RMS over static",
+        "",
+    ),
+    ("front_tire_lift_off_s", "front tyre lift-off time", "s"),
+    ("rear_tire_lift_off_s", "rear tyre lift-off time", "s"),
+    (
+        "seat_acc_wk_rms_m_s2",
+        "Wk-weighted seat acceleration RMS",
+        "m/s²",
+    ),
+    ("seat_vdv_m_s1_75", "seat vibration dose value", "m/s^1.75"),
+    ("seat_mtvv_m_s2", "seat MTVV", "m/s²"),
+    ("seat_crest_factor", "seat crest factor", ""),
+];
+
+/// A metric column in words, with its unit when it has one: "seat acceleration RMS (m/s²)".
+pub fn metric_axis(column: &str) -> String {
+    match METRIC_WORDS.iter().find(|(c, _, _)| *c == column) {
+        Some((_, words, "")) => (*words).to_owned(),
+        Some((_, words, unit)) => format!("{words} ({unit})"),
+        None => column.replace('_', " "),
+    }
+}
+
+/// A metric column's words alone: "seat acceleration RMS".
+pub fn metric_words(column: &str) -> String {
+    METRIC_WORDS
+        .iter()
+        .find(|(c, _, _)| *c == column)
+        .map_or_else(|| column.replace('_', " "), |(_, w, _)| (*w).to_owned())
+}
+
+/// A metric column's words, capitalised for a title: "Seat acceleration RMS".
+pub fn metric_title(column: &str) -> String {
+    let words = metric_words(column);
+    let mut chars = words.chars();
+    chars
+        .next()
+        .map(|first| first.to_uppercase().chain(chars).collect())
+        .unwrap_or_default()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -91,5 +169,17 @@ mod tests {
             "seat offset = signed"
         );
         assert_eq!(key_axis("road.wavelength_m"), "wavelength (m)");
+        assert_eq!(
+            metric_axis("seat_acc_wk_rms_m_s2"),
+            "Wk-weighted seat acceleration RMS (m/s²)"
+        );
+        assert_eq!(
+            metric_axis("front_tire_load_rms_ratio"),
+            "front dynamic tyre load RMS over static"
+        );
+        assert_eq!(
+            metric_title("body_pitch_acc_rms_rad_s2"),
+            "Body pitch acceleration RMS"
+        );
     }
 }

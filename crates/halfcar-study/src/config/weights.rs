@@ -1,0 +1,135 @@
+//! `weights: { <swept key>: [w1, w2, …] }`: how much each value of a swept key counts in
+//! `position_mean.csv` — a duty cycle's mix of roads or speeds. A key without weights counts each
+//! of its values alike; a weighted key is averaged over like the speed.
+
+use crate::config::error::ConfigError;
+use crate::config::expand::Axis;
+use crate::config::node::{Node, Value};
+use crate::keys::POSITION_KEY;
+
+/// The weights of a study, by axis: `None` for an axis without.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Weights {
+    by_axis: Vec<Option<Vec<f64>>>,
+}
+
+impl Weights {
+    /// The weights of axis `a`'s values (as given; a mean divides by their sum), if it has some.
+    pub fn of(&self, a: usize) -> Option<&[f64]> {
+        self.by_axis.get(a)?.as_deref()
+    }
+
+    /// Whether any axis has weights.
+    pub fn any(&self) -> bool {
+        self.by_axis.iter().any(Option::is_some)
+    }
+}
+
+/// Reads `weights:` (absent: none) against the study's `axes`: each key a swept key other than the
+/// battery position (`road` names a road list), one finite weight ≥ 0 per value, not all zero.
+pub(crate) fn parse(node: Option<&Node>, axes: &[Axis]) -> Result<Weights, ConfigError> {
+    let mut weights = Weights {
+        by_axis: vec![None; axes.len()],
+    };
+    let Some(node) = node else {
+        return Ok(weights);
+    };
+    let Value::Map(entries) = &node.value else {
+        return Err(ConfigError::new(
+            "weights",
+            node.location,
+            format!(
+                "weights are a mapping of swept keys to lists, `weights: {{speed_kmh: [1, 2]}}`, not {}",
+                node.kind()
+            ),
+        ));
+    };
+    let swept: Vec<&str> = axes
+        .iter()
+        .map(|a| a.key.as_str())
+        .filter(|k| *k != POSITION_KEY)
+        .collect();
+    for (key, value) in entries {
+        let name = format!("weights.{}", key.name);
+        // A road list is swept by its roads' names.
+        let wanted = if key.name == "road" {
+            "road.name"
+        } else {
+            key.name.as_str()
+        };
+        let Some(a) = axes.iter().position(|axis| axis.key == wanted) else {
+            return Err(ConfigError::new(
+                name,
+                key.location,
+                format!(
+                    "`{}` is not a swept key; weights belong to one of {}",
+                    key.name,
+                    if swept.is_empty() {
+                        "the swept keys (there are none)".to_string()
+                    } else {
+                        swept.join(", ")
+                    }
+                ),
+            ));
+        };
+        if wanted == POSITION_KEY {
+            return Err(ConfigError::new(
+                name,
+                key.location,
+                "the battery position is what the study chooses, not part of the duty cycle: give weights to the roads, speeds or other keys averaged over",
+            ));
+        }
+        let count = axes[a].values.len();
+        let Value::Seq(items) = &value.value else {
+            return Err(ConfigError::new(
+                name,
+                value.location,
+                format!(
+                    "give a list of {count} weights, one per value of `{}`, not {}",
+                    key.name,
+                    value.kind()
+                ),
+            ));
+        };
+        if items.len() != count {
+            return Err(ConfigError::new(
+                name,
+                value.location,
+                format!(
+                    "{} weights for the {count} values of `{}`: give one per value, in their order",
+                    items.len(),
+                    key.name
+                ),
+            ));
+        }
+        let mut list = Vec::with_capacity(count);
+        for item in items {
+            let w = match item.value {
+                Value::Int(i) => i as f64,
+                Value::Float(f) => f,
+                _ => f64::NAN,
+            };
+            if !(w.is_finite() && w >= 0.0) {
+                let given = match item.value {
+                    Value::Int(_) | Value::Float(_) => w.to_string(),
+                    _ => item.kind().to_string(),
+                };
+                return Err(ConfigError::new(
+                    name,
+                    item.location,
+                    format!("a weight is a number of 0 or more, not {given}"),
+                ));
+            }
+            list.push(w);
+        }
+        if list.iter().sum::<f64>() <= 0.0 {
+            return Err(ConfigError::new(
+                name,
+                value.location,
+                "the weights are all zero: at least one value must count",
+            ));
+        }
+        weights.by_axis[a] = Some(list);
+    }
+    Ok(weights)
+}
