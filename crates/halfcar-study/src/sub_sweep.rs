@@ -19,7 +19,7 @@ impl SubSweep {
     /// The axes of `study` whose key `depends` on, in axis order.
     pub fn of(study: &Study, depends: impl Fn(&str) -> bool) -> Self {
         let axes: Vec<usize> = (0..study.axes().len())
-            .filter(|&a| depends(&study.axes()[a].key))
+            .filter(|&a| study.axes()[a].members().any(|m| depends(&m.key)))
             .collect();
         let grid = Grid::new(axes.iter().map(|&a| study.axes()[a].values.len()).collect());
         Self { axes, grid }
@@ -52,14 +52,15 @@ impl SubSweep {
             .ravel(&self.axes.iter().map(|&a| index[a]).collect::<Vec<_>>())
     }
 
-    /// The kept keys and their labels in combination `r`.
+    /// The kept keys (with those zipped with them) and their labels in combination `r`.
     pub fn labels(&self, study: &Study, r: usize) -> Vec<(String, String)> {
         self.axes
             .iter()
             .zip(self.grid.unravel(r))
-            .map(|(&a, i)| {
-                let axis = &study.axes()[a];
-                (axis.key.clone(), axis.labels[i].clone())
+            .flat_map(|(&a, i)| {
+                study.axes()[a]
+                    .members()
+                    .map(move |m| (m.key.clone(), m.labels[i].clone()))
             })
             .collect()
     }

@@ -12,7 +12,10 @@ pub fn check(config: &Path) -> Result<u8, CommandError> {
     let shape: Vec<String> = study
         .axes()
         .iter()
-        .map(|a| format!("{} ({})", a.key, a.values.len()))
+        .map(|a| {
+            let keys: Vec<&str> = a.members().map(|m| m.key.as_str()).collect();
+            format!("{} ({})", keys.join(" + "), a.values.len())
+        })
         .collect();
     println!(
         "{}: ok, {} case{}{}",

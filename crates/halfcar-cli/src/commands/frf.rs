@@ -98,7 +98,12 @@ pub fn frf(config: &Path, out: Option<PathBuf>, quiet: bool) -> Result<u8, Comma
         eprintln!(
             "halfcar: case {} ({}) has no frequency response: {}",
             f.case,
-            study.labels(f.case).join(", "),
+            study
+                .keyed_labels(f.case)
+                .iter()
+                .map(|(key, label)| format!("{key} = {label}"))
+                .collect::<Vec<_>>()
+                .join(", "),
             f.reason
         );
     }

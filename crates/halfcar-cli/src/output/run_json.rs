@@ -24,7 +24,7 @@ pub fn describe(study: &Study, report: &Report) -> Value {
         "config": study.source_name,
         "seat_offset": seat_offset,
         "solver": resolved.get("solver").cloned().unwrap_or_default(),
-        "sweep": study.axes().iter().map(|a| json!({ "key": a.key, "values": a.labels })).collect::<Vec<_>>(),
+        "sweep": sweep_json(study),
         "case_count": study.case_count(),
         "failed_count": report.failed(),
         "threads": report.threads,
@@ -35,16 +35,33 @@ pub fn describe(study: &Study, report: &Report) -> Value {
     })
 }
 
+/// Every swept key with its values, in column order; a key zipped with another names it
+/// (`zip_with`).
+fn sweep_json(study: &Study) -> Vec<Value> {
+    study
+        .axes()
+        .iter()
+        .flat_map(|axis| {
+            axis.members().map(move |m| {
+                if m.key == axis.key {
+                    json!({ "key": m.key, "values": m.labels })
+                } else {
+                    json!({ "key": m.key, "values": m.labels, "zip_with": axis.key })
+                }
+            })
+        })
+        .collect()
+}
+
 /// One line per failed case: its index, its swept values, status and reason.
 fn failures_json(study: &Study, failures: &[CaseFailure]) -> Vec<Value> {
     failures
         .iter()
         .map(|f| {
             let labels: serde_json::Map<String, Value> = study
-                .axes()
-                .iter()
-                .zip(study.labels(f.case))
-                .map(|(a, l)| (a.key.clone(), json!(l)))
+                .keyed_labels(f.case)
+                .into_iter()
+                .map(|(key, label)| (key.to_owned(), json!(label)))
                 .collect();
             json!({ "case": f.case, "values": labels, "status": f.status.as_str(), "reason": f.reason })
         })
@@ -59,7 +76,7 @@ pub fn describe_frf(study: &Study, failures: &[CaseFailure], wall_time: Duration
         "version": env!("CARGO_PKG_VERSION"),
         "config": study.source_name,
         "frf": study.frf,
-        "sweep": study.axes().iter().map(|a| json!({ "key": a.key, "values": a.labels })).collect::<Vec<_>>(),
+        "sweep": sweep_json(study),
         "case_count": study.case_count(),
         "failed_count": failures.len(),
         "wall_time_s": wall_time.as_secs_f64(),

@@ -2,7 +2,8 @@
 //!
 //! Any scalar leaf may be a list `[a, b, c]` or, if numeric, an inclusive range
 //! `{ from: a, to: b, step: s }`; `road` may be a list of road objects, each with a `name`. The run is
-//! the Cartesian product of all of them, keys in file order, the last key varying fastest.
+//! the Cartesian product of all of them, keys in file order, the last key varying fastest — except
+//! that keys named together in `zip:` ([`crate::config::zip`]) form one axis.
 
 use crate::config::error::ConfigError;
 use crate::config::node::{Key, Node, Value};
@@ -21,6 +22,21 @@ pub struct Axis {
     pub values: Vec<Node>,
     /// The values as they read in a results table.
     pub labels: Vec<String>,
+    /// The keys swept together with this one (`zip:`), each with as many values, in the zip's
+    /// order; their columns follow this axis' own.
+    pub linked: Vec<Axis>,
+}
+
+impl Axis {
+    /// This axis' own key and those zipped with it: one column each.
+    pub fn members(&self) -> impl Iterator<Item = &Axis> {
+        std::iter::once(self).chain(&self.linked)
+    }
+
+    /// Whether this axis sets the key `key` (its own or one zipped with it).
+    pub fn sets(&self, key: &str) -> bool {
+        self.members().any(|m| m.key == key)
+    }
 }
 
 /// Finds every swept key of `root` (a mapping), in file order, skipping the keys in `skip`.
@@ -34,8 +50,13 @@ pub fn find_axes(root: &Node, skip: &[&str]) -> Result<Vec<Axis>, ConfigError> {
             }
         }
     }
+    Ok(axes)
+}
+
+/// Refuses a sweep of more than [`MAX_CASES`] cases, naming each axis' length; `root` locates it.
+pub fn limit_cases(root: &Node, axes: &[Axis]) -> Result<(), ConfigError> {
     let mut total: usize = 1;
-    for axis in &axes {
+    for axis in axes {
         total = total.saturating_mul(axis.values.len());
     }
     if total > MAX_CASES {
@@ -53,7 +74,7 @@ pub fn find_axes(root: &Node, skip: &[&str]) -> Result<Vec<Axis>, ConfigError> {
             ),
         ));
     }
-    Ok(axes)
+    Ok(())
 }
 
 fn walk(
@@ -93,6 +114,7 @@ fn walk(
                     path: path.clone(),
                     labels: items.iter().map(Node::label).collect(),
                     values: items.clone(),
+                    linked: Vec::new(),
                 });
             }
         }
@@ -103,6 +125,7 @@ fn walk(
                 path: path.clone(),
                 labels: values.iter().map(Node::label).collect(),
                 values,
+                linked: Vec::new(),
             });
         }
         Value::Map(entries) => {
@@ -170,6 +193,7 @@ fn road_axis(items: &[Node]) -> Result<Axis, ConfigError> {
         path: vec!["road".into()],
         values: items.to_vec(),
         labels,
+        linked: Vec::new(),
     })
 }
 
@@ -314,8 +338,10 @@ fn range_values(
 pub fn substitute(root: &Node, axes: &[Axis], index: &[usize]) -> Node {
     let mut out = root.clone();
     for (axis, &i) in axes.iter().zip(index) {
-        if let Some(slot) = slot_mut(&mut out, &axis.path) {
-            *slot = axis.values[i].clone();
+        for member in axis.members() {
+            if let Some(slot) = slot_mut(&mut out, &member.path) {
+                *slot = member.values[i].clone();
+            }
         }
     }
     out

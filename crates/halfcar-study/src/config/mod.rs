@@ -12,6 +12,7 @@ pub(crate) mod road;
 mod suggest;
 pub mod weights;
 pub mod yaml;
+mod zip;
 
 pub use history::{
     history_rows_bound, thinned_rows_bound, MAX_HISTORY_ROWS, MAX_SWEEP_HISTORY_ROWS,
@@ -32,7 +33,7 @@ use serde::Deserialize;
 use crate::config::case::deserialize_case;
 use crate::config::deserialize::{core_error, deserialize_at, unknown_key};
 use crate::config::error::ConfigError;
-use crate::config::expand::{find_axes, substitute, Axis};
+use crate::config::expand::{find_axes, limit_cases, substitute, Axis};
 use crate::config::node::{Node, Value};
 use crate::config::profile::Profiles;
 use crate::config::weights::Weights;
@@ -40,7 +41,7 @@ use crate::fingerprint::Fnv1a;
 use halfcar_core::road::describe::RoadDescription;
 
 /// The top-level keys a configuration may have.
-pub const TOP_LEVEL_KEYS: [&str; 9] = [
+pub const TOP_LEVEL_KEYS: [&str; 10] = [
     "vehicle",
     "model",
     "road",
@@ -50,11 +51,12 @@ pub const TOP_LEVEL_KEYS: [&str; 9] = [
     "output",
     "frf",
     "weights",
+    "zip",
 ];
 
 /// The top-level groups that say how to study the cases, not what they are: never swept, and
 /// not part of a case.
-const SETTINGS_KEYS: [&str; 3] = ["output", "frf", "weights"];
+const SETTINGS_KEYS: [&str; 4] = ["output", "frf", "weights", "zip"];
 
 /// Where and what to write (`output:`); not sweepable.
 #[derive(Clone, Debug, PartialEq, Deserialize, serde::Serialize)]
@@ -206,10 +208,9 @@ impl Study {
         case.map_err(|mut e| {
             if !self.axes.is_empty() {
                 let which: Vec<String> = self
-                    .axes
-                    .iter()
-                    .zip(&index)
-                    .map(|(a, &i)| format!("{} = {}", a.key, a.labels[i]))
+                    .keyed_labels(flat)
+                    .into_iter()
+                    .map(|(key, label)| format!("{key} = {label}"))
                     .collect();
                 e.message = format!(
                     "{} (in case {} of {}: {})",
@@ -246,9 +247,24 @@ impl Study {
             .collect()
     }
 
-    /// The index of the axis with column name `key`, if that key is swept.
+    /// Every swept key of case `flat` with its label, in column order (a zipped key after the
+    /// key it runs with).
+    pub fn keyed_labels(&self, flat: usize) -> Vec<(&str, &str)> {
+        self.grid
+            .unravel(flat)
+            .iter()
+            .zip(&self.axes)
+            .flat_map(|(&i, axis)| {
+                axis.members()
+                    .map(move |m| (m.key.as_str(), m.labels[i].as_str()))
+            })
+            .collect()
+    }
+
+    /// The index of the axis that sets `key` (its own key or one zipped with it), if that key is
+    /// swept.
     pub fn axis(&self, key: &str) -> Option<usize> {
-        self.axes.iter().position(|a| a.key == key)
+        self.axes.iter().position(|a| a.sets(key))
     }
 
     /// A fingerprint of everything that determines the results: the resolved configuration and the
@@ -257,6 +273,12 @@ impl Study {
     pub fn fingerprint(&self) -> String {
         let mut hash = Fnv1a::default();
         hash.bytes(self.resolved().to_string().as_bytes());
+        // Which keys run together changes the cases, not the lists: `zip` joins the fingerprint
+        // (only when used, so that the fingerprints of earlier runs stand).
+        for axis in self.axes.iter().filter(|a| !a.linked.is_empty()) {
+            let keys: Vec<&str> = axis.members().map(|m| m.key.as_str()).collect();
+            hash.bytes(format!("zip {}", keys.join(" ")).as_bytes());
+        }
         self.profiles.feed(&mut hash);
         format!("{:016x}-{}", hash.finish(), self.case_count())
     }
@@ -270,13 +292,17 @@ impl Study {
                 .map(|i| {
                     let mut index = vec![0; self.axes.len()];
                     index[a] = i;
-                    let case = serde_json::to_value(self.case(self.grid.ravel(&index)))
-                        .unwrap_or_default();
-                    json_at(&case, &axis.path).cloned().unwrap_or_default()
+                    serde_json::to_value(self.case(self.grid.ravel(&index))).unwrap_or_default()
                 })
                 .collect();
-            if let Some(slot) = json_at_mut(&mut resolved, &axis.path) {
-                *slot = serde_json::Value::Array(values);
+            for member in axis.members() {
+                let column = values
+                    .iter()
+                    .map(|case| json_at(case, &member.path).cloned().unwrap_or_default())
+                    .collect();
+                if let Some(slot) = json_at_mut(&mut resolved, &member.path) {
+                    *slot = serde_json::Value::Array(column);
+                }
             }
         }
         if let serde_json::Value::Object(map) = &mut resolved {
@@ -338,7 +364,8 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         Some(node) => parse_settings(node, "frf")?,
     };
     frf.validate().map_err(|e| core_error(&root, e))?;
-    let axes = find_axes(&root, &SETTINGS_KEYS)?;
+    let axes = zip::join(root.get("zip"), find_axes(&root, &SETTINGS_KEYS)?)?;
+    limit_cases(&root, &axes)?;
     let weights = weights::parse(root.get("weights"), &axes)?;
     let grid = Grid::new(axes.iter().map(|a| a.values.len()).collect());
     let mut document = root;

@@ -46,6 +46,7 @@ pub(crate) fn parse(node: Option<&Node>, axes: &[Axis]) -> Result<Weights, Confi
     };
     let swept: Vec<&str> = axes
         .iter()
+        .flat_map(Axis::members)
         .map(|a| a.key.as_str())
         .filter(|k| *k != POSITION_KEY)
         .collect();
@@ -57,7 +58,7 @@ pub(crate) fn parse(node: Option<&Node>, axes: &[Axis]) -> Result<Weights, Confi
         } else {
             key.name.as_str()
         };
-        let Some(a) = axes.iter().position(|axis| axis.key == wanted) else {
+        let Some(a) = axes.iter().position(|axis| axis.sets(wanted)) else {
             return Err(ConfigError::new(
                 name,
                 key.location,
@@ -77,6 +78,17 @@ pub(crate) fn parse(node: Option<&Node>, axes: &[Axis]) -> Result<Weights, Confi
                 name,
                 key.location,
                 "the battery position is what the study chooses, not part of the duty cycle: give weights to the roads, speeds or other keys averaged over",
+            ));
+        }
+        if weights.by_axis[a].is_some() {
+            return Err(ConfigError::new(
+                name,
+                key.location,
+                format!(
+                    "`{}` runs together with {} (`zip`), which already has weights: weight the zipped keys once",
+                    key.name,
+                    axes[a].members().map(|m| format!("`{}`", m.key)).filter(|k| *k != format!("`{wanted}`")).collect::<Vec<_>>().join(", ")
+                ),
             ));
         }
         let count = axes[a].values.len();

@@ -28,11 +28,7 @@ pub const EQUILIBRIUM_COLUMNS: [&str; 13] = [
 /// the road, speed and solver change no equilibrium); a vehicle without one has its `status`.
 pub fn equilibria(study: &Study) -> Table {
     let vehicles = SubSweep::of(study, is_vehicle_key);
-    let mut columns: Vec<String> = vehicles
-        .axes
-        .iter()
-        .map(|&a| study.axes()[a].key.clone())
-        .collect();
+    let mut columns = crate::table::axis_columns(study, vehicles.axes.iter().copied());
     columns.push("status".into());
     columns.extend(EQUILIBRIUM_COLUMNS.iter().map(|c| c.to_string()));
     let rows = (0..vehicles.len())

@@ -5,12 +5,12 @@ use rayon::prelude::*;
 
 use crate::config::Study;
 use crate::failure::CaseFailure;
-use crate::table::{axis_cell, Cell, Table};
+use crate::table::{axis_columns, case_axis_cells, Cell, Table};
 
 /// The columns of `frf.csv`: the swept keys, `frequency_hz`, then `<output>_gain` and
 /// `<output>_phase_deg` of every output.
 pub fn frf_columns(study: &Study) -> Vec<String> {
-    let mut columns: Vec<String> = study.axes().iter().map(|a| a.key.clone()).collect();
+    let mut columns = axis_columns(study, 0..study.axes().len());
     columns.push("frequency_hz".into());
     for (name, _) in FRF_OUTPUTS {
         columns.push(format!("{name}_gain"));
@@ -25,10 +25,7 @@ pub fn frf_block(study: &Study, flat: usize) -> Result<Vec<Vec<Cell>>, CaseFailu
     let frequencies = study.frf.frequencies();
     let response = frequency_response(&case, study.frf.input, &frequencies)
         .map_err(|e| CaseFailure::new(flat, &e))?;
-    let index = study.grid().unravel(flat);
-    let keys: Vec<Cell> = (0..study.axes().len())
-        .map(|a| axis_cell(study, a, index[a]))
-        .collect();
+    let keys = case_axis_cells(study, 0..study.axes().len(), flat);
     Ok(frequencies
         .iter()
         .zip(&response)

@@ -4,7 +4,7 @@ use halfcar_core::model::dof;
 use halfcar_core::simulate::Sample;
 
 use crate::config::Study;
-use crate::table::{axis_cell, Cell};
+use crate::table::{axis_columns, case_axis_cells, Cell};
 
 /// The road's columns of `history.csv`: the heights and rates under each tyre.
 pub const HISTORY_ROAD_COLUMNS: [&str; 4] = [
@@ -75,15 +75,14 @@ pub fn case_history_name(flat: usize, cases: usize) -> String {
 /// The columns of a sweep's `history/index.csv`: the history's `file`, then the swept keys.
 pub fn history_index_columns(study: &Study) -> Vec<String> {
     let mut columns = vec!["file".to_string()];
-    columns.extend(study.axes().iter().map(|a| a.key.clone()));
+    columns.extend(axis_columns(study, 0..study.axes().len()));
     columns
 }
 
 /// The row of `history/index.csv` of case `flat`, in the order of [`history_index_columns`].
 pub fn history_index_row(study: &Study, flat: usize) -> Vec<Cell> {
-    let index = study.grid().unravel(flat);
     let mut row = vec![Cell::Text(case_history_name(flat, study.case_count()))];
-    row.extend((0..study.axes().len()).map(|a| axis_cell(study, a, index[a])));
+    row.extend(case_axis_cells(study, 0..study.axes().len(), flat));
     row
 }
 

@@ -75,14 +75,42 @@ pub(crate) fn with_comfort(study: &Study) -> bool {
     study.has_comfort()
 }
 
-pub(crate) fn axis_cell(study: &Study, axis: usize, index: usize) -> Cell {
-    let node = &study.axes()[axis].values[index];
-    match &node.value {
-        Value::Int(i) => Cell::Integer(*i),
-        Value::Float(f) => Cell::Number(*f),
-        Value::Bool(b) => Cell::Bool(*b),
-        _ => Cell::Text(study.axes()[axis].labels[index].clone()),
-    }
+/// The cells of axis `axis` at its value `index`: its own key's, then those of the keys zipped
+/// with it, as [`axis_columns`] names them.
+pub(crate) fn axis_cells(
+    study: &Study,
+    axis: usize,
+    index: usize,
+) -> impl Iterator<Item = Cell> + '_ {
+    study.axes()[axis]
+        .members()
+        .map(move |member| match &member.values[index].value {
+            Value::Int(i) => Cell::Integer(*i),
+            Value::Float(f) => Cell::Number(*f),
+            Value::Bool(b) => Cell::Bool(*b),
+            _ => Cell::Text(member.labels[index].clone()),
+        })
+}
+
+/// The column names of `axes` (indices into the study's axes): each axis' key, then the keys
+/// zipped with it.
+pub(crate) fn axis_columns(study: &Study, axes: impl IntoIterator<Item = usize>) -> Vec<String> {
+    axes.into_iter()
+        .flat_map(|a| study.axes()[a].members().map(|m| m.key.clone()))
+        .collect()
+}
+
+/// The cells of every axis of case `flat` (indices into the study's axes), as
+/// [`axis_columns`] names them.
+pub(crate) fn case_axis_cells(
+    study: &Study,
+    axes: impl IntoIterator<Item = usize>,
+    flat: usize,
+) -> Vec<Cell> {
+    let index = study.grid().unravel(flat);
+    axes.into_iter()
+        .flat_map(|a| axis_cells(study, a, index[a]))
+        .collect()
 }
 
 /// The seat-offset column, present when the mode is not swept (every output says which was used).

@@ -18,11 +18,7 @@ pub const MODE_COLUMNS: [&str; 5] = [
 /// dominant coordinate; a vehicle without an equilibrium has one row with `status`.
 pub fn modes(study: &Study) -> Table {
     let vehicles = SubSweep::of(study, is_vehicle_key);
-    let mut columns: Vec<String> = vehicles
-        .axes
-        .iter()
-        .map(|&a| study.axes()[a].key.clone())
-        .collect();
+    let mut columns = crate::table::axis_columns(study, vehicles.axes.iter().copied());
     columns.extend(MODE_COLUMNS.iter().map(|c| c.to_string()));
     let mut rows = Vec::new();
     for r in 0..vehicles.len() {
@@ -56,10 +52,5 @@ pub fn modes(study: &Study) -> Table {
 /// The cells of vehicle `r`'s swept keys, as `results.csv` writes them.
 pub(crate) fn vehicle_cells(study: &Study, vehicles: &SubSweep, r: usize) -> Vec<Cell> {
     let flat = vehicles.case_of(study, r);
-    let index = study.grid().unravel(flat);
-    vehicles
-        .axes
-        .iter()
-        .map(|&a| crate::table::axis_cell(study, a, index[a]))
-        .collect()
+    crate::table::case_axis_cells(study, vehicles.axes.iter().copied(), flat)
 }

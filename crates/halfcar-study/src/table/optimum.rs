@@ -6,7 +6,9 @@ use crate::config::Study;
 use crate::keys::POSITION_KEY;
 use crate::objective::optimum_value_columns;
 use crate::refine::Refined;
-use crate::table::{axis_cell, seat_offset_cell, seat_offset_column, Cell, Table};
+use crate::table::{
+    axis_columns, case_axis_cells, seat_offset_cell, seat_offset_column, Cell, Table,
+};
 
 /// `optimum.csv` when the battery position is swept: for every combination of the other swept keys
 /// (in sweep order), the position with the lowest objective (`output.objective`, named in the last
@@ -21,10 +23,7 @@ pub fn optimum(
 ) -> Option<Table> {
     let position = study.axis(POSITION_KEY)?;
     let others: Vec<usize> = (0..study.axes().len()).filter(|&a| a != position).collect();
-    let mut columns: Vec<String> = others
-        .iter()
-        .map(|&a| study.axes()[a].key.clone())
-        .collect();
+    let mut columns = axis_columns(study, others.iter().copied());
     let (at_min, at_refined) = optimum_value_columns(&study.output.objective);
     columns.extend(["battery_opt_m".into(), at_min, "failed_cases".into()]);
     if refined.is_some() {
@@ -41,11 +40,7 @@ pub fn optimum(
         .iter()
         .enumerate()
         .map(|(k, line)| {
-            let index = study.grid().unravel(line[0]);
-            let mut row: Vec<Cell> = others
-                .iter()
-                .map(|&a| axis_cell(study, a, index[a]))
-                .collect();
+            let mut row = case_axis_cells(study, others.iter().copied(), line[0]);
             let values: Vec<Option<f64>> = line.iter().map(|&i| rms[i]).collect();
             match argmin(&values) {
                 Some((best, min)) => {

@@ -6,7 +6,7 @@ use halfcar_core::grid::{argmin, Grid};
 use crate::config::Study;
 use crate::keys::{POSITION_KEY, SPEED_KEY};
 use crate::objective::mean_column;
-use crate::table::{axis_cell, seat_offset_cell, seat_offset_column, Cell, Table};
+use crate::table::{axis_cells, axis_columns, seat_offset_cell, seat_offset_column, Cell, Table};
 
 /// The axes `position_mean.csv` averages over: the speed when it is swept, and every axis with
 /// weights; in axis order.
@@ -42,11 +42,7 @@ pub fn position_mean(study: &Study, rms: &[Option<f64>]) -> Option<Table> {
             .map(|&a| study.axes()[a].values.len())
             .collect(),
     );
-    let mut columns: Vec<String> = kept
-        .iter()
-        .filter(|&&a| a != position)
-        .map(|&a| study.axes()[a].key.clone())
-        .collect();
+    let mut columns = axis_columns(study, kept.iter().copied().filter(|&a| a != position));
     columns.extend([
         POSITION_KEY.into(),
         mean_column(&study.output.objective),
@@ -88,9 +84,9 @@ pub fn position_mean(study: &Study, rms: &[Option<f64>]) -> Option<Table> {
                 .iter()
                 .zip(&index)
                 .filter(|(&a, _)| a != position)
-                .map(|(&a, &i)| axis_cell(study, a, i))
+                .flat_map(|(&a, &i)| axis_cells(study, a, i))
                 .collect();
-            row.push(axis_cell(study, position, index[kept_position]));
+            row.extend(axis_cells(study, position, index[kept_position]));
             row.push(values[k].map_or(Cell::Empty, Cell::Number));
             row.push(Cell::Bool(best == Some(k)));
             if with_seat {

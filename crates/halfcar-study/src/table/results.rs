@@ -5,7 +5,9 @@ use halfcar_core::{Error as CoreError, Outcome};
 use crate::config::Study;
 use crate::keys::METHOD_KEY;
 use crate::roads::{descriptions, road_index, sweeps_roads};
-use crate::table::{axis_cell, seat_offset_cell, seat_offset_column, with_comfort, Cell};
+use crate::table::{
+    axis_columns, case_axis_cells, seat_offset_cell, seat_offset_column, with_comfort, Cell,
+};
 
 /// The metric columns of `results.csv`, after `status`.
 pub const METRIC_COLUMNS: [&str; 16] = [
@@ -43,7 +45,7 @@ pub const IRI_COLUMN: &str = "iri_m_km";
 /// The column names of `results.csv`: the swept keys, the road's IRI where roads are swept,
 /// `status`, the metrics, and the seat-offset mode and method when those are not swept.
 pub fn results_columns(study: &Study) -> Vec<String> {
-    let mut columns: Vec<String> = study.axes().iter().map(|a| a.key.clone()).collect();
+    let mut columns = axis_columns(study, 0..study.axes().len());
     if sweeps_roads(study) {
         columns.push(IRI_COLUMN.into());
     }
@@ -63,10 +65,7 @@ pub fn results_columns(study: &Study) -> Vec<String> {
 
 /// The `results.csv` row of case `flat`.
 pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreError>) -> Vec<Cell> {
-    let index = study.grid().unravel(flat);
-    let mut row: Vec<Cell> = (0..study.axes().len())
-        .map(|a| axis_cell(study, a, index[a]))
-        .collect();
+    let mut row = case_axis_cells(study, 0..study.axes().len(), flat);
     if sweeps_roads(study) {
         let road = &descriptions(study)[road_index(study, flat)];
         row.push(Cell::Number(road.iri_m_km));

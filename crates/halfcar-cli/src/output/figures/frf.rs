@@ -212,10 +212,9 @@ impl<'a> Curves<'a> {
 /// `battery position = 1.1 m, speed = 30 km/h`: the case's swept values under their keys' names.
 fn case_label(study: &Study, flat: usize) -> String {
     let parts: Vec<String> = study
-        .axes()
-        .iter()
-        .zip(study.labels(flat))
-        .map(|(axis, label)| key_value(&axis.key, label))
+        .keyed_labels(flat)
+        .into_iter()
+        .map(|(key, label)| key_value(key, label))
         .collect();
     if parts.is_empty() {
         study.source_name.clone()

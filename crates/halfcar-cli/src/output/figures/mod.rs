@@ -47,7 +47,7 @@ pub fn draw(
         let path = dir.join("position_mean.svg");
         let averaged: Vec<String> = averaged_axes(study)
             .into_iter()
-            .map(|a| style::key_name(&study.axes()[a].key))
+            .map(|a| style::axis_name(&study.axes()[a]))
             .collect();
         let over = if study.weights().any() {
             format!("weighted over {}", averaged.join(" and "))

@@ -11,7 +11,7 @@ use halfcar_study::table::Table;
 use halfcar_study::Study;
 
 use crate::output::figures::panels::{self, Figure, Panel, Series, SharedY};
-use crate::output::figures::style::{key_name, key_value, metric_axis, metric_title};
+use crate::output::figures::style::{axis_label, key_name, key_value, metric_axis, metric_title};
 use crate::output::figures::{axis_value, numeric, MAX_PANELS};
 
 /// The x axis of both figures.
@@ -106,7 +106,7 @@ pub fn rms_vs_position(path: &Path, study: &Study, rms: &[Option<f64>]) -> io::R
         let (Some(x), Some(y)) = (axis_value(study, position, index[position]), rms) else {
             continue;
         };
-        let label = |a: usize| key_value(&study.axes()[a].key, &study.axes()[a].labels[index[a]]);
+        let label = |a: usize| axis_label(&study.axes()[a], index[a]);
         let key = panel_axes
             .iter()
             .map(|&a| study.axes()[a].labels[index[a]].clone())

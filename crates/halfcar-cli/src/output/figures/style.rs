@@ -1,6 +1,7 @@
 //! What every figure shares: its colours, and how a swept key and its value read in a title, a
 //! legend or an axis ("front suspension spring linear = 40000 N/m", not "linear = 40000").
 
+use halfcar_study::config::expand::Axis;
 use halfcar_study::key_reference::unit_of;
 use plotters::style::RGBColor;
 
@@ -59,6 +60,23 @@ pub fn key_value(key: &str, value: &str) -> String {
     } else {
         format!("{} = {value} {unit}", key_name(key))
     }
+}
+
+/// A swept axis at its value `i` under its keys' names, the keys zipped with it too:
+/// "front suspension spring linear = 40000 N/m, rear suspension spring linear = 30000 N/m".
+pub fn axis_label(axis: &Axis, i: usize) -> String {
+    axis.members()
+        .map(|m| key_value(&m.key, &m.labels[i]))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// A swept axis' keys by name, "speed with road" for keys zipped together.
+pub fn axis_name(axis: &Axis) -> String {
+    axis.members()
+        .map(|m| key_name(&m.key))
+        .collect::<Vec<_>>()
+        .join(" with ")
 }
 
 /// A key as an axis' description: "speed (km/h)".
