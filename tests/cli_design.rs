@@ -1,6 +1,8 @@
 //! Design studies end to end: `output.objective`, `weights` and `zip` against hand computations
 //! from results.csv.
 
+use std::fs;
+
 use common::{read_csv, run_quiet, write_config, SMALL_SWEEP};
 
 mod common;
@@ -205,4 +207,224 @@ fn zip_runs_the_listed_keys_together_as_the_diagonal_of_their_product() {
             .unwrap();
         assert_eq!(&row[column_of(&optimum, "battery_opt_m")], &best[0]);
     }
+}
+
+/// `halfcar optimize -q --config CONFIG --out OUT` with `flags`, asserted on.
+fn optimize(
+    config: &std::path::Path,
+    out: &std::path::Path,
+    flags: &[&str],
+) -> assert_cmd::assert::Assert {
+    common::halfcar()
+        .args(["optimize", "-q", "--config"])
+        .arg(config)
+        .arg("--out")
+        .arg(out)
+        .args(flags)
+        .assert()
+}
+
+/// The thesis' humps (model spec §10) at 30 km/h, signed seat geometry, RK4 at 0.1 ms.
+const HUMPS_30: &str = "model: {seat_offset: signed, motor_unbalance: true}\n\
+    road: {kind: sine_squared, height_m: 0.12, count: 14, obstacle_length_m: 70, length_m: 140}\n\
+    speed_kmh: 30\nsolver: {method: rk4, step_s: 1.0e-4}\n";
+
+#[test]
+fn one_variable_finds_the_refined_optimum_of_the_humps_within_three_millimetres() {
+    let tmp = tempfile::tempdir().unwrap();
+    let swept = write_config(
+        tmp.path(),
+        "swept.yaml",
+        &format!(
+            "{HUMPS_30}vehicle: {{battery: {{position_m: [3.1, 2.9, 2.7, 2.5, 2.3, 2.1, 1.9, 1.7, 1.5, 1.3, 1.1, 0.9, 0.7, 0.5, 0.3, 0.1, 0.0, -0.2, -0.4]}}}}\n"
+        ),
+    );
+    run_quiet(&swept, &tmp.path().join("run")).code(0);
+    let optimum = read_csv(&tmp.path().join("run/optimum.csv"));
+    let refined: f64 = optimum[1][column_of(&optimum, "battery_opt_refined_m")]
+        .parse()
+        .unwrap();
+    let design = write_config(
+        tmp.path(),
+        "design.yaml",
+        &format!(
+            "{HUMPS_30}design:\n  variables: {{vehicle.battery.position_m: {{min: -0.4, max: 3.1}}}}\n  objectives: [seat_acc_rms_m_s2]\n"
+        ),
+    );
+    let out = tmp.path().join("optimize");
+    optimize(&design, &out, &[]).code(0);
+    let pareto = read_csv(&out.join("pareto.csv"));
+    assert_eq!(pareto.len(), 2, "one optimum");
+    let found: f64 = pareto[1][0].parse().unwrap();
+    assert!(
+        (found - refined).abs() <= 3e-3,
+        "optimize {found} m, run's refinement {refined} m"
+    );
+    // It is the least of every design it rode.
+    let designs = read_csv(&out.join("design.csv"));
+    let rms = column_of(&designs, "seat_acc_rms_m_s2");
+    let least = designs
+        .iter()
+        .skip(1)
+        .map(|r| r[rms].parse::<f64>().unwrap())
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!(pareto[1][rms].parse::<f64>().unwrap(), least);
+    for name in ["pareto.svg", "run.json"] {
+        assert!(out.join(name).is_file(), "{name}");
+    }
+}
+
+/// Two speeds over four humps; the design's two objectives pull the battery opposite ways.
+const TWO_OBJECTIVES: &str = "model: {seat_offset: signed, motor_unbalance: true}\n\
+    road: {kind: sine_squared, height_m: 0.12, count: 4, obstacle_length_m: 20, length_m: 40}\n\
+    speed_kmh: [30, 60]\nsolver: {method: rk4, step_s: 1.0e-4}\n";
+
+/// The front's objectives from `rows` of design.csv or pareto.csv.
+fn objectives(rows: &[csv::StringRecord]) -> Vec<[f64; 2]> {
+    let (a, b) = (
+        column_of(rows, "seat_acc_rms_m_s2"),
+        column_of(rows, "body_pitch_acc_rms_rad_s2"),
+    );
+    rows.iter()
+        .skip(1)
+        .map(|r| [r[a].parse().unwrap(), r[b].parse().unwrap()])
+        .collect()
+}
+
+/// The area `points` dominate up to `reference` (two objectives, minimised).
+fn hypervolume(points: &[[f64; 2]], reference: [f64; 2]) -> f64 {
+    let mut inside: Vec<[f64; 2]> = points
+        .iter()
+        .copied()
+        .filter(|p| p[0] < reference[0] && p[1] < reference[1])
+        .collect();
+    inside.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    let (mut area, mut ceiling) = (0.0, reference[1]);
+    for p in inside {
+        if p[1] < ceiling {
+            area += (reference[0] - p[0]) * (ceiling - p[1]);
+            ceiling = p[1];
+        }
+    }
+    area
+}
+
+#[test]
+fn two_objectives_reach_the_dense_grids_front_and_keep_the_constraint() {
+    let tmp = tempfile::tempdir().unwrap();
+    let limit = 0.108;
+    // The dense grid, by hand from results.csv: each position's mean over the speeds, its worst
+    // front travel, feasible where that stays within the limit.
+    let grid = write_config(
+        tmp.path(),
+        "grid.yaml",
+        &format!(
+            "{TWO_OBJECTIVES}vehicle: {{battery: {{position_m: {{from: -0.4, to: 3.1, step: 0.005}}}}}}\noutput: {{figures: false, refine_optimum: false}}\n"
+        ),
+    );
+    run_quiet(&grid, &tmp.path().join("grid")).code(0);
+    let results = read_csv(&tmp.path().join("grid/results.csv"));
+    let (position, travel) = (
+        column_of(&results, "vehicle.battery.position_m"),
+        column_of(&results, "front_suspension_travel_max_m"),
+    );
+    let per_case = objectives(&results);
+    let mut by_position: Vec<(String, [f64; 2], f64, usize)> = Vec::new();
+    for (row, f) in results.iter().skip(1).zip(&per_case) {
+        let t: f64 = row[travel].parse().unwrap();
+        match by_position.iter_mut().find(|p| p.0 == row[position]) {
+            Some(p) => {
+                p.1 = [p.1[0] + f[0], p.1[1] + f[1]];
+                p.2 = p.2.max(t);
+                p.3 += 1;
+            }
+            None => by_position.push((row[position].to_string(), *f, t, 1)),
+        }
+    }
+    let feasible: Vec<[f64; 2]> = by_position
+        .iter()
+        .filter(|p| p.2 <= limit)
+        .map(|p| [p.1[0] / p.3 as f64, p.1[1] / p.3 as f64])
+        .collect();
+    assert!(feasible.len() < by_position.len(), "the constraint binds");
+    let reference = [
+        feasible
+            .iter()
+            .map(|p| p[0])
+            .fold(f64::NEG_INFINITY, f64::max),
+        feasible
+            .iter()
+            .map(|p| p[1])
+            .fold(f64::NEG_INFINITY, f64::max),
+    ];
+    let grid_volume = hypervolume(&feasible, reference);
+
+    let design = write_config(
+        tmp.path(),
+        "design.yaml",
+        &format!(
+            "{TWO_OBJECTIVES}design:\n  variables: {{vehicle.battery.position_m: {{min: -0.4, max: 3.1}}}}\n  \
+             objectives: [seat_acc_rms_m_s2, body_pitch_acc_rms_rad_s2]\n  \
+             constraints: {{front_suspension_travel_max_m: {{max: {limit}}}}}\n  population: 20\n  generations: 10\n"
+        ),
+    );
+    let out = tmp.path().join("optimize");
+    optimize(&design, &out, &[]).code(0);
+    let pareto = read_csv(&out.join("pareto.csv"));
+    let front = objectives(&pareto);
+    let volume = hypervolume(&front, reference);
+    assert!(
+        volume >= 0.98 * grid_volume,
+        "the front dominates {volume}, the dense grid's {grid_volume}"
+    );
+    let (travel, feasible_column) = (
+        column_of(&pareto, "front_suspension_travel_max_m"),
+        column_of(&pareto, "feasible"),
+    );
+    for row in pareto.iter().skip(1) {
+        assert!(row[travel].parse::<f64>().unwrap() <= limit, "{row:?}");
+        assert_eq!(&row[feasible_column], "true");
+    }
+    // Every design is flagged as its constraint says.
+    let designs = read_csv(&out.join("design.csv"));
+    let flagged = designs
+        .iter()
+        .skip(1)
+        .filter(|r| (r[travel].parse::<f64>().unwrap() <= limit) != (&r[feasible_column] == "true"))
+        .count();
+    assert_eq!(flagged, 0);
+}
+
+#[test]
+fn a_search_is_the_same_for_any_thread_count_and_when_resumed() {
+    let tmp = tempfile::tempdir().unwrap();
+    let design = write_config(
+        tmp.path(),
+        "design.yaml",
+        &format!(
+            "{TWO_OBJECTIVES}design:\n  variables: {{vehicle.battery.position_m: {{min: -0.4, max: 3.1}}, \
+             vehicle.front.motor.isolator.spring.linear: {{min: 1.0e4, max: 1.0e5}}}}\n  \
+             objectives: [seat_acc_rms_m_s2, front_tire_load_rms_ratio]\n  population: 12\n  generations: 4\n  seed: 7\n"
+        ),
+    );
+    let (one, two) = (tmp.path().join("one"), tmp.path().join("two"));
+    optimize(&design, &one, &["--threads", "1"]).code(0);
+    optimize(&design, &two, &["--threads", "2"]).code(0);
+    let read = |dir: &std::path::Path, name: &str| fs::read_to_string(dir.join(name)).unwrap();
+    for name in ["design.csv", "pareto.csv"] {
+        assert_eq!(read(&one, name), read(&two, name), "{name}");
+    }
+    // An interrupted search keeps design.csv: cut it short, resume, and the search ends as it
+    // would have.
+    let full = read(&one, "design.csv");
+    let lines: Vec<&str> = full.lines().collect();
+    assert!(lines.len() > 30);
+    fs::write(two.join("design.csv"), lines[..30].join("\n") + "\n").unwrap();
+    fs::remove_file(two.join("pareto.csv")).unwrap();
+    optimize(&design, &two, &["--resume"]).code(0);
+    for name in ["design.csv", "pareto.csv"] {
+        assert_eq!(read(&one, name), read(&two, name), "{name} after resuming");
+    }
+    let run: serde_json::Value = serde_json::from_str(&read(&two, "run.json")).unwrap();
+    assert_eq!(run["resumed_designs"], 29);
 }

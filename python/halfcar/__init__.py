@@ -28,11 +28,13 @@ from ._api import (
     run,
     simulate,
 )
+from ._design import Design, evaluate, optimize
 from ._errors import ConfigError, HalfcarError, SimulationError
 from ._halfcar import __version__
 
 __all__ = [
     "ConfigError",
+    "Design",
     "Failure",
     "HalfcarError",
     "Results",
@@ -41,8 +43,10 @@ __all__ = [
     "comfort",
     "__version__",
     "equilibrium",
+    "evaluate",
     "frf",
     "modes",
+    "optimize",
     "road",
     "road_profile",
     "run",

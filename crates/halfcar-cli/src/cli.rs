@@ -33,6 +33,26 @@ pub enum Command {
         #[arg(long)]
         resume: bool,
     },
+    /// Search the configuration's `design:` (variables with bounds, objectives, constraints) over
+    /// its sweep as a duty cycle: the constrained optimum of one objective, or the Pareto front of
+    /// several; writes design.csv, pareto.csv, pareto.svg and run.json.
+    Optimize {
+        /// The YAML configuration, with a `design:` group.
+        #[arg(long, short, value_name = "FILE")]
+        config: PathBuf,
+        /// Output directory (overrides the configuration's output.dir).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Worker threads (default: all cores). Results do not depend on it.
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+        threads: Option<u16>,
+        /// Print nothing but errors (no progress bar, no summary).
+        #[arg(long, short)]
+        quiet: bool,
+        /// Continue an interrupted search from the output directory's design.csv.
+        #[arg(long)]
+        resume: bool,
+    },
     /// The static equilibrium: printed for a single case; a swept configuration writes
     /// equilibrium.csv (one row per distinct vehicle: road and speed change no equilibrium).
     Equilibrium {

@@ -9,8 +9,11 @@ use std::process::ExitCode;
 use clap::{CommandFactory, Parser};
 
 use crate::cli::{Cli, Command};
+use crate::commands::optimize::OptimizeOptions;
 use crate::commands::run::RunOptions;
-use crate::commands::{check, equilibrium, exit, frf, keys, modes, road, run, CommandError};
+use crate::commands::{
+    check, equilibrium, exit, frf, keys, modes, optimize, road, run, CommandError,
+};
 
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
@@ -46,6 +49,19 @@ fn dispatch(command: Command) -> Result<u8, CommandError> {
             quiet,
             resume,
         } => run::run(RunOptions {
+            config,
+            out,
+            threads: threads.map(usize::from),
+            quiet,
+            resume,
+        }),
+        Command::Optimize {
+            config,
+            out,
+            threads,
+            quiet,
+            resume,
+        } => optimize::optimize(OptimizeOptions {
             config,
             out,
             threads: threads.map(usize::from),

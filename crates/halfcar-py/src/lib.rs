@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 mod columns;
 mod comfort;
 mod convert;
+mod design;
 mod equilibrium;
 mod errors;
 mod study;
@@ -22,6 +23,9 @@ mod _halfcar {
 
     #[pymodule_export]
     use super::columns::column_names;
+
+    #[pymodule_export]
+    use super::design::{design_evaluate, design_optimize, design_variables};
 
     #[pymodule_export]
     use super::equilibrium::Equilibrium;

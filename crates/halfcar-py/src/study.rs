@@ -33,7 +33,7 @@ type FrfColumns<'py> = (Bound<'py, PyDict>, Vec<FailedCase>);
 /// A validated configuration: its sweep and every case, ready to run.
 #[pyclass(frozen, module = "halfcar._halfcar")]
 pub struct Study {
-    inner: halfcar_study::Study,
+    pub(crate) inner: halfcar_study::Study,
 }
 
 /// Loads and validates the YAML file at `path`.
@@ -60,7 +60,7 @@ pub fn load_dict(py: Python<'_>, config: &Bound<'_, PyDict>) -> Result<Study, Er
 }
 
 /// Raises KeyboardInterrupt (or whatever a signal handler raises) in a thread without the GIL.
-fn check_signals() -> Result<(), Error> {
+pub(crate) fn check_signals() -> Result<(), Error> {
     Ok(Python::attach(|py| py.check_signals())?)
 }
 

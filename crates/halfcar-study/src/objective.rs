@@ -46,3 +46,28 @@ pub fn mean_column(objective: &str) -> String {
         format!("{objective}_mean")
     }
 }
+
+/// Where each of `columns` sits in a row of `results.csv` (`None` for a column the study does not
+/// write), so that many rows can be read by name without looking the names up each time.
+pub fn column_indices(study: &Study, columns: &[String]) -> Vec<Option<usize>> {
+    let all = results_columns(study);
+    columns
+        .iter()
+        .map(|c| all.iter().position(|a| a == c))
+        .collect()
+}
+
+/// The values at `indices` ([`column_indices`]) of the `results.csv` row of `outcome`, a ride of
+/// case `flat` of `study` or of a variant of it; `None` for an empty cell or a failed ride.
+pub fn row_values(
+    study: &Study,
+    flat: usize,
+    outcome: &Result<Outcome, halfcar_core::Error>,
+    indices: &[Option<usize>],
+) -> Vec<Option<f64>> {
+    if outcome.is_err() {
+        return vec![None; indices.len()];
+    }
+    let row = result_row(study, flat, outcome);
+    indices.iter().map(|i| row.get((*i)?)?.as_f64()).collect()
+}

@@ -9,6 +9,23 @@ use crate::commands::{exit, CommandError};
 /// Checks the configuration at `config`; prints its case count and the sweep's shape.
 pub fn check(config: &Path) -> Result<u8, CommandError> {
     let study = Study::from_file(config)?;
+    // A design study's settings are checked too, so that `halfcar optimize` finds them valid.
+    let design = if study.design().is_some() {
+        let settings = halfcar_design::DesignSettings::of(&study)?;
+        format!(
+            "; design: {} variable{}, {} by {}",
+            settings.variables.len(),
+            if settings.variables.len() == 1 {
+                ""
+            } else {
+                "s"
+            },
+            settings.objectives.join(", "),
+            halfcar_design::search::method(&settings)
+        )
+    } else {
+        String::new()
+    };
     let shape: Vec<String> = study
         .axes()
         .iter()
@@ -18,7 +35,7 @@ pub fn check(config: &Path) -> Result<u8, CommandError> {
         })
         .collect();
     println!(
-        "{}: ok, {} case{}{}",
+        "{}: ok, {} case{}{}{design}",
         study.source_name,
         study.case_count(),
         if study.case_count() == 1 { "" } else { "s" },

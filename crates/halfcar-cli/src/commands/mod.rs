@@ -5,6 +5,7 @@ pub mod equilibrium;
 pub mod frf;
 pub mod keys;
 pub mod modes;
+pub mod optimize;
 pub mod road;
 pub mod run;
 

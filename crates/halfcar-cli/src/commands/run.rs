@@ -38,6 +38,11 @@ pub struct RunOptions {
 /// Runs the study of `options.config`; returns the exit status.
 pub fn run(options: RunOptions) -> Result<u8, CommandError> {
     let study = Study::from_file(&options.config)?;
+    // `run` sweeps the configuration as written; a `design:` in it is still checked, so that a
+    // mistake there is not found only by `halfcar optimize`.
+    if study.design().is_some() {
+        halfcar_design::DesignSettings::of(&study)?;
+    }
     let (dir, key) = match &options.out {
         Some(dir) => (dir.clone(), "--out"),
         None => (study.output.dir.clone(), "output.dir"),

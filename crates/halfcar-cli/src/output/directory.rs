@@ -68,6 +68,20 @@ pub fn hold(dir: &Path) -> Result<Held, LockError> {
     }
 }
 
+/// The files `halfcar optimize` writes, `run.json` first.
+pub const OPTIMIZE_OUTPUTS: [&str; 4] = ["run.json", "design.csv", "pareto.csv", "pareto.svg"];
+
+/// Removes the files an earlier search left in `dir`.
+pub fn clear_earlier_optimize(dir: &Path) -> io::Result<()> {
+    for name in OPTIMIZE_OUTPUTS {
+        let path = dir.join(name);
+        if fs::symlink_metadata(&path).is_ok_and(|m| m.is_file()) {
+            fs::remove_file(&path)?;
+        }
+    }
+    Ok(())
+}
+
 /// Removes the files an earlier run left in `dir` (`run.json` first), so that what the directory
 /// holds afterwards is this run's alone.
 pub fn clear_earlier_run(dir: &Path) -> io::Result<()> {

@@ -84,3 +84,72 @@ pub fn describe_frf(study: &Study, failures: &[CaseFailure], wall_time: Duration
         "resolved": study.resolved(),
     })
 }
+
+/// `run.json` of `halfcar optimize`: the design searched, how, what it found, what it cost.
+pub fn describe_optimize(
+    study: &Study,
+    settings: &halfcar_design::DesignSettings,
+    found: &halfcar_design::Optimized,
+    baseline: Option<&halfcar_design::Evaluated>,
+    threads: usize,
+    resumed: usize,
+    wall_time: Duration,
+) -> Value {
+    let design = |e: &halfcar_design::Evaluated| {
+        let values: serde_json::Map<String, Value> = settings
+            .variables
+            .iter()
+            .zip(&e.values)
+            .map(|(v, x)| (v.key.clone(), json!(x)))
+            .chain(
+                settings
+                    .value_columns()
+                    .into_iter()
+                    .zip(e.objectives.iter().chain(&e.constraints))
+                    .map(|(c, x)| (c, json!(x))),
+            )
+            .collect();
+        json!({ "values": values, "feasible": e.feasible, "failed_cases": e.failed_cases })
+    };
+    let variables: Vec<Value> = settings
+        .variables
+        .iter()
+        .map(|v| json!({ "key": v.key, "min": v.min, "max": v.max }))
+        .collect();
+    let constraints: Vec<Value> = settings
+        .constraints
+        .iter()
+        .map(|c| match c.bound {
+            halfcar_design::Bound::Max(x) => json!({ "column": c.column, "max": x }),
+            halfcar_design::Bound::Min(x) => json!({ "column": c.column, "min": x }),
+        })
+        .collect();
+    json!({
+        "program": "halfcar",
+        "command": "optimize",
+        "version": env!("CARGO_PKG_VERSION"),
+        "config": study.source_name,
+        "method": found.method,
+        "design": {
+            "variables": variables,
+            "objectives": settings.objectives,
+            "aggregate": settings.aggregate.as_str(),
+            "constraints": constraints,
+            "seed": settings.seed,
+            "population": settings.population,
+            "generations": settings.generations,
+            "scan_points": settings.scan_points,
+            "iterations": settings.iterations,
+        },
+        "duty_cycle": sweep_json(study),
+        "cases_per_design": study.case_count(),
+        "designs_evaluated": found.memo.len(),
+        "feasible_designs": found.memo.designs().iter().filter(|d| d.feasible).count(),
+        "result_size": found.best.len(),
+        "baseline": baseline.map(design),
+        "threads": threads,
+        "resumed_designs": resumed,
+        "wall_time_s": wall_time.as_secs_f64(),
+        "resolved": study.resolved(),
+    })
+}

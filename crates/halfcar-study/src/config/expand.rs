@@ -347,6 +347,38 @@ pub fn substitute(root: &Node, axes: &[Axis], index: &[usize]) -> Node {
     out
 }
 
+/// Puts `value` at `path` in `root`, making the mappings on the way that the document leaves out
+/// (a key at its default is not written).
+pub fn set_leaf(root: &mut Node, path: &[String], value: Node) {
+    let mut node = root;
+    for segment in path {
+        if !matches!(node.value, Value::Map(_)) {
+            node.value = Value::Map(Vec::new());
+        }
+        let Value::Map(entries) = &mut node.value else {
+            unreachable!("made a mapping just above")
+        };
+        let at = match entries.iter().position(|(k, _)| &k.name == segment) {
+            Some(at) => at,
+            None => {
+                entries.push((
+                    Key {
+                        name: segment.clone(),
+                        location: None,
+                    },
+                    Node {
+                        value: Value::Null,
+                        location: None,
+                    },
+                ));
+                entries.len() - 1
+            }
+        };
+        node = &mut entries[at].1;
+    }
+    *node = value;
+}
+
 fn slot_mut<'a>(node: &'a mut Node, path: &[String]) -> Option<&'a mut Node> {
     let mut node = node;
     for segment in path {

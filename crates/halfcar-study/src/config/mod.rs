@@ -41,7 +41,7 @@ use crate::fingerprint::Fnv1a;
 use halfcar_core::road::describe::RoadDescription;
 
 /// The top-level keys a configuration may have.
-pub const TOP_LEVEL_KEYS: [&str; 10] = [
+pub const TOP_LEVEL_KEYS: [&str; 11] = [
     "vehicle",
     "model",
     "road",
@@ -52,11 +52,12 @@ pub const TOP_LEVEL_KEYS: [&str; 10] = [
     "frf",
     "weights",
     "zip",
+    "design",
 ];
 
 /// The top-level groups that say how to study the cases, not what they are: never swept, and
 /// not part of a case.
-const SETTINGS_KEYS: [&str; 4] = ["output", "frf", "weights", "zip"];
+const SETTINGS_KEYS: [&str; 5] = ["output", "frf", "weights", "zip", "design"];
 
 /// Where and what to write (`output:`); not sweepable.
 #[derive(Clone, Debug, PartialEq, Deserialize, serde::Serialize)]
@@ -117,6 +118,8 @@ pub struct Study {
     comfort: bool,
     /// How much each value of a swept key counts in the position means (`weights:`).
     weights: Weights,
+    /// The design study's settings (`design:`), read by `halfcar optimize`; `run` ignores them.
+    design: Option<Node>,
     /// Its roads described, on first use (by [`crate::roads::descriptions`]), shared by clones.
     pub(crate) road_descriptions: Arc<OnceLock<Vec<RoadDescription>>>,
 }
@@ -190,6 +193,32 @@ impl Study {
     /// How much each value of a swept key counts in the position means (`weights:`).
     pub fn weights(&self) -> &Weights {
         &self.weights
+    }
+
+    /// The `design:` group as written, if any (a design study's variables, objectives and
+    /// constraints: `halfcar optimize` reads it).
+    pub fn design(&self) -> Option<&Node> {
+        self.design.as_ref()
+    }
+
+    /// Case `flat` with each `(path, value)` of `values` set on top of its swept values — a design
+    /// study's variant of the case — built and validated; an error names the key.
+    pub fn case_with(&self, flat: usize, values: &[(&[String], f64)]) -> Result<Case, ConfigError> {
+        let index = self.grid.unravel(flat);
+        let mut document = substitute(&self.document, &self.axes, &index);
+        for (path, value) in values {
+            expand::set_leaf(
+                &mut document,
+                path,
+                Node {
+                    value: Value::Float(*value),
+                    location: None,
+                },
+            );
+        }
+        let case = deserialize_case(&document, &self.profiles)?;
+        case.validate().map_err(|e| core_error(&document, e))?;
+        Ok(case)
     }
 
     /// Whether any case asks for the ISO 2631-1 metrics (`metrics.iso2631`).
@@ -368,6 +397,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     limit_cases(&root, &axes)?;
     let weights = weights::parse(root.get("weights"), &axes)?;
     let grid = Grid::new(axes.iter().map(|a| a.values.len()).collect());
+    let design = root.get("design").cloned();
     let mut document = root;
     for key in SETTINGS_KEYS {
         document.take(key);
@@ -383,6 +413,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         first: Case::default(),
         comfort: false,
         weights,
+        design,
         road_descriptions: Arc::default(),
     };
     // Every case is built and validated now, so that a bad one is reported before anything runs —

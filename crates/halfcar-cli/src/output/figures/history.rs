@@ -37,11 +37,13 @@ pub fn history(path: &Path, study: &Study, history: &History) -> io::Result<()> 
             .map(|k| (history.t[k], pick(k)))
             .collect(),
         marks: Vec::new(),
+        scatter: false,
     };
     let state = |i: usize| move |k: usize| history.states[k][i];
     let panel = |title: &str, series: Vec<Series>| Panel {
         title: title.into(),
         series,
+        axes: None,
     };
     let panels = vec![
         panel(

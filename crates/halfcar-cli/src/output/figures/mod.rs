@@ -7,6 +7,7 @@ pub mod frf;
 mod history;
 mod optimum;
 mod panels;
+pub mod pareto;
 mod position;
 mod style;
 mod ticks;

@@ -59,6 +59,7 @@ pub fn optimum(path: &Path, optimum: &Table, positions: Vec<f64>) -> io::Result<
                     Panel {
                         title: title.join(", "),
                         series: Vec::new(),
+                        axes: None,
                     },
                 ));
                 &mut panels.last_mut().expect("just pushed").1

@@ -24,6 +24,8 @@ pub enum MarkKind {
     LeastAtEdge,
     /// A value on the grid where the curve itself is a refinement between grid points.
     Grid,
+    /// The configuration's own design, among a search's.
+    Baseline,
 }
 
 impl MarkKind {
@@ -34,6 +36,7 @@ impl MarkKind {
                 "least at an end of the swept positions: the best may lie beyond"
             }
             MarkKind::Grid => "best of the grid (the curve: refined between grid points)",
+            MarkKind::Baseline => "the configuration's own values of the variables",
         }
     }
 }
@@ -56,6 +59,8 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Points marked on it.
     pub marks: Vec<Mark>,
+    /// Points alone, not joined by a line (a cloud of designs).
+    pub scatter: bool,
 }
 
 impl Series {
@@ -86,6 +91,8 @@ pub struct Panel {
     pub title: String,
     /// Its curves.
     pub series: Vec<Series>,
+    /// Its own x and y axis descriptions, where they differ from the figure's.
+    pub axes: Option<(String, String)>,
 }
 
 /// How a figure is drawn.
@@ -220,7 +227,12 @@ fn legend_labels(panels: &[Panel]) -> Vec<String> {
 
 fn mark_kinds(panels: &[Panel]) -> Vec<MarkKind> {
     let mut kinds = Vec::new();
-    for kind in [MarkKind::Least, MarkKind::LeastAtEdge, MarkKind::Grid] {
+    for kind in [
+        MarkKind::Least,
+        MarkKind::LeastAtEdge,
+        MarkKind::Grid,
+        MarkKind::Baseline,
+    ] {
         if panels
             .iter()
             .flat_map(|p| &p.series)
@@ -303,10 +315,14 @@ where
         .y_label_area_size(64)
         .build_cartesian_2d(x_axis, y_axis)
         .map_err(plot_error)?;
+    let (x_desc, y_desc) = match &panel.axes {
+        Some((x, y)) => (x.as_str(), y.as_str()),
+        None => (figure.x.as_str(), figure.y.as_str()),
+    };
     chart
         .configure_mesh()
-        .x_desc(figure.x.as_str())
-        .y_desc(figure.y.as_str())
+        .x_desc(x_desc)
+        .y_desc(y_desc)
         .x_label_formatter(&|v| x_ticks.label(*v))
         .y_label_formatter(&|v| y_ticks.label(*v))
         .light_line_style(WHITE)
@@ -322,13 +338,19 @@ where
             .map(|&(x, y)| (transform(x), y))
             .filter(|p| p.1.is_finite())
             .collect();
-        chart
-            .draw_series(LineSeries::new(
-                points.iter().copied(),
-                color.stroke_width(2),
-            ))
-            .map_err(plot_error)?;
-        if figure.dots {
+        if !series.scatter {
+            chart
+                .draw_series(LineSeries::new(
+                    points.iter().copied(),
+                    color.stroke_width(2),
+                ))
+                .map_err(plot_error)?;
+        }
+        if series.scatter {
+            chart
+                .draw_series(points.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                .map_err(plot_error)?;
+        } else if figure.dots {
             chart
                 .draw_series(points.iter().map(|&p| Circle::new(p, 2, color.filled())))
                 .map_err(plot_error)?;
@@ -354,6 +376,9 @@ where
             .draw_series(
                 at(MarkKind::Grid).map(|p| Cross::new(p, 5, BLACK.mix(0.7).stroke_width(2))),
             )
+            .map_err(plot_error)?;
+        chart
+            .draw_series(at(MarkKind::Baseline).map(|p| TriangleMarker::new(p, 9, BLACK.filled())))
             .map_err(plot_error)?;
     }
     Ok(())
@@ -422,6 +447,9 @@ impl<'a> Legend<'a> {
                 }
                 LegendKey::Mark(MarkKind::Grid) => {
                     area.draw(&Cross::new(centre, 5, BLACK.mix(0.7).stroke_width(2)))?
+                }
+                LegendKey::Mark(MarkKind::Baseline) => {
+                    area.draw(&TriangleMarker::new(centre, 9, BLACK.filled()))?
                 }
             }
             area.draw(&Text::new(text.to_owned(), (x + 42, y), style.clone()))?;

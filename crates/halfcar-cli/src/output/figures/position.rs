@@ -43,6 +43,7 @@ impl Gathered {
                     Panel {
                         title: title(),
                         series: Vec::new(),
+                        axes: None,
                     },
                 ));
                 &mut self.panels.last_mut().expect("just pushed").1
@@ -54,6 +55,7 @@ impl Gathered {
                 label,
                 points: vec![point],
                 marks: Vec::new(),
+                scatter: false,
             }),
         }
     }

@@ -1,0 +1,273 @@
+//! `halfcar optimize`: the configuration's design searched over its sweep as a duty cycle, every
+//! design evaluated kept in `design.csv` as the search goes (the checkpoint `--resume` replays),
+//! then the result in `pareto.csv`, `pareto.svg` and `run.json`.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
+
+use anyhow::Context;
+use halfcar_core::sweep::Control;
+use halfcar_design::table::{design_table, read_designs};
+use halfcar_design::{evaluate, optimize as search, DesignSettings, Evaluated, Memo, Optimized};
+use halfcar_study::sweep::pool;
+use halfcar_study::Study;
+
+use crate::commands::{exit, CommandError};
+use crate::output::{directory, figures, progress, run_json, write};
+
+/// Every evaluated design, rewritten atomically after each step of the search.
+pub const DESIGNS: &str = "design.csv";
+/// The result: the Pareto front, or the single optimum.
+pub const PARETO: &str = "pareto.csv";
+
+/// The options of `halfcar optimize`.
+pub struct OptimizeOptions {
+    /// The configuration file.
+    pub config: PathBuf,
+    /// The output directory given on the command line.
+    pub out: Option<PathBuf>,
+    /// Worker threads.
+    pub threads: Option<usize>,
+    /// Print nothing but errors.
+    pub quiet: bool,
+    /// Continue an interrupted search.
+    pub resume: bool,
+}
+
+/// Searches the design of `options.config`; returns the exit status.
+pub fn optimize(options: OptimizeOptions) -> Result<u8, CommandError> {
+    let study = Study::from_file(&options.config)?;
+    let settings = DesignSettings::of(&study)?;
+    let (dir, key) = match &options.out {
+        Some(dir) => (dir.clone(), "--out"),
+        None => (study.output.dir.clone(), "output.dir"),
+    };
+    write::prepare_dir(&dir).map_err(|e| {
+        CommandError::BadInput(format!(
+            "{}: `{key}`: cannot write to the output directory {}: {e}; choose a writable directory",
+            study.source_name,
+            dir.display()
+        ))
+    })?;
+    let _held = directory::hold(&dir).map_err(|e| CommandError::BadInput(e.to_string()))?;
+    let memo = if options.resume {
+        previous_designs(&dir, &study, &settings)?
+    } else {
+        directory::clear_earlier_optimize(&dir).with_context(|| {
+            format!(
+                "cannot clear the earlier search's files from {}",
+                dir.display()
+            )
+        })?;
+        Memo::new()
+    };
+    let resumed = memo.len();
+
+    let control = Arc::new(Control::new());
+    let handler = Arc::clone(&control);
+    let _ = ctrlc::set_handler(move || {
+        if handler.is_cancelled() {
+            std::process::exit(i32::from(exit::INTERRUPTED));
+        }
+        handler.cancel();
+    });
+    let start = Instant::now();
+    let workers = pool(options.threads).map_err(|e| CommandError::Other(e.into()))?;
+    let threads = workers.current_num_threads();
+    let bar = progress::bar(expected_cases(&study, &settings), options.quiet);
+    let ridden = AtomicUsize::new(0);
+    let on_case = || {
+        let n = ridden.fetch_add(1, Ordering::Relaxed) + 1;
+        if let Some(bar) = &bar {
+            bar.set_position(n as u64);
+        }
+    };
+    let checkpoint_error: Mutex<Option<std::io::Error>> = Mutex::new(None);
+    let designs_path = dir.join(DESIGNS);
+    let on_step = |memo: &Memo| {
+        if let Err(e) = write::csv(&designs_path, &design_table(&settings, memo.designs())) {
+            *checkpoint_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
+        }
+    };
+    let (found, baseline) = workers.install(|| {
+        let found = search(&study, &settings, memo, &control, &on_case, &on_step);
+        let baseline = baseline_values(&study, &settings).and_then(|values| {
+            evaluate(&study, &settings, &[values], 0, &control, &|| {})
+                .pop()
+                .flatten()
+        });
+        (found, baseline)
+    });
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
+    }
+    if let Some(e) = checkpoint_error
+        .into_inner()
+        .unwrap_or_else(|p| p.into_inner())
+    {
+        return Err(CommandError::Other(
+            anyhow::Error::new(e).context(format!("cannot write {}", designs_path.display())),
+        ));
+    }
+    write::csv(
+        &designs_path,
+        &design_table(&settings, found.memo.designs()),
+    )
+    .with_context(|| format!("cannot write {}", designs_path.display()))?;
+    if found.stopped {
+        eprintln!(
+            "halfcar: interrupted after {} designs; they are kept in {}. Continue with: halfcar optimize --config {}{} --resume",
+            found.memo.len(),
+            designs_path.display(),
+            options.config.display(),
+            if key == "--out" { format!(" --out {}", dir.display()) } else { String::new() }
+        );
+        return Ok(exit::INTERRUPTED);
+    }
+    write_outputs(
+        &dir,
+        &study,
+        &settings,
+        &found,
+        baseline.as_ref(),
+        threads,
+        resumed,
+        start,
+    )
+    .with_context(|| format!("cannot write the search's results to {}", dir.display()))?;
+    if !options.quiet {
+        print_summary(&settings, &found, &dir);
+    }
+    Ok(exit::OK)
+}
+
+/// The designs of an interrupted search in `dir`, to replay; refused when they were written for
+/// another design.
+fn previous_designs(
+    dir: &Path,
+    study: &Study,
+    settings: &DesignSettings,
+) -> Result<Memo, CommandError> {
+    let path = dir.join(DESIGNS);
+    let refuse = |why: String| {
+        CommandError::BadInput(format!(
+            "{}: cannot resume from {}: {why}; run without --resume to start afresh",
+            study.source_name,
+            path.display()
+        ))
+    };
+    let mut reader = csv::Reader::from_path(&path).map_err(|e| refuse(e.to_string()))?;
+    let columns: Vec<String> = reader
+        .headers()
+        .map_err(|e| refuse(e.to_string()))?
+        .iter()
+        .map(str::to_owned)
+        .collect();
+    let mut rows = Vec::new();
+    for record in reader.records() {
+        let record = record.map_err(|e| refuse(e.to_string()))?;
+        rows.push(record.iter().map(str::to_owned).collect::<Vec<_>>());
+    }
+    let designs = read_designs(settings, &columns, &rows).ok_or_else(|| {
+        refuse("it was written for other variables, objectives or constraints".into())
+    })?;
+    Ok(Memo::from_designs(designs))
+}
+
+/// About how many cases the search rides, for the progress bar.
+fn expected_cases(study: &Study, settings: &DesignSettings) -> usize {
+    let designs = match halfcar_design::search::method(settings) {
+        "brent" => settings.scan_points + 20,
+        "nelder-mead" => 2 * settings.iterations + settings.variables.len() + 1,
+        _ => settings.population * (settings.generations + 1),
+    };
+    designs * study.case_count()
+}
+
+/// The configuration's own values of the variables (its vehicle before any search), where every
+/// variable's key holds a number.
+fn baseline_values(study: &Study, settings: &DesignSettings) -> Option<Vec<f64>> {
+    let resolved = study.resolved();
+    settings
+        .variables
+        .iter()
+        .map(|v| {
+            v.path
+                .iter()
+                .try_fold(&resolved, |node, k| node.get(k))?
+                .as_f64()
+        })
+        .collect()
+}
+
+#[allow(clippy::too_many_arguments)]
+fn write_outputs(
+    dir: &Path,
+    study: &Study,
+    settings: &DesignSettings,
+    found: &Optimized,
+    baseline: Option<&Evaluated>,
+    threads: usize,
+    resumed: usize,
+    start: Instant,
+) -> std::io::Result<()> {
+    let best: Vec<&Evaluated> = found
+        .best
+        .iter()
+        .map(|&i| &found.memo.designs()[i])
+        .collect();
+    write::csv(
+        &dir.join(PARETO),
+        &design_table(settings, best.iter().copied()),
+    )?;
+    if study.output.figures {
+        figures::pareto::pareto(&dir.join("pareto.svg"), settings, found, baseline)?;
+    }
+    let description = run_json::describe_optimize(
+        study,
+        settings,
+        found,
+        baseline,
+        threads,
+        resumed,
+        start.elapsed(),
+    );
+    write::json(&dir.join("run.json"), &description)
+}
+
+fn print_summary(settings: &DesignSettings, found: &Optimized, dir: &Path) {
+    let feasible = found.memo.designs().iter().filter(|d| d.feasible).count();
+    println!(
+        "{} designs evaluated by {} ({feasible} feasible); {} written to {}",
+        found.memo.len(),
+        found.method,
+        if settings.objectives.len() == 1 {
+            "the optimum".to_string()
+        } else {
+            format!("a front of {} designs", found.best.len())
+        },
+        dir.display()
+    );
+    if settings.objectives.len() == 1 {
+        match found.best.first() {
+            Some(&i) => {
+                let d = &found.memo.designs()[i];
+                let values: Vec<String> = settings
+                    .variables
+                    .iter()
+                    .zip(&d.values)
+                    .map(|(v, x)| format!("{} = {x:.6}", v.key))
+                    .collect();
+                println!(
+                    "best: {} ({} = {:.6})",
+                    values.join(", "),
+                    settings.objectives[0],
+                    d.objectives[0].unwrap_or(f64::NAN)
+                );
+            }
+            None => println!("no design met every constraint"),
+        }
+    }
+}

@@ -1,0 +1,159 @@
+//! One batch of designs: every case of the study's sweep (its duty cycle) ridden with each design's
+//! values, all in one parallel sweep, and each design's objectives and constraints drawn from its
+//! cases.
+
+use halfcar_core::sweep::{run_controlled, Control};
+use halfcar_core::Case;
+use halfcar_study::objective::{column_indices, row_values};
+use halfcar_study::Study;
+
+use crate::settings::{Aggregate, Bound, DesignSettings};
+
+/// What a design gave.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Evaluated {
+    /// The variables' values, in the order of `design.variables`.
+    pub values: Vec<f64>,
+    /// Each objective over the duty cycle (`design.aggregate`); `None` where a case failed.
+    pub objectives: Vec<Option<f64>>,
+    /// Each constrained column's worst case over the duty cycle (its greatest value under a `max`,
+    /// its least under a `min`); `None` where a case failed.
+    pub constraints: Vec<Option<f64>>,
+    /// Whether every case rode and every constraint holds.
+    pub feasible: bool,
+    /// How many cases of its duty cycle failed (diverged, or were no valid vehicle).
+    pub failed_cases: usize,
+    /// The search step that first evaluated it (a generation of NSGA-II, an iteration otherwise;
+    /// 0 the first).
+    pub generation: usize,
+}
+
+impl Evaluated {
+    /// Whether every case rode.
+    pub fn rode(&self) -> bool {
+        self.failed_cases == 0
+    }
+}
+
+/// Each case's weight in a mean: the product of its swept values' `weights` (1 where a key has
+/// none).
+pub fn case_weights(study: &Study) -> Vec<f64> {
+    (0..study.case_count())
+        .map(|flat| {
+            study
+                .grid()
+                .unravel(flat)
+                .iter()
+                .enumerate()
+                .map(|(a, &i)| study.weights().of(a).map_or(1.0, |w| w[i]))
+                .product()
+        })
+        .collect()
+}
+
+/// Rides every design of `designs` (one value per variable each) over every case of `study`, in
+/// one sweep on the current rayon pool; `on_case` is called as each case finishes. Entry `d` is
+/// `None` where `control` was cancelled before design `d`'s cases all rode. `generation` is
+/// recorded in each result.
+pub fn evaluate(
+    study: &Study,
+    settings: &DesignSettings,
+    designs: &[Vec<f64>],
+    generation: usize,
+    control: &Control,
+    on_case: &(dyn Fn() + Sync),
+) -> Vec<Option<Evaluated>> {
+    let per_design = study.case_count();
+    // The cases of every design that make a valid vehicle; a design that does not fails its case.
+    let mut cases: Vec<Case> = Vec::new();
+    let mut slots: Vec<Option<usize>> = Vec::with_capacity(designs.len() * per_design);
+    for design in designs {
+        let values: Vec<(&[String], f64)> = settings
+            .variables
+            .iter()
+            .zip(design)
+            .map(|(v, &x)| (v.path.as_slice(), x))
+            .collect();
+        for flat in 0..per_design {
+            match study.case_with(flat, &values) {
+                Ok(case) => {
+                    slots.push(Some(cases.len()));
+                    cases.push(case);
+                }
+                Err(_) => slots.push(None),
+            }
+        }
+    }
+    let outcomes = run_controlled(&cases, control, |_, _| on_case());
+    let columns = settings.value_columns();
+    let indices = column_indices(study, &columns);
+    let weights = case_weights(study);
+    let objectives = settings.objectives.len();
+    designs
+        .iter()
+        .enumerate()
+        .map(|(d, design)| {
+            let mut rows: Vec<Vec<Option<f64>>> = Vec::with_capacity(per_design);
+            let mut failed = 0;
+            for flat in 0..per_design {
+                let row = match slots[d * per_design + flat] {
+                    Some(k) => {
+                        let outcome = outcomes[k].as_ref()?;
+                        if matches!(outcome, Err(halfcar_core::Error::Stopped { .. })) {
+                            return None;
+                        }
+                        row_values(study, flat, outcome, &indices)
+                    }
+                    None => vec![None; columns.len()],
+                };
+                if row.iter().any(Option::is_none) {
+                    failed += 1;
+                }
+                rows.push(row);
+            }
+            let aggregate = |j: usize| -> Option<f64> {
+                let values: Option<Vec<f64>> = rows.iter().map(|r| r[j]).collect();
+                let values = values?;
+                Some(match settings.aggregate {
+                    Aggregate::Mean => {
+                        let (mut sum, mut total) = (0.0, 0.0);
+                        for (v, w) in values.iter().zip(&weights) {
+                            sum += w * v;
+                            total += w;
+                        }
+                        sum / total
+                    }
+                    Aggregate::Max => values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                })
+            };
+            let worst = |j: usize, bound: Bound| -> Option<f64> {
+                let values: Option<Vec<f64>> = rows.iter().map(|r| r[j]).collect();
+                let values = values?;
+                Some(match bound {
+                    Bound::Max(_) => values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                    Bound::Min(_) => values.iter().copied().fold(f64::INFINITY, f64::min),
+                })
+            };
+            let objective_values: Vec<Option<f64>> = (0..objectives).map(aggregate).collect();
+            let constraint_values: Vec<Option<f64>> = settings
+                .constraints
+                .iter()
+                .enumerate()
+                .map(|(k, c)| worst(objectives + k, c.bound))
+                .collect();
+            let holds = settings
+                .constraints
+                .iter()
+                .zip(&constraint_values)
+                .all(|(c, v)| v.is_some_and(|v| c.violation(v) <= 0.0));
+            Some(Evaluated {
+                values: design.clone(),
+                feasible: failed == 0 && holds,
+                objectives: objective_values,
+                constraints: constraint_values,
+                failed_cases: failed,
+                generation,
+            })
+        })
+        .collect()
+}

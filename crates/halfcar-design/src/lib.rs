@@ -1,0 +1,23 @@
+//! # halfcar-design
+//!
+//! Design studies: the `design:` group of a configuration names variables (any numeric key, the
+//! battery position, a spring's or an isolator's stiffness …) with their bounds, objectives and
+//! constraints (`results.csv` columns), and how the study's own sweep — its duty cycle of roads and
+//! speeds, weighted by `weights` — aggregates them. [`optimize`] finds the constrained optimum of
+//! one objective (Brent's method for one variable, Nelder–Mead for several) or the Pareto front of
+//! several (NSGA-II); [`evaluate`](evaluate::evaluate) gives the objectives of designs chosen
+//! elsewhere. Every design's duty cycle runs as one batch of halfcar's parallel sweep, and every
+//! evaluated design is remembered, so that a resumed search replays the evaluations it already
+//! has and continues exactly as an uninterrupted one.
+
+pub mod evaluate;
+pub mod memo;
+pub mod pareto;
+pub mod search;
+pub mod settings;
+pub mod table;
+
+pub use evaluate::{evaluate, Evaluated};
+pub use memo::Memo;
+pub use search::{optimize, Optimized};
+pub use settings::{Aggregate, Bound, Constraint, DesignSettings, Variable};

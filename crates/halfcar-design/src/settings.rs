@@ -1,0 +1,498 @@
+//! The `design:` group: variables with their bounds, objectives, the aggregate over the duty cycle,
+//! constraints, and the search's seed and budget — checked on loading against the study.
+
+use halfcar_study::config::node::{Node, Value};
+use halfcar_study::objective::objective_columns;
+use halfcar_study::{ConfigError, Study};
+
+/// Population of NSGA-II when `design.population` is not given (even, as the algorithm pairs).
+pub const DEFAULT_POPULATION: usize = 40;
+/// Generations of NSGA-II when `design.generations` is not given.
+pub const DEFAULT_GENERATIONS: usize = 25;
+/// Evenly spaced designs a one-variable search scans before Brent's method refines the best.
+pub const DEFAULT_SCAN_POINTS: usize = 17;
+/// Iterations of Nelder–Mead (one objective, several variables) when not given.
+pub const DEFAULT_ITERATIONS: usize = 150;
+/// The most designs a search may evaluate.
+pub const MAX_DESIGNS: usize = 100_000;
+
+const DESIGN_KEYS: [&str; 9] = [
+    "variables",
+    "objectives",
+    "aggregate",
+    "constraints",
+    "seed",
+    "population",
+    "generations",
+    "scan_points",
+    "iterations",
+];
+
+/// A design variable: a numeric key of the configuration between two bounds.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Variable {
+    /// The dotted key, as a column name (`vehicle.battery.position_m`).
+    pub key: String,
+    /// The key's path in the document.
+    pub path: Vec<String>,
+    /// Its least value.
+    pub min: f64,
+    /// Its greatest value.
+    pub max: f64,
+}
+
+impl Variable {
+    /// The value at `unit` ∈ [0, 1] of the way from `min` to `max` (clamped).
+    pub fn at(&self, unit: f64) -> f64 {
+        let u = unit.clamp(0.0, 1.0);
+        self.min + u * (self.max - self.min)
+    }
+}
+
+/// How a design's objectives are drawn from the cases of its duty cycle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Aggregate {
+    /// The mean, weighted by `weights` (`Σ w·v / Σ w`; alike where a key has none).
+    Mean,
+    /// The worst case.
+    Max,
+}
+
+impl Aggregate {
+    /// Its name in a configuration.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Aggregate::Mean => "mean",
+            Aggregate::Max => "max",
+        }
+    }
+}
+
+/// Which side of its limit a constraint keeps a column.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Bound {
+    /// At most this, in every case of the duty cycle.
+    Max(f64),
+    /// At least this, in every case of the duty cycle.
+    Min(f64),
+}
+
+/// A constraint on a `results.csv` column.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Constraint {
+    /// The column.
+    pub column: String,
+    /// Its limit.
+    pub bound: Bound,
+}
+
+impl Constraint {
+    /// By how much `worst` (the column's worst case over the duty cycle: its greatest value under
+    /// a `max`, its least under a `min`) breaks the limit; ≤ 0 where it holds.
+    pub fn violation(&self, worst: f64) -> f64 {
+        match self.bound {
+            Bound::Max(limit) => worst - limit,
+            Bound::Min(limit) => limit - worst,
+        }
+    }
+}
+
+/// The settings of a design study.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DesignSettings {
+    /// The variables, in the order written.
+    pub variables: Vec<Variable>,
+    /// The `results.csv` columns minimised.
+    pub objectives: Vec<String>,
+    /// How the objectives are drawn from the duty cycle.
+    pub aggregate: Aggregate,
+    /// The constraints, in the order written.
+    pub constraints: Vec<Constraint>,
+    /// The seed of NSGA-II's random numbers.
+    pub seed: u64,
+    /// NSGA-II's population.
+    pub population: usize,
+    /// NSGA-II's generations.
+    pub generations: usize,
+    /// Designs a one-variable search scans before refining.
+    pub scan_points: usize,
+    /// Nelder–Mead's iterations.
+    pub iterations: usize,
+}
+
+impl DesignSettings {
+    /// Reads and checks `design:` of `study`.
+    pub fn of(study: &Study) -> Result<DesignSettings, ConfigError> {
+        let at = |e: ConfigError| e.in_source(&study.source_name);
+        let Some(node) = study.design() else {
+            return Err(at(ConfigError::new(
+                "design",
+                None,
+                "`halfcar optimize` needs a `design:` group: `variables` with their `min` and `max`, and the `objectives` to minimise",
+            )));
+        };
+        parse(study, node).map_err(at)
+    }
+
+    /// The columns each design reports: its objectives, then its constrained columns.
+    pub fn value_columns(&self) -> Vec<String> {
+        let mut columns = self.objectives.clone();
+        columns.extend(self.constraints.iter().map(|c| c.column.clone()));
+        columns
+    }
+}
+
+fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
+    let Value::Map(entries) = &node.value else {
+        return Err(ConfigError::new(
+            "design",
+            node.location,
+            format!(
+                "design is a mapping (variables, objectives, …), not {}",
+                node.kind()
+            ),
+        ));
+    };
+    for (key, _) in entries {
+        if !DESIGN_KEYS.contains(&key.name.as_str()) {
+            return Err(ConfigError::new(
+                format!("design.{}", key.name),
+                key.location,
+                format!(
+                    "unknown key `{}`; valid keys here: {}",
+                    key.name,
+                    DESIGN_KEYS.join(", ")
+                ),
+            ));
+        }
+    }
+    let allowed = objective_columns(study);
+    let variables = variables(study, node.get("variables"), node)?;
+    let objectives = objectives(node.get("objectives"), node, &allowed)?;
+    let aggregate = match node.get("aggregate") {
+        None => Aggregate::Mean,
+        Some(n) => match &n.value {
+            Value::Str(s) if s == "mean" => Aggregate::Mean,
+            Value::Str(s) if s == "max" => Aggregate::Max,
+            _ => {
+                return Err(ConfigError::new(
+                    "design.aggregate",
+                    n.location,
+                    format!("the aggregate is `mean` or `max`, not {}", describe(n)),
+                ))
+            }
+        },
+    };
+    let constraints = constraints(node.get("constraints"), &allowed)?;
+    let seed = count(node, "seed", 1, 0)? as u64;
+    let population = count(node, "population", DEFAULT_POPULATION, 4)?;
+    if population % 2 == 1 {
+        return Err(ConfigError::new(
+            "design.population",
+            node.get("population").and_then(|n| n.location),
+            format!(
+                "NSGA-II pairs its parents: give an even population ({} or {})",
+                population - 1,
+                population + 1
+            ),
+        ));
+    }
+    let generations = count(node, "generations", DEFAULT_GENERATIONS, 1)?;
+    let scan_points = count(node, "scan_points", DEFAULT_SCAN_POINTS, 3)?;
+    let iterations = count(node, "iterations", DEFAULT_ITERATIONS, 1)?;
+    if population.saturating_mul(generations + 1) > MAX_DESIGNS {
+        return Err(ConfigError::new(
+            "design.generations",
+            node.get("generations").and_then(|n| n.location),
+            format!(
+                "{population} designs × {} generations would evaluate more than {MAX_DESIGNS} designs; give fewer",
+                generations + 1
+            ),
+        ));
+    }
+    Ok(DesignSettings {
+        variables,
+        objectives,
+        aggregate,
+        constraints,
+        seed,
+        population,
+        generations,
+        scan_points,
+        iterations,
+    })
+}
+
+fn describe(node: &Node) -> String {
+    match &node.value {
+        Value::Str(s) => format!("`{s}`"),
+        _ => node.kind().to_string(),
+    }
+}
+
+fn number(node: &Node) -> Option<f64> {
+    match node.value {
+        Value::Int(i) => Some(i as f64),
+        Value::Float(f) => Some(f),
+        _ => None,
+    }
+}
+
+/// A whole number at `design.<key>` of at least `least`, `default` when absent.
+fn count(design: &Node, key: &str, default: usize, least: usize) -> Result<usize, ConfigError> {
+    let Some(node) = design.get(key) else {
+        return Ok(default);
+    };
+    match node.value {
+        Value::Int(i) if i >= least as i64 && i <= u32::MAX as i64 => Ok(i as usize),
+        _ => Err(ConfigError::new(
+            format!("design.{key}"),
+            node.location,
+            format!(
+                "`{key}` is a whole number of {least} or more, not {}",
+                node.label_or_kind()
+            ),
+        )),
+    }
+}
+
+trait LabelOrKind {
+    fn label_or_kind(&self) -> String;
+}
+
+impl LabelOrKind for Node {
+    fn label_or_kind(&self) -> String {
+        match self.value {
+            Value::Int(_) | Value::Float(_) => self.label(),
+            _ => self.kind().to_string(),
+        }
+    }
+}
+
+fn variables(
+    study: &Study,
+    node: Option<&Node>,
+    design: &Node,
+) -> Result<Vec<Variable>, ConfigError> {
+    let shape = "give each variable its bounds, `variables: {vehicle.battery.position_m: {min: -0.4, max: 3.1}}`";
+    let Some(node) = node else {
+        return Err(ConfigError::new(
+            "design.variables",
+            design.location,
+            format!("a design needs variables: {shape}"),
+        ));
+    };
+    let Value::Map(entries) = &node.value else {
+        return Err(ConfigError::new(
+            "design.variables",
+            node.location,
+            format!("{shape}; not {}", node.kind()),
+        ));
+    };
+    if entries.is_empty() {
+        return Err(ConfigError::new(
+            "design.variables",
+            node.location,
+            format!("no variables: {shape}"),
+        ));
+    }
+    let mut out = Vec::new();
+    for (key, bounds) in entries {
+        let name = format!("design.variables.{}", key.name);
+        if study.axis(&key.name).is_some()
+            || (key.name == "road" && study.axis("road.name").is_some())
+        {
+            return Err(ConfigError::new(
+                name,
+                key.location,
+                format!("`{}` is swept; a variable is chosen by the search, so give it one value (or none) outside `design`", key.name),
+            ));
+        }
+        let bound = |which: &str| -> Result<f64, ConfigError> {
+            let Some(n) = bounds.get(which) else {
+                return Err(ConfigError::new(
+                    name.clone(),
+                    bounds.location,
+                    format!("`{}` needs a `{which}`: {shape}", key.name),
+                ));
+            };
+            number(n).ok_or_else(|| {
+                ConfigError::new(
+                    format!("{name}.{which}"),
+                    n.location,
+                    format!("a bound is a number, not {}", n.kind()),
+                )
+            })
+        };
+        if let Value::Map(inner) = &bounds.value {
+            if let Some((k, _)) = inner
+                .iter()
+                .find(|(k, _)| k.name != "min" && k.name != "max")
+            {
+                return Err(ConfigError::new(
+                    format!("{name}.{}", k.name),
+                    k.location,
+                    "a variable has exactly `min` and `max`",
+                ));
+            }
+        }
+        let (min, max) = (bound("min")?, bound("max")?);
+        if min >= max {
+            return Err(ConfigError::new(
+                format!("{name}.max"),
+                bounds.get("max").and_then(|n| n.location),
+                format!("`max` ({max}) must be greater than `min` ({min})"),
+            ));
+        }
+        let path: Vec<String> = key.name.split('.').map(str::to_owned).collect();
+        // Both ends must make valid cases: an unknown key, a key that is not a number or a bound
+        // beyond what the model accepts is said here, keyed by the variable.
+        for (which, value) in [("min", min), ("max", max)] {
+            study.case_with(0, &[(&path, value)]).map_err(|e| {
+                ConfigError::new(
+                    format!("{name}.{which}"),
+                    bounds.get(which).and_then(|n| n.location).or(key.location),
+                    format!("at {which} = {value}: {} (`{}`)", e.message, e.path),
+                )
+            })?;
+        }
+        out.push(Variable {
+            key: key.name.clone(),
+            path,
+            min,
+            max,
+        });
+    }
+    Ok(out)
+}
+
+fn column_list_error(what: &str, column: &str, allowed: &[&str]) -> String {
+    format!(
+        "`{column}` is not a column of the ride to {what}; use one of {}",
+        allowed.join(", ")
+    )
+}
+
+fn objectives(
+    node: Option<&Node>,
+    design: &Node,
+    allowed: &[&str],
+) -> Result<Vec<String>, ConfigError> {
+    let Some(node) = node else {
+        return Err(ConfigError::new(
+            "design.objectives",
+            design.location,
+            "a design needs `objectives`: the results.csv columns to minimise, `objectives: [seat_acc_rms_m_s2]`",
+        ));
+    };
+    let items: Vec<&Node> = match &node.value {
+        Value::Seq(items) => items.iter().collect(),
+        Value::Str(_) => vec![node],
+        _ => {
+            return Err(ConfigError::new(
+                "design.objectives",
+                node.location,
+                format!(
+                    "objectives are a list of results.csv columns, not {}",
+                    node.kind()
+                ),
+            ))
+        }
+    };
+    if items.is_empty() {
+        return Err(ConfigError::new(
+            "design.objectives",
+            node.location,
+            "name at least one objective",
+        ));
+    }
+    let mut out: Vec<String> = Vec::new();
+    for item in items {
+        let Value::Str(column) = &item.value else {
+            return Err(ConfigError::new(
+                "design.objectives",
+                item.location,
+                format!("an objective is a column name, not {}", item.kind()),
+            ));
+        };
+        if !allowed.contains(&column.as_str()) {
+            return Err(ConfigError::new(
+                "design.objectives",
+                item.location,
+                column_list_error("minimise", column, allowed),
+            ));
+        }
+        if out.contains(column) {
+            return Err(ConfigError::new(
+                "design.objectives",
+                item.location,
+                format!("`{column}` is named twice"),
+            ));
+        }
+        out.push(column.clone());
+    }
+    Ok(out)
+}
+
+fn constraints(node: Option<&Node>, allowed: &[&str]) -> Result<Vec<Constraint>, ConfigError> {
+    let Some(node) = node else {
+        return Ok(Vec::new());
+    };
+    let shape = "constraints are a mapping of results.csv columns to a limit, `constraints: {front_suspension_travel_max_m: {max: 0.08}}`";
+    let Value::Map(entries) = &node.value else {
+        return Err(ConfigError::new(
+            "design.constraints",
+            node.location,
+            format!("{shape}; not {}", node.kind()),
+        ));
+    };
+    let mut out = Vec::new();
+    for (key, limit) in entries {
+        let name = format!("design.constraints.{}", key.name);
+        if !allowed.contains(&key.name.as_str()) {
+            return Err(ConfigError::new(
+                name,
+                key.location,
+                column_list_error("constrain", &key.name, allowed),
+            ));
+        }
+        let Value::Map(sides) = &limit.value else {
+            return Err(ConfigError::new(
+                name,
+                limit.location,
+                format!("{shape}; not {}", limit.kind()),
+            ));
+        };
+        if sides.len() != 1 {
+            return Err(ConfigError::new(
+                name,
+                limit.location,
+                "give exactly one of `max` or `min`",
+            ));
+        }
+        let (side, value) = &sides[0];
+        let Some(x) = number(value) else {
+            return Err(ConfigError::new(
+                format!("{name}.{}", side.name),
+                value.location,
+                format!("a limit is a number, not {}", value.kind()),
+            ));
+        };
+        let bound = match side.name.as_str() {
+            "max" => Bound::Max(x),
+            "min" => Bound::Min(x),
+            other => {
+                return Err(ConfigError::new(
+                    format!("{name}.{other}"),
+                    side.location,
+                    "a constraint is `max: <limit>` or `min: <limit>`",
+                ))
+            }
+        };
+        out.push(Constraint {
+            column: key.name.clone(),
+            bound,
+        });
+    }
+    Ok(out)
+}
