@@ -3,7 +3,7 @@
 //! Any scalar leaf may be a list `[a, b, c]` or, if numeric, an inclusive range
 //! `{ from: a, to: b, step: s }`; `road` may be a list of road objects, each with a `name`. The run is
 //! the Cartesian product of all of them, keys in file order, the last key varying fastest — except
-//! that keys named together in `zip:` ([`crate::config::zip`]) form one axis.
+//! that keys named together in `zip:` form one axis.
 
 use crate::config::error::ConfigError;
 use crate::config::node::{Key, Node, Value};
