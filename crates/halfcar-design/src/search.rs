@@ -46,8 +46,12 @@ pub struct Optimized {
     pub stopped: bool,
 }
 
-/// The method a study's design runs.
+/// The method a study's design runs: `design.method`, or by default Brent's method for one
+/// objective of one variable, Nelder–Mead for one of several, NSGA-II for several objectives.
 pub fn method(settings: &DesignSettings) -> &'static str {
+    if let Some(method) = settings.method {
+        return method;
+    }
     match (settings.objectives.len(), settings.variables.len()) {
         (1, 1) => "brent",
         (1, _) => "nelder-mead",
@@ -269,14 +273,36 @@ impl CostFunction for UnitCost<'_, '_> {
     }
 }
 
+/// The most variables whose box corners Nelder–Mead's start scans (2⁶ = 64 designs).
+const MAX_CORNER_VARIABLES: usize = 6;
+
 fn nelder_mead(batches: &Batches<'_>) {
     let n = batches.settings.variables.len();
-    // The box's centre and a step of a quarter of each range along each variable.
-    let centre = vec![0.5; n];
-    let mut simplex = vec![centre.clone()];
+    // One batch first: the box's centre and, for a few variables, its corners — ride-comfort
+    // optima often sit on a bound (the softest isolator, say), where a simplex from the centre
+    // may never look. The simplex starts at the best of them, stepping a quarter of each range
+    // into the box.
+    let mut starts = vec![vec![0.5; n]];
+    if n <= MAX_CORNER_VARIABLES {
+        for corner in 0..1usize << n {
+            starts.push((0..n).map(|i| ((corner >> i) & 1) as f64).collect());
+        }
+    }
+    let scanned = batches.ask(&starts);
+    if batches.stopped.load(Ordering::Relaxed) {
+        return;
+    }
+    let best = (0..starts.len())
+        .min_by(|&a, &b| {
+            let f = |k: usize| batches.fitness(scanned[k].as_ref(), 0);
+            f(a).total_cmp(&f(b))
+        })
+        .expect("the centre is always scanned");
+    let start = starts[best].clone();
+    let mut simplex = vec![start.clone()];
     for i in 0..n {
-        let mut vertex = centre.clone();
-        vertex[i] += 0.25;
+        let mut vertex = start.clone();
+        vertex[i] += if vertex[i] > 0.5 { -0.25 } else { 0.25 };
         simplex.push(vertex);
     }
     let Ok(solver) = NelderMead::new(simplex).with_sd_tolerance(1e-9) else {

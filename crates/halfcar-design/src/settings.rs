@@ -16,8 +16,9 @@ pub const DEFAULT_ITERATIONS: usize = 150;
 /// The most designs a search may evaluate.
 pub const MAX_DESIGNS: usize = 100_000;
 
-const DESIGN_KEYS: [&str; 9] = [
+const DESIGN_KEYS: [&str; 10] = [
     "variables",
+    "method",
     "objectives",
     "aggregate",
     "constraints",
@@ -118,6 +119,9 @@ pub struct DesignSettings {
     pub scan_points: usize,
     /// Nelder–Mead's iterations.
     pub iterations: usize,
+    /// The search asked for (`design.method`); `None` chooses by the numbers of objectives and
+    /// variables.
+    pub method: Option<&'static str>,
 }
 
 impl DesignSettings {
@@ -200,6 +204,34 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
     let generations = count(node, "generations", DEFAULT_GENERATIONS, 1)?;
     let scan_points = count(node, "scan_points", DEFAULT_SCAN_POINTS, 3)?;
     let iterations = count(node, "iterations", DEFAULT_ITERATIONS, 1)?;
+    let method = match node.get("method") {
+        None => None,
+        Some(n) => {
+            let name = match &n.value {
+                Value::Str(s) => s.as_str(),
+                _ => "",
+            };
+            let chosen = METHODS.iter().find(|m| **m == name).copied();
+            let fits = match chosen {
+                Some("auto") => true,
+                Some("nsga2") => true,
+                Some("brent") => objectives.len() == 1 && variables.len() == 1,
+                Some("nelder-mead") => objectives.len() == 1,
+                _ => false,
+            };
+            if !fits {
+                return Err(ConfigError::new(
+                    "design.method",
+                    n.location,
+                    format!(
+                        "the method is `auto`, `nsga2` (any design), `nelder-mead` (one objective) or `brent` (one objective, one variable), not {}",
+                        describe(n)
+                    ),
+                ));
+            }
+            chosen.filter(|m| *m != "auto")
+        }
+    };
     if population.saturating_mul(generations + 1) > MAX_DESIGNS {
         return Err(ConfigError::new(
             "design.generations",
@@ -220,8 +252,12 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
         generations,
         scan_points,
         iterations,
+        method,
     })
 }
+
+/// The values of `design.method`.
+const METHODS: [&str; 4] = ["auto", "brent", "nelder-mead", "nsga2"];
 
 fn describe(node: &Node) -> String {
     match &node.value {
