@@ -15,6 +15,7 @@ __all__ = [
     "comfort_metrics",
     "design_evaluate",
     "design_optimize",
+    "design_settings",
     "design_variables",
     "load_dict",
     "load_path",
@@ -75,3 +76,4 @@ def design_optimize(
 def design_evaluate(
     study: Study, designs: List[List[float]], threads: Optional[int] = None
 ) -> Dict[str, Any]: ...
+def design_settings(study: Study) -> Dict[str, Any]: ...

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -75,3 +76,42 @@ def test_evaluate_names_the_missing_variable(design_config):
 def test_a_configuration_without_a_design_is_refused_with_what_to_add():
     with pytest.raises(halfcar.ConfigError, match="design"):
         halfcar.optimize({"speed_kmh": 30})
+
+
+def _hypervolume(points, reference):
+    inside = sorted(p for p in points if p[0] < reference[0] and p[1] < reference[1])
+    area, ceiling = 0.0, reference[1]
+    for x, y in inside:
+        if y < ceiling:
+            area += (reference[0] - x) * (ceiling - y)
+            ceiling = y
+    return area
+
+
+def test_the_pymoo_problem_reproduces_and_reaches_the_command_lines_front(halfcar_bin, tmp_path):
+    from pymoo.algorithms.moo.nsga2 import NSGA2
+    from pymoo.optimize import minimize
+
+    from halfcar.pymoo import DesignProblem
+
+    config = tmp_path / "battery.yaml"
+    config.write_text(
+        DESIGN.replace("    vehicle.front.motor.isolator.spring.linear: {min: 1.0e4, max: 1.0e5}\n", "")
+        .replace("population: 12", "population: 20")
+        .replace("generations: 3", "generations: 10")
+    )
+    out = tmp_path / "out"
+    run_cli(halfcar_bin, "optimize", "-q", "--config", str(config), "--out", str(out))
+    cli = pd.read_csv(out / "pareto.csv")
+    problem = DesignProblem(config)
+    objectives = ["seat_acc_rms_m_s2", "front_tire_load_rms_ratio"]
+    # The command line's front, evaluated by the problem: the same numbers to the last digit.
+    answer = problem.evaluate(cli[["vehicle.battery.position_m"]].to_numpy(), return_as_dictionary=True)
+    assert answer["F"].tolist() == cli[objectives].to_numpy().tolist()
+    assert (answer["G"] <= 0).all()
+    # pymoo's own NSGA-II on the problem reaches the command line's front.
+    result = minimize(problem, NSGA2(pop_size=20), ("n_gen", 10), seed=1, verbose=False)
+    ours = cli[objectives].to_numpy().tolist()
+    theirs = np.atleast_2d(result.F).tolist()
+    reference = [max(p[k] for p in ours + theirs) for k in range(2)]
+    assert _hypervolume(theirs, reference) >= 0.97 * _hypervolume(ours, reference)

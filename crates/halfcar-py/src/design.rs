@@ -4,7 +4,7 @@
 
 use halfcar_core::sweep::Control;
 use halfcar_design::table::design_table;
-use halfcar_design::{evaluate, optimize, DesignSettings, Memo};
+use halfcar_design::{evaluate, optimize, Bound as Limit, DesignSettings, Memo};
 use halfcar_study::sweep::pool;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -48,6 +48,31 @@ fn watched<T: Send>(
 pub fn design_variables(study: &Study) -> Result<Vec<String>, Error> {
     let settings = DesignSettings::of(&study.inner)?;
     Ok(settings.variables.into_iter().map(|v| v.key).collect())
+}
+
+/// The study's design as `{variables: [(key, min, max)], objectives: [column],
+/// constraints: [(column, "max" or "min", limit)]}`.
+#[pyfunction]
+pub fn design_settings<'py>(py: Python<'py>, study: &Study) -> Result<Bound<'py, PyDict>, Error> {
+    let settings = DesignSettings::of(&study.inner)?;
+    let out = PyDict::new(py);
+    let variables: Vec<(String, f64, f64)> = settings
+        .variables
+        .iter()
+        .map(|v| (v.key.clone(), v.min, v.max))
+        .collect();
+    let constraints: Vec<(String, &str, f64)> = settings
+        .constraints
+        .iter()
+        .map(|c| match c.bound {
+            Limit::Max(x) => (c.column.clone(), "max", x),
+            Limit::Min(x) => (c.column.clone(), "min", x),
+        })
+        .collect();
+    out.set_item("variables", variables)?;
+    out.set_item("objectives", settings.objectives.clone())?;
+    out.set_item("constraints", constraints)?;
+    Ok(out)
 }
 
 /// `halfcar optimize` without files: `(design.csv, pareto.csv, method)`, the tables as
