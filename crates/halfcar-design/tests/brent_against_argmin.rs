@@ -24,9 +24,12 @@ impl CostFunction for Cost<'_> {
     }
 }
 
+/// A test function: its name, itself, the interval, and where its minimum is (NaN: not known).
+type TestFunction<'a> = (&'a str, &'a dyn Fn(f64) -> f64, f64, f64, f64);
+
 #[test]
 fn halfcar_and_argmin_take_the_same_steps_to_the_same_minimum() {
-    let functions: [(&str, &dyn Fn(f64) -> f64, f64, f64, f64); 4] = [
+    let functions: [TestFunction; 4] = [
         ("parabola", &|x| (x - 1.2).powi(2) + 1.0, -0.4, 3.1, 1.2),
         (
             "quartic",
