@@ -59,3 +59,34 @@ def run_on_cluster(client: Any, config: Config, study: _halfcar.Study, progress:
     if not chunks:
         return study.run(start=0, stop=0)
     return _concat(chunks)
+
+
+DesignRow = Tuple[List[Optional[float]], List[Optional[float]], bool, int]
+
+
+def _design_chunk(config: Union[str, Mapping[str, Any]], designs: List[List[float]]) -> List[DesignRow]:
+    """On a worker: ride ``designs`` over the configuration's duty cycle on the worker's threads."""
+    from distributed import get_worker
+
+    try:
+        threads = get_worker().state.nthreads
+    except (ValueError, AttributeError):
+        threads = None
+    return _halfcar.design_rows(load(config), designs, threads)
+
+
+def design_rows_on_cluster(client: Any, config: Config) -> Any:
+    """A batch evaluator for a design search: each batch of designs split into a chunk per worker
+    thread, ridden on ``client``'s cluster, the rows gathered back in the batch's order."""
+    payload = portable(config)
+
+    def evaluate_batch(designs: List[List[float]]) -> List[DesignRow]:
+        slots = max(1, sum(client.nthreads().values()))
+        size = max(1, math.ceil(len(designs) / slots))
+        futures = [
+            client.submit(_design_chunk, payload, designs[start : start + size], pure=False)
+            for start in range(0, len(designs), size)
+        ]
+        return [row for chunk in client.gather(futures) for row in chunk]
+
+    return evaluate_batch

@@ -4,7 +4,7 @@ optimiser chooses (pymoo, optuna, SciPy), so that it can drive halfcar."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Optional
+from typing import Any, Optional
 
 import pandas as pd
 
@@ -31,12 +31,18 @@ class Design:
         )
 
 
-def optimize(config: Config, *, threads: Optional[int] = None) -> Design:
+def optimize(config: Config, client: Any = None, *, threads: Optional[int] = None) -> Design:
     """Searches the configuration's ``design:`` over its sweep as a duty cycle, exactly as
     ``halfcar optimize`` does (the same designs, the same result, for any ``threads``); writes no
-    file. Ctrl-C stops the search with ``KeyboardInterrupt``."""
+    file. With ``client`` (a ``dask.distributed.Client``) each step's new designs ride on the
+    cluster's workers, with the same result. Ctrl-C stops the search with ``KeyboardInterrupt``."""
     study = load(config)
-    designs, pareto, method = _halfcar.design_optimize(study, threads)
+    batch = None
+    if client is not None:
+        from ._dask import design_rows_on_cluster
+
+        batch = design_rows_on_cluster(client, config)
+    designs, pareto, method = _halfcar.design_optimize(study, threads, batch)
     return Design(designs=pd.DataFrame(designs), pareto=pd.DataFrame(pareto), method=method)
 
 

@@ -15,6 +15,7 @@ __all__ = [
     "comfort_metrics",
     "design_evaluate",
     "design_optimize",
+    "design_rows",
     "design_settings",
     "design_variables",
     "load_dict",
@@ -71,8 +72,15 @@ def comfort_metrics(signal: npt.NDArray[np.float64], fs: float) -> Dict[str, Any
 def column_names() -> Dict[str, Any]: ...
 def design_variables(study: Study) -> List[str]: ...
 def design_optimize(
-    study: Study, threads: Optional[int] = None
+    study: Study,
+    threads: Optional[int] = None,
+    evaluate_batch: Optional[
+        Callable[[List[List[float]]], List[Tuple[List[Optional[float]], List[Optional[float]], bool, int]]]
+    ] = None,
 ) -> Tuple[Dict[str, Any], Dict[str, Any], str]: ...
+def design_rows(
+    study: Study, designs: List[List[float]], threads: Optional[int] = None
+) -> List[Tuple[List[Optional[float]], List[Optional[float]], bool, int]]: ...
 def design_evaluate(
     study: Study, designs: List[List[float]], threads: Optional[int] = None
 ) -> Dict[str, Any]: ...

@@ -29,3 +29,25 @@ def test_a_local_cluster_of_two_worker_processes_gives_the_local_dataframe():
     pd.testing.assert_frame_equal(remote.optimum, local.optimum, check_exact=True)
     assert [(f.case, f.status) for f in remote.failures] == [(f.case, f.status) for f in local.failures]
     assert seen[-1] == (len(local.cases), len(local.cases))
+
+
+def test_a_design_search_on_a_cluster_gives_the_local_designs():
+    config = {
+        "road": {"kind": "sine_squared", "count": 2, "obstacle_length_m": 10, "length_m": 20},
+        "speed_kmh": [30, 60],
+        "design": {
+            "variables": {
+                "vehicle.battery.position_m": {"min": -0.4, "max": 3.1},
+                "vehicle.rear.motor.isolator.spring.linear": {"min": 1.0e4, "max": 1.0e5},
+            },
+            "objectives": ["seat_acc_rms_m_s2", "rear_tire_load_rms_ratio"],
+            "population": 8,
+            "generations": 2,
+        },
+    }
+    local = halfcar.optimize(config)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            remote = halfcar.optimize(config, client)
+    pd.testing.assert_frame_equal(remote.designs, local.designs, check_exact=True)
+    pd.testing.assert_frame_equal(remote.pareto, local.pareto, check_exact=True)

@@ -19,5 +19,5 @@ pub mod table;
 
 pub use evaluate::{evaluate, Evaluated};
 pub use memo::Memo;
-pub use search::{optimize, Optimized};
+pub use search::{optimize, optimize_with, ExternalEvaluator, Optimized};
 pub use settings::{Aggregate, Bound, Constraint, DesignSettings, Variable};

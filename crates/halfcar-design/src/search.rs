@@ -71,7 +71,26 @@ pub fn optimize(
     on_case: &(dyn Fn() + Sync),
     on_step: &(dyn Fn(&Memo) + Sync),
 ) -> Optimized {
+    optimize_with(study, settings, memo, control, on_case, on_step, None)
+}
+
+/// Rides a batch of designs elsewhere (on a cluster, say): given the designs and the search step,
+/// what [`evaluate`] would give for each, `None` for one left unridden.
+pub type ExternalEvaluator<'a> = &'a (dyn Fn(&[Vec<f64>], usize) -> Vec<Option<Evaluated>> + Sync);
+
+/// As [`optimize`], each batch of new designs ridden by `external` where given (the search, and so
+/// its result, is the same: each design's numbers are).
+pub fn optimize_with(
+    study: &Study,
+    settings: &DesignSettings,
+    memo: Memo,
+    control: &Control,
+    on_case: &(dyn Fn() + Sync),
+    on_step: &(dyn Fn(&Memo) + Sync),
+    external: Option<ExternalEvaluator<'_>>,
+) -> Optimized {
     let batches = Batches {
+        external,
         study,
         settings,
         memo: Mutex::new(memo),
@@ -127,6 +146,8 @@ struct Batches<'a> {
     control: &'a Control,
     on_case: &'a (dyn Fn() + Sync),
     on_step: &'a (dyn Fn(&Memo) + Sync),
+    /// Where batches ride when not here.
+    external: Option<ExternalEvaluator<'a>>,
     /// The search step the next batch belongs to.
     step: AtomicUsize,
     /// Set once a batch could not be answered in full (the control was cancelled).
@@ -159,14 +180,17 @@ impl Batches<'_> {
             }
         }
         if !missing.is_empty() && !self.control.is_cancelled() {
-            let ridden = evaluate(
-                self.study,
-                self.settings,
-                &missing,
-                step,
-                self.control,
-                self.on_case,
-            );
+            let ridden = match self.external {
+                Some(external) => external(&missing, step),
+                None => evaluate(
+                    self.study,
+                    self.settings,
+                    &missing,
+                    step,
+                    self.control,
+                    self.on_case,
+                ),
+            };
             let mut memo = self.memo.lock().unwrap_or_else(|p| p.into_inner());
             for e in ridden.into_iter().flatten() {
                 memo.insert(e);

@@ -4,7 +4,7 @@
 
 use halfcar_core::sweep::Control;
 use halfcar_design::table::design_table;
-use halfcar_design::{evaluate, optimize, Bound as Limit, DesignSettings, Memo};
+use halfcar_design::{evaluate, optimize_with, Bound as Limit, DesignSettings, Evaluated, Memo};
 use halfcar_study::sweep::pool;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -75,28 +75,78 @@ pub fn design_settings<'py>(py: Python<'py>, study: &Study) -> Result<Bound<'py,
     Ok(out)
 }
 
+/// What a design gave, as it crosses to Python and back (to a cluster's workers, say): its
+/// objectives, its constrained columns' worst cases, whether it is feasible, its failed cases.
+type DesignRow = (Vec<Option<f64>>, Vec<Option<f64>>, bool, usize);
+
 /// `halfcar optimize` without files: `(design.csv, pareto.csv, method)`, the tables as
-/// `{column: values}`.
+/// `{column: values}`. With `evaluate_batch`, each batch of new designs (a list of value lists) is
+/// handed to it, and it returns one `DesignRow` per design, as `design_rows` gives them.
 #[pyfunction]
-#[pyo3(signature = (study, threads = None))]
+#[pyo3(signature = (study, threads = None, evaluate_batch = None))]
 pub fn design_optimize<'py>(
     py: Python<'py>,
     study: &Study,
     threads: Option<usize>,
+    evaluate_batch: Option<Py<PyAny>>,
 ) -> Result<(Bound<'py, PyDict>, Bound<'py, PyDict>, String), Error> {
     let settings = DesignSettings::of(&study.inner)?;
+    let failed: std::sync::Mutex<Option<PyErr>> = std::sync::Mutex::new(None);
+    let external = |designs: &[Vec<f64>], step: usize| -> Vec<Option<Evaluated>> {
+        let Some(callback) = &evaluate_batch else {
+            return vec![None; designs.len()];
+        };
+        let rows = Python::attach(|py| -> PyResult<Vec<DesignRow>> {
+            callback.call1(py, (designs.to_vec(),))?.extract(py)
+        });
+        let refuse = |e: PyErr| {
+            *failed.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
+            vec![None; designs.len()]
+        };
+        match rows {
+            Ok(rows) if rows.len() == designs.len() => designs
+                .iter()
+                .zip(rows)
+                .map(
+                    |(values, (objectives, constraints, feasible, failed_cases))| {
+                        Some(Evaluated {
+                            values: values.clone(),
+                            objectives,
+                            constraints,
+                            feasible,
+                            failed_cases,
+                            generation: step,
+                        })
+                    },
+                )
+                .collect(),
+            Ok(rows) => refuse(pyo3::exceptions::PyValueError::new_err(format!(
+                "evaluate_batch returned {} rows for {} designs",
+                rows.len(),
+                designs.len()
+            ))),
+            Err(e) => refuse(e),
+        }
+    };
+    let external: Option<halfcar_design::ExternalEvaluator<'_>> =
+        evaluate_batch.as_ref().map(|_| &external as _);
     let found = py.detach(|| {
         watched(threads, |control| {
-            optimize(
+            optimize_with(
                 &study.inner,
                 &settings,
                 Memo::new(),
                 control,
                 &|| {},
                 &|_| {},
+                external,
             )
         })
     })?;
+    if let Some(e) = failed.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        return Err(Error::Python(e));
+    }
+
     let designs = design_table(&settings, found.memo.designs());
     let best = design_table(
         &settings,
@@ -137,4 +187,31 @@ pub fn design_evaluate<'py>(
         Error::Argument("the evaluation was interrupted before every design rode".into())
     })?;
     Ok(columns(py, &design_table(&settings, &evaluated))?)
+}
+
+/// What each of `designs` gives, as `DesignRow`s: the rows a cluster's worker returns to
+/// `design_optimize`'s `evaluate_batch`.
+#[pyfunction]
+#[pyo3(signature = (study, designs, threads = None))]
+pub fn design_rows(
+    py: Python<'_>,
+    study: &Study,
+    designs: Vec<Vec<f64>>,
+    threads: Option<usize>,
+) -> Result<Vec<DesignRow>, Error> {
+    let settings = DesignSettings::of(&study.inner)?;
+    let evaluated = py.detach(|| {
+        watched(threads, |control| {
+            evaluate(&study.inner, &settings, &designs, 0, control, &|| {})
+        })
+    })?;
+    evaluated
+        .into_iter()
+        .map(|e| {
+            let e = e.ok_or_else(|| {
+                Error::Argument("the evaluation was interrupted before every design rode".into())
+            })?;
+            Ok((e.objectives, e.constraints, e.feasible, e.failed_cases))
+        })
+        .collect()
 }

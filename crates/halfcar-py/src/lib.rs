@@ -25,7 +25,9 @@ mod _halfcar {
     use super::columns::column_names;
 
     #[pymodule_export]
-    use super::design::{design_evaluate, design_optimize, design_settings, design_variables};
+    use super::design::{
+        design_evaluate, design_optimize, design_rows, design_settings, design_variables,
+    };
 
     #[pymodule_export]
     use super::equilibrium::Equilibrium;
