@@ -14,7 +14,8 @@ pub struct Memo {
     by_values: HashMap<Vec<u64>, usize>,
 }
 
-fn key(values: &[f64]) -> Vec<u64> {
+/// A design's identity: its values' bits.
+pub(crate) fn key(values: &[f64]) -> Vec<u64> {
     // −0 and 0 are one design.
     values.iter().map(|&x| (x + 0.0).to_bits()).collect()
 }

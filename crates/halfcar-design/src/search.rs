@@ -173,8 +173,9 @@ impl Batches<'_> {
         let mut missing: Vec<Vec<f64>> = Vec::new();
         {
             let memo = self.memo.lock().unwrap_or_else(|p| p.into_inner());
+            let mut asked = std::collections::HashSet::new();
             for d in &designs {
-                if memo.get(d).is_none() && !missing.contains(d) {
+                if memo.get(d).is_none() && asked.insert(crate::memo::key(d)) {
                     missing.push(d.clone());
                 }
             }
