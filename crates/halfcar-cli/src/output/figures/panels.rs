@@ -170,7 +170,16 @@ pub fn draw(path: &Path, figure: &Figure, panels: &[Panel]) -> io::Result<()> {
     let marks = mark_kinds(panels);
     // Wide enough for the title too (about 11 px a character at its size).
     let width = (panel_w * columns as u32).max(11 * figure.title.chars().count() as u32 + 40);
-    let legend = Legend::lay_out(&labels, &marks, width);
+    let scattered: Vec<bool> = labels
+        .iter()
+        .map(|l| {
+            panels
+                .iter()
+                .flat_map(|p| &p.series)
+                .any(|s| s.scatter && s.label == *l)
+        })
+        .collect();
+    let legend = Legend::lay_out(&labels, &scattered, &marks, width);
     let height = panel_h * rows as u32 + 44 + legend.height;
     let y_ranges = y_ranges(figure, panels, columns);
     let mut svg = String::new();
@@ -393,6 +402,8 @@ struct Legend<'a> {
 #[derive(Clone, Copy)]
 enum LegendKey {
     Curve(usize),
+    /// A cloud of points, by a dot of its colour.
+    Dots(usize),
     Mark(MarkKind),
 }
 
@@ -400,15 +411,18 @@ impl<'a> Legend<'a> {
     const ROW: i32 = 24;
     const CHAR: i32 = 8;
 
-    fn lay_out(labels: &'a [String], marks: &[MarkKind], width: u32) -> Self {
+    fn lay_out(labels: &'a [String], scattered: &[bool], marks: &[MarkKind], width: u32) -> Self {
         let mut entries = Vec::new();
         let (mut x, mut y) = (20, 8);
         let named = labels.len() > 1 || labels.iter().any(|l| !l.is_empty());
-        let curves = labels
-            .iter()
-            .enumerate()
-            .filter(|_| named)
-            .map(|(i, l)| (LegendKey::Curve(i), l.as_str()));
+        let curves = labels.iter().enumerate().filter(|_| named).map(|(i, l)| {
+            let key = if scattered.get(i).copied().unwrap_or(false) {
+                LegendKey::Dots(i)
+            } else {
+                LegendKey::Curve(i)
+            };
+            (key, l.as_str())
+        });
         let marks = marks.iter().map(|&k| (LegendKey::Mark(k), k.legend()));
         for (key, text) in curves.chain(marks) {
             let w = 44 + Self::CHAR * text.chars().count() as i32 + 24;
@@ -435,6 +449,7 @@ impl<'a> Legend<'a> {
         for &(key, text, (x, y)) in &self.entries {
             let centre = (x + 16, y + 8);
             match key {
+                LegendKey::Dots(i) => area.draw(&Circle::new(centre, 4, colour(i).filled()))?,
                 LegendKey::Curve(i) => area.draw(&PathElement::new(
                     vec![(x, y + 8), (x + 32, y + 8)],
                     colour(i).stroke_width(3),
