@@ -1,1 +1,3 @@
-//! Benchmarks live in benches/.
+//! Benchmarks live in benches/; the work-precision study in src/bin/, with its charts here.
+
+pub mod svg_chart;

@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::model::{HalfCar, ModelOptions};
+use crate::ode::AdaptiveOptions;
 use crate::params::Vehicle;
 use crate::road::{Road, RoadSignal};
 use crate::validate::{join, positive, within};
@@ -18,6 +19,10 @@ pub enum Method {
     Rk4,
     /// Dormand–Prince 5(4), adaptive, to `rtol` and `atol`.
     Dopri5,
+    /// Tsitouras 5(4), adaptive, to `rtol` and `atol`.
+    Tsit5,
+    /// Verner's efficient 6(5), adaptive, to `rtol` and `atol`.
+    Vern6,
     /// No time stepping: the RMS metrics of an ISO 8608 road from its spectrum, on the model
     /// linearised at its static equilibrium ([`crate::frequency::spectral`]).
     Spectral,
@@ -25,15 +30,36 @@ pub enum Method {
 
 impl Method {
     /// Every method.
-    pub const ALL: [Method; 3] = [Method::Rk4, Method::Dopri5, Method::Spectral];
+    pub const ALL: [Method; 5] = [
+        Method::Rk4,
+        Method::Dopri5,
+        Method::Tsit5,
+        Method::Vern6,
+        Method::Spectral,
+    ];
+
+    /// The method of a configuration that asks for `rtol` or `atol` but names none: the fastest
+    /// pair at `rtol` 1e-6 for an error no worse than Dormand–Prince's (the README's
+    /// work-precision study).
+    pub const ADAPTIVE_DEFAULT: Method = Method::Vern6;
+
+    /// The adaptive pairs, which integrate to `rtol` and `atol`.
+    pub const ADAPTIVE: [Method; 3] = [Method::Dopri5, Method::Tsit5, Method::Vern6];
 
     /// The name used in configuration files and outputs.
     pub fn as_str(self) -> &'static str {
         match self {
             Method::Rk4 => "rk4",
             Method::Dopri5 => "dopri5",
+            Method::Tsit5 => "tsit5",
+            Method::Vern6 => "vern6",
             Method::Spectral => "spectral",
         }
+    }
+
+    /// Whether the method steps adaptively to `rtol` and `atol`.
+    pub fn is_adaptive(self) -> bool {
+        Self::ADAPTIVE.contains(&self)
     }
 }
 
@@ -45,11 +71,11 @@ pub struct Solver {
     pub method: Method,
     /// RK4 step, s; > 0 (the thesis: 1e-4).
     pub step_s: f64,
-    /// Dormand–Prince relative tolerance; > 0.
+    /// Relative tolerance of the adaptive methods; > 0.
     pub rtol: f64,
-    /// Dormand–Prince absolute tolerance; > 0.
+    /// Absolute tolerance of the adaptive methods; > 0.
     pub atol: f64,
-    /// Dormand–Prince step budget; ≥ 1.
+    /// Step budget of the adaptive methods (accepted plus rejected steps); ≥ 1.
     pub max_steps: u64,
 }
 
@@ -65,9 +91,21 @@ impl Default for Solver {
     }
 }
 
+impl Solver {
+    /// The tolerances and budget of an adaptive method.
+    pub fn adaptive_options(&self) -> AdaptiveOptions {
+        AdaptiveOptions {
+            rtol: self.rtol,
+            atol: self.atol,
+            max_steps: self.max_steps,
+            initial_step: None,
+        }
+    }
+}
+
 /// The valid methods of a road without a spectrum, in words.
 pub(crate) const SPECTRAL_NEEDS_A_SPECTRUM: &str =
-    "rk4 or dopri5 for this road (the spectral method needs road.kind: iso8608, whose spectrum it integrates)";
+    "rk4, dopri5, tsit5 or vern6 for this road (the spectral method needs road.kind: iso8608, whose spectrum it integrates)";
 
 /// The fastest speed a case may ride, km/h.
 pub const MAX_SPEED_KMH: f64 = 400.0;

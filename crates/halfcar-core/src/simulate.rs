@@ -9,8 +9,11 @@ use crate::frequency::spectral::{spectral_metrics, spectral_rms};
 use crate::frequency::Linearised;
 use crate::metrics::{rms_from_integral, ChassisRecorder, Metrics, SampledRms};
 use crate::model::{dof, HalfCar, State};
-use crate::ode::dopri5::{self, Dopri5Options};
+use crate::ode::dopri5::Dopri5;
+use crate::ode::embedded;
 use crate::ode::rk4;
+use crate::ode::tsit5::Tsit5;
+use crate::ode::vern6::Vern6;
 use crate::ode::{OdeSystem, Stats, Stop};
 use crate::road::{RecentRoad, RoadAt, RoadInput, RoadSignal};
 use crate::Error;
@@ -139,16 +142,22 @@ fn integrate<const N: usize, S: OdeSystem<N>>(
         Method::Spectral => Err(Error::InvalidChoice {
             path: "solver.method".into(),
             value: "spectral".into(),
-            valid: "rk4 or dopri5 for a ride in time (the spectral method does not step in time)",
+            valid: "rk4, dopri5, tsit5 or vern6 for a ride in time (the spectral method does not step in time)",
         }),
-        Method::Dopri5 => {
-            let options = Dopri5Options {
-                rtol: solver.rtol,
-                atol: solver.atol,
-                max_steps: solver.max_steps,
-                initial_step: None,
-            };
-            dopri5::integrate_until(system, 0.0, y0, t_end, breakpoints, &options, stop, observe)
+        Method::Dopri5 | Method::Tsit5 | Method::Vern6 => {
+            let options = solver.adaptive_options();
+            let (t0, opts) = (0.0, &options);
+            match solver.method {
+                Method::Tsit5 => embedded::integrate_until::<N, 7, Tsit5, S>(
+                    system, t0, y0, t_end, breakpoints, opts, stop, observe,
+                ),
+                Method::Vern6 => embedded::integrate_until::<N, 9, Vern6, S>(
+                    system, t0, y0, t_end, breakpoints, opts, stop, observe,
+                ),
+                _ => embedded::integrate_until::<N, 7, Dopri5, S>(
+                    system, t0, y0, t_end, breakpoints, opts, stop, observe,
+                ),
+            }
         }
     }
 }
@@ -264,7 +273,9 @@ pub fn simulate_until(
         });
         let seat_rms = match case.solver.method {
             Method::Rk4 | Method::Spectral => None,
-            Method::Dopri5 => Some(rms_from_integral(y[comfort_state::SQUARE], duration)),
+            Method::Dopri5 | Method::Tsit5 | Method::Vern6 => {
+                Some(rms_from_integral(y[comfort_state::SQUARE], duration))
+            }
         };
         (seat_rms, stats)
     } else {
@@ -282,7 +293,7 @@ pub fn simulate_until(
                 )?;
                 (None, stats)
             }
-            Method::Dopri5 => {
+            Method::Dopri5 | Method::Tsit5 | Method::Vern6 => {
                 let (y, stats) = integrate(
                     &case.solver,
                     &RideWithQuadrature(ride),

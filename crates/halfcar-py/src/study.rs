@@ -211,7 +211,7 @@ impl Study {
         let case = self.single_case("simulate")?;
         if case.solver.method == halfcar_core::Method::Spectral {
             return Err(Error::Unsuitable(format!(
-                "{}: `simulate` records a time history, which the spectral method does not make; use solver.method: rk4 or dopri5, or halfcar.run for the spectral RMS",
+                "{}: `simulate` records a time history, which the spectral method does not make; use solver.method: rk4, dopri5, tsit5 or vern6, or halfcar.run for the spectral RMS",
                 self.inner.source_name
             )));
         }
@@ -221,13 +221,13 @@ impl Study {
         let bound = history_rows_bound(case);
         if bound > MAX_HISTORY_ROWS as f64 {
             return Err(Error::Unsuitable(format!(
-                "{}: `simulate` would keep a history of more than {MAX_HISTORY_ROWS} rows; shorten the road (`road.length_m`), coarsen `solver.step_s` (RK4) or lower `solver.max_steps` (Dormand–Prince)",
+                "{}: `simulate` would keep a history of more than {MAX_HISTORY_ROWS} rows; shorten the road (`road.length_m`), coarsen `solver.step_s` (RK4) or lower `solver.max_steps` (the adaptive methods)",
                 self.inner.source_name
             )));
         }
         let expected = match case.solver.method {
             halfcar_core::Method::Rk4 => bound as usize,
-            halfcar_core::Method::Dopri5 | halfcar_core::Method::Spectral => 1024,
+            _ => 1024,
         };
         let reserved = expected.min(1 << 16);
         let mut t = Vec::with_capacity(reserved);

@@ -3,13 +3,13 @@
 //! parameter but the body's lever arms and pitch inertia (spec §2).
 //!
 //! RK4 cases share the step grid as well, so the road is evaluated once for the group.
-//! Dormand–Prince cases keep each its own clock, step size and controller: each lane steps, rejects
+//! Adaptive cases (Dormand–Prince, Tsitouras, Verner) keep each its own clock, step size and controller: each lane steps, rejects
 //! and stops as its case alone would, and only the arithmetic of the stages is done side by side.
 //!
 //! Each lane performs exactly the arithmetic of the case run alone ([`crate::lanes`]), so the
 //! outcomes are bit for bit those of [`simulate`](crate::simulate::simulate). An RK4 group in which any case fails is run
-//! again case by case, so that each case fails alone and with its own error; a Dormand–Prince
-//! lane fails alone by construction.
+//! again case by case, so that each case fails alone and with its own error; an adaptive lane
+//! fails alone by construction.
 
 use nalgebra::SVector;
 
@@ -17,9 +17,12 @@ use crate::equilibrium::{self, Equilibrium};
 use crate::lanes::{Lanes, Real};
 use crate::metrics::rms_from_integral;
 use crate::model::{dof, Arms, HalfCar, State};
-use crate::ode::dopri5::Dopri5Options;
-use crate::ode::dopri5_lanes::{self, Block, LaneSystem};
+use crate::ode::dopri5::Dopri5;
+use crate::ode::embedded_lanes::{self, Block, LaneSystem};
 use crate::ode::rk4;
+use crate::ode::tableau::EmbeddedPair;
+use crate::ode::tsit5::Tsit5;
+use crate::ode::vern6::Vern6;
 use crate::ode::{OdeSystem, Stop};
 use crate::road::{RecentRoad, RoadAt, RoadSignal};
 use crate::simulate::{simulate_until, Case, CaseRecorder, Method, Outcome, SEAT_ACCELERATION};
@@ -120,8 +123,14 @@ pub fn simulate_lockstep_until(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Out
         (WIDE_LANES, Method::Rk4) => {
             dispatch::<Rk4Group<WIDE_LANES, { 14 * WIDE_LANES }>>(cases, stop)
         }
-        (LANES, Method::Dopri5) => dispatch::<ClockedGroup<LANES>>(cases, stop),
-        (WIDE_LANES, Method::Dopri5) => dispatch::<ClockedGroup<WIDE_LANES>>(cases, stop),
+        (LANES, Method::Dopri5) => dispatch::<ClockedGroup<LANES, 7, Dopri5>>(cases, stop),
+        (WIDE_LANES, Method::Dopri5) => {
+            dispatch::<ClockedGroup<WIDE_LANES, 7, Dopri5>>(cases, stop)
+        }
+        (LANES, Method::Tsit5) => dispatch::<ClockedGroup<LANES, 7, Tsit5>>(cases, stop),
+        (WIDE_LANES, Method::Tsit5) => dispatch::<ClockedGroup<WIDE_LANES, 7, Tsit5>>(cases, stop),
+        (LANES, Method::Vern6) => dispatch::<ClockedGroup<LANES, 9, Vern6>>(cases, stop),
+        (WIDE_LANES, Method::Vern6) => dispatch::<ClockedGroup<WIDE_LANES, 9, Vern6>>(cases, stop),
         _ => one_by_one(cases, stop),
     }
 }
@@ -256,10 +265,10 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
     }
 }
 
-/// Dormand–Prince groups: a clock per lane ([`dopri5_lanes::integrate`]).
-struct ClockedGroup<const L: usize>;
+/// Adaptive groups of pair `P`: a clock per lane ([`embedded_lanes::integrate`]).
+struct ClockedGroup<const L: usize, const S: usize, P>(std::marker::PhantomData<P>);
 
-impl<const L: usize> GroupKernel for ClockedGroup<L> {
+impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for ClockedGroup<L, S, P> {
     #[inline(always)]
     fn run(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcome, Error>> {
         let Some(Group {
@@ -285,15 +294,10 @@ impl<const L: usize> GroupKernel for ClockedGroup<L> {
         let mut recorders: [CaseRecorder; L] =
             std::array::from_fn(|l| CaseRecorder::new(&cars[l], &rests[l]));
         let solver = &cases[0].solver;
-        let options = Dopri5Options {
-            rtol: solver.rtol,
-            atol: solver.atol,
-            max_steps: solver.max_steps,
-            initial_step: None,
-        };
+        let options = solver.adaptive_options();
         let duration = signal.duration_s();
         let pitch = dof::VELOCITY + dof::PITCH;
-        let integrated = dopri5_lanes::integrate(
+        let integrated = embedded_lanes::integrate::<L, 15, S, P, _>(
             &system,
             0.0,
             y0,
@@ -427,18 +431,27 @@ mod tests {
         assert!(!can_run_together(&cases[0], &heavier));
     }
 
-    fn adaptive(mut cases: Vec<Case>) -> Vec<Case> {
+    fn adaptive(mut cases: Vec<Case>, method: Method) -> Vec<Case> {
         for c in &mut cases {
-            c.solver.method = Method::Dopri5;
+            c.solver.method = method;
         }
         cases
     }
 
-    /// Both builds of a Dormand–Prince group against the cases run alone.
+    /// The portable build of an adaptive group.
+    fn portable<const L: usize>(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
+        match cases[0].solver.method {
+            Method::Tsit5 => ClockedGroup::<L, 7, Tsit5>::run(cases, Stop::NEVER),
+            Method::Vern6 => ClockedGroup::<L, 9, Vern6>::run(cases, Stop::NEVER),
+            _ => ClockedGroup::<L, 7, Dopri5>::run(cases, Stop::NEVER),
+        }
+    }
+
+    /// Both builds of an adaptive group against the cases run alone.
     fn assert_clocked_group_is_exact(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
         let portable = match cases.len() {
-            LANES => ClockedGroup::<LANES>::run(cases, Stop::NEVER),
-            _ => ClockedGroup::<WIDE_LANES>::run(cases, Stop::NEVER),
+            LANES => portable::<LANES>(cases),
+            _ => portable::<WIDE_LANES>(cases),
         };
         let dispatched = simulate_lockstep(cases);
         for ((case, p), d) in cases.iter().zip(&portable).zip(&dispatched) {
@@ -450,28 +463,36 @@ mod tests {
     }
 
     #[test]
-    fn a_dormand_prince_group_gives_each_case_exactly_its_single_run() {
+    fn an_adaptive_group_gives_each_case_exactly_its_single_run() {
         // A sinusoid with the motors' unbalance (each lane's own instants), and the humps, whose
-        // breakpoints each lane reaches at its own step.
-        let mut humps = adaptive(vec![Case::default(); WIDE_LANES]);
-        for (l, c) in humps.iter_mut().enumerate() {
-            c.vehicle.battery.position_m = -0.4 + 0.45 * l as f64;
-            c.speed_kmh = 40.0;
-        }
-        for cases in [adaptive(group(0.03)), humps] {
-            let outcomes = assert_clocked_group_is_exact(&cases);
-            // The lanes did take different steps: they were not run in lock-step.
-            let steps: Vec<u64> = outcomes
-                .iter()
-                .map(|o| o.as_ref().unwrap().stats.steps)
-                .collect();
-            assert!(steps.iter().any(|&s| s != steps[0]), "{steps:?}");
+        // breakpoints each lane reaches at its own step; for every pair.
+        for method in Method::ADAPTIVE {
+            let mut humps = adaptive(vec![Case::default(); WIDE_LANES], method);
+            for (l, c) in humps.iter_mut().enumerate() {
+                c.vehicle.battery.position_m = -0.4 + 0.45 * l as f64;
+                c.speed_kmh = 40.0;
+            }
+            for cases in [adaptive(group(0.03), method), humps] {
+                let outcomes = assert_clocked_group_is_exact(&cases);
+                // The lanes did take different steps: they were not run in lock-step.
+                let steps: Vec<u64> = outcomes
+                    .iter()
+                    .map(|o| o.as_ref().unwrap().stats.steps)
+                    .collect();
+                assert!(steps.iter().any(|&s| s != steps[0]), "{steps:?}");
+            }
         }
     }
 
     #[test]
-    fn a_dormand_prince_lane_that_fails_fails_alone() {
-        let cases = adaptive(wide_group(0.05, WIDE_LANES));
+    fn an_adaptive_lane_that_fails_fails_alone() {
+        for method in Method::ADAPTIVE {
+            a_lane_that_fails_fails_alone(method);
+        }
+    }
+
+    fn a_lane_that_fails_fails_alone(method: Method) {
+        let cases = adaptive(wide_group(0.05, WIDE_LANES), method);
         let mut steps: Vec<u64> = cases
             .iter()
             .map(|c| simulate(c).unwrap().stats.steps)

@@ -1,11 +1,19 @@
 //! What the integrators need of a system, and what they report about a run.
 
 pub mod dopri5;
-pub(crate) mod dopri5_lanes;
+pub mod embedded;
+pub(crate) mod embedded_lanes;
+#[cfg(test)]
+mod order_conditions;
 pub mod rk4;
 mod stop;
+pub mod tableau;
+pub mod tsit5;
+pub mod vern6;
 
+pub use embedded::AdaptiveOptions;
 pub use stop::Stop;
+pub use tableau::EmbeddedPair;
 
 use nalgebra::SVector;
 use serde::Serialize;

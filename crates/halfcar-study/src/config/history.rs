@@ -17,7 +17,7 @@ pub const MAX_HISTORY_ROWS: usize = 4_000_000;
 pub const MAX_SWEEP_HISTORY_ROWS: usize = 16_000_000;
 
 /// The rows a history of `case` can reach: RK4's grid (plus a point per breakpoint), or
-/// Dormand–Prince's step budget; the spectral method has none.
+/// an adaptive method's step budget; the spectral method has none.
 pub fn history_rows_bound(case: &Case) -> f64 {
     match case.solver.method {
         Method::Spectral => 0.0,
@@ -25,7 +25,7 @@ pub fn history_rows_bound(case: &Case) -> f64 {
             let duration = case.road.length_m() / case.speed_m_s();
             duration / case.solver.step_s + 2.0 + case.road_signal().breakpoints().len() as f64
         }
-        Method::Dopri5 => case.solver.max_steps as f64 + 1.0,
+        Method::Dopri5 | Method::Tsit5 | Method::Vern6 => case.solver.max_steps as f64 + 1.0,
     }
 }
 
@@ -71,7 +71,7 @@ pub(crate) fn check(study: &Study, at: [Option<Location>; 2]) -> Result<(), Conf
         return Err(ConfigError::new(
             "output.time_history",
             time_history_at,
-            "the spectral method computes the RMS metrics from the road's spectrum and has no time history; use solver.method: rk4 or dopri5 for one, or set output.time_history: false",
+            "the spectral method computes the RMS metrics from the road's spectrum and has no time history; use solver.method: rk4, dopri5, tsit5 or vern6 for one, or set output.time_history: false",
         ));
     }
     let (worst_case, worst) = bounds

@@ -1,13 +1,14 @@
-//! Dormand–Prince 5(4) on several cases at once, each lane on its own clock.
+//! An embedded pair ([`EmbeddedPair`]) on several cases at once, each lane on its own clock.
 //!
 //! One pass of the equations evaluates a stage for every lane ([`Lanes`]), but each lane keeps
 //! its own time, step size, controller memory and budget ([`Clock`]): a lane accepts, rejects,
 //! lands on a breakpoint or finishes when its own case would, so its numbers are exactly those of
-//! [`dopri5::integrate`] on its case alone, whatever its neighbours do. A lane that has finished
+//! [`embedded::integrate`] on its case alone, whatever its neighbours do. A lane that has finished
 //! idles with a zero step until the last one is done.
 
 use crate::lanes::{Lanes, Real};
-use crate::ode::dopri5::{self, Clock, ControllerPowers, Dopri5Options, Plan, Verdict, A, C, E};
+use crate::ode::embedded::{self, AdaptiveOptions, Clock, ControllerPowers, Plan, Verdict};
+use crate::ode::tableau::EmbeddedPair;
 use crate::ode::{Stats, Stop};
 use crate::Error;
 
@@ -53,155 +54,135 @@ fn copy_lane<const L: usize, const N: usize>(to: &mut Block<L, N>, from: &Block<
     }
 }
 
-/// `(Σ_j k_j a_j) h`, summed left to right as [`dopri5::step`] sums its vectors.
+/// `Σ_j w_j k_j[s]` over the non-zero `w_j` of `weights[..upto]`, left to right, as
+/// [`embedded::step`] sums its vectors; `None` when every weight is zero.
 #[inline(always)]
-fn weighted<const L: usize, const N: usize, const J: usize>(
-    h: Lanes<L>,
-    terms: [(&Block<L, N>, f64); J],
-) -> Block<L, N> {
-    // Loops rather than `array::from_fn`, whose closure the compiler does not always inline here.
-    let mut out = [Lanes::splat(0.0); N];
-    for (s, o) in out.iter_mut().enumerate() {
-        let mut sum = terms[0].0[s] * Lanes::splat(terms[0].1);
-        for (k, a) in &terms[1..] {
-            sum = sum + k[s] * Lanes::splat(*a);
+fn combination<const L: usize, const N: usize, const S: usize>(
+    weights: &[f64; S],
+    upto: usize,
+    k: &[Block<L, N>; S],
+    s: usize,
+) -> Option<Lanes<L>> {
+    let mut sum: Option<Lanes<L>> = None;
+    for j in 0..upto {
+        if weights[j] != 0.0 {
+            let term = k[j][s] * Lanes::splat(weights[j]);
+            sum = Some(match sum {
+                None => term,
+                Some(x) => x + term,
+            });
         }
-        *o = sum * h;
     }
-    out
+    sum
 }
 
-/// `y + (Σ_j k_j a_j) h` into `out`: a stage's argument, summed as [`dopri5::step`] sums it.
+/// Stage `ROW`'s argument `y + (Σ_j a_ij k_j) h` into `out` (`y + k₁ (h a₂₁)` for a row of one
+/// term), operation for operation as [`embedded::step`] forms it. `ROW` is a constant so that
+/// each row's sum is unrolled with its coefficients, the zero ones dropped.
 #[inline(always)]
-fn offset<const L: usize, const N: usize, const J: usize>(
+fn stage_argument<
+    const L: usize,
+    const N: usize,
+    const S: usize,
+    P: EmbeddedPair<S>,
+    const ROW: usize,
+>(
     out: &mut Block<L, N>,
     y: &Block<L, N>,
     h: Lanes<L>,
-    terms: [(&Block<L, N>, f64); J],
+    k: &[Block<L, N>; S],
 ) {
-    for (s, o) in out.iter_mut().enumerate() {
-        let mut sum = terms[0].0[s] * Lanes::splat(terms[0].1);
-        for (k, a) in &terms[1..] {
-            sum = sum + k[s] * Lanes::splat(*a);
+    if ROW >= S {
+        return;
+    }
+    let row = &P::A[ROW];
+    if embedded::terms_in_row::<S, P>(ROW) == 1 {
+        let j = (0..ROW).find(|&j| row[j] != 0.0).unwrap_or(0);
+        let factor = h * Lanes::splat(row[j]);
+        for (s, o) in out.iter_mut().enumerate() {
+            *o = y[s] + k[j][s] * factor;
         }
-        *o = y[s] + sum * h;
+        return;
+    }
+    for (s, o) in out.iter_mut().enumerate() {
+        *o = match combination(row, ROW, k, s) {
+            Some(sum) => y[s] + sum * h,
+            None => y[s],
+        };
     }
 }
 
-/// The stages of one Dormand–Prince trial in every lane, kept from trial to trial so that none of
-/// them is copied: `k[0]` is the derivative at the lanes' current states (FSAL), `k[6]` the one at
-/// the trial's end and `end` the trial's solution.
-struct Stages<const L: usize, const N: usize> {
-    k: [Block<L, N>; 7],
+/// The stages of one trial in every lane, kept from trial to trial so that none of them is
+/// copied: `k[0]` is the derivative at the lanes' current states (FSAL), `k[S − 1]` the one at the
+/// trial's end and `end` the trial's solution.
+struct Stages<const L: usize, const N: usize, const S: usize> {
+    k: [Block<L, N>; S],
     end: Block<L, N>,
 }
 
-/// One Dormand–Prince trial in every lane from `y` (whose derivative is `stages.k[0]`) over `h`
-/// to `t1`: fills `stages` and returns the local error estimate — lane by lane the operations of
-/// [`dopri5::step`].
+/// One trial of pair `P` in every lane from `y` (whose derivative is `stages.k[0]`) over `h` to
+/// `t1`: fills `stages` and returns the local error estimate — lane by lane the operations of
+/// [`embedded::step`].
 ///
 /// The stages go round a loop rather than being written out, so that the (large) derivative is
-/// compiled once per kernel rather than once per stage; the sums are the scalar step's, term by
-/// term in the same order.
+/// compiled once per kernel rather than once per stage; each stage's sum is unrolled with its
+/// constant coefficients.
 #[inline(always)]
-fn step<const L: usize, const N: usize, S: LaneSystem<L, N>>(
-    system: &S,
+fn step<
+    const L: usize,
+    const N: usize,
+    const S: usize,
+    P: EmbeddedPair<S>,
+    Sys: LaneSystem<L, N>,
+>(
+    system: &Sys,
     t: Lanes<L>,
     y: &Block<L, N>,
     h: Lanes<L>,
     t1: Lanes<L>,
-    stages: &mut Stages<L, N>,
+    stages: &mut Stages<L, N, S>,
 ) -> Block<L, N> {
     let Stages { k, end: argument } = stages;
-    for stage in 1..7 {
-        // Each stage's sum written out (a fixed number of terms, unrolled), the derivative after
-        // the `match` so that it is still compiled once.
+    for stage in 1..S {
+        // The derivative after the `match`, so that it is still compiled once. Rows 1 to 9 cover
+        // the pairs of up to ten stages.
         match stage {
-            1 => {
-                // y + k1 (h a21), as the scalar step writes it.
-                for ((a, y), k1) in argument.iter_mut().zip(y).zip(&k[0]) {
-                    *a = *y + *k1 * (h * Lanes::splat(A[1][0]));
-                }
-            }
-            2 => offset(argument, y, h, [(&k[0], A[2][0]), (&k[1], A[2][1])]),
-            3 => offset(
-                argument,
-                y,
-                h,
-                [(&k[0], A[3][0]), (&k[1], A[3][1]), (&k[2], A[3][2])],
-            ),
-            4 => offset(
-                argument,
-                y,
-                h,
-                [
-                    (&k[0], A[4][0]),
-                    (&k[1], A[4][1]),
-                    (&k[2], A[4][2]),
-                    (&k[3], A[4][3]),
-                ],
-            ),
-            5 => offset(
-                argument,
-                y,
-                h,
-                [
-                    (&k[0], A[5][0]),
-                    (&k[1], A[5][1]),
-                    (&k[2], A[5][2]),
-                    (&k[3], A[5][3]),
-                    (&k[4], A[5][4]),
-                ],
-            ),
-            // Stage 7's coefficients are the weights b_j (b_2 = 0).
-            _ => offset(
-                argument,
-                y,
-                h,
-                [
-                    (&k[0], A[6][0]),
-                    (&k[2], A[6][2]),
-                    (&k[3], A[6][3]),
-                    (&k[4], A[6][4]),
-                    (&k[5], A[6][5]),
-                ],
-            ),
+            1 => stage_argument::<L, N, S, P, 1>(argument, y, h, k),
+            2 => stage_argument::<L, N, S, P, 2>(argument, y, h, k),
+            3 => stage_argument::<L, N, S, P, 3>(argument, y, h, k),
+            4 => stage_argument::<L, N, S, P, 4>(argument, y, h, k),
+            5 => stage_argument::<L, N, S, P, 5>(argument, y, h, k),
+            6 => stage_argument::<L, N, S, P, 6>(argument, y, h, k),
+            7 => stage_argument::<L, N, S, P, 7>(argument, y, h, k),
+            8 => stage_argument::<L, N, S, P, 8>(argument, y, h, k),
+            _ => stage_argument::<L, N, S, P, 9>(argument, y, h, k),
         }
-        // Stages 6 and 7 are at the step's end, exactly where it lands.
-        let at = if stage >= 5 {
-            t1
-        } else {
-            t + Lanes::splat(C[stage]) * h
-        };
+        let at = embedded::stage_time::<S, P, Lanes<L>>(stage, t, h, t1, Lanes::splat);
         k[stage] = system.rhs(at, argument);
     }
-    weighted(
-        h,
-        [
-            (&k[0], E[0]),
-            (&k[2], E[2]),
-            (&k[3], E[3]),
-            (&k[4], E[4]),
-            (&k[5], E[5]),
-            (&k[6], E[6]),
-        ],
-    )
+    let mut error = [Lanes::splat(0.0); N];
+    for (s, e) in error.iter_mut().enumerate() {
+        if let Some(sum) = combination(&P::E, S, k, s) {
+            *e = sum * h;
+        }
+    }
+    error
 }
 
-/// Every lane's [`dopri5::scaled_rms`] of the trial's error estimate — each lane's sum in the
+/// Every lane's [`embedded::scaled_rms`] of the trial's error estimate — each lane's sum in the
 /// scalar order, so the same bits, the lanes side by side — and whether its trial state is finite.
 #[inline(always)]
 fn judged<const L: usize, const N: usize>(
     error: &Block<L, N>,
     start: &Block<L, N>,
     end: &Block<L, N>,
-    opts: &Dopri5Options,
+    opts: &AdaptiveOptions,
 ) -> ([f64; L], [bool; L]) {
     let mut sum = [0.0; L];
     let mut finite = [true; L];
     for s in 0..N {
         for l in 0..L {
-            sum[l] += dopri5::scaled_square(error[s].0[l], start[s].0[l], end[s].0[l], opts);
+            sum[l] += embedded::scaled_square(error[s].0[l], start[s].0[l], end[s].0[l], opts);
             finite[l] &= end[s].0[l].is_finite();
         }
     }
@@ -217,29 +198,36 @@ enum Progress {
     Finished(Result<Stats, Error>),
 }
 
-/// [`dopri5::integrate`] of `L` cases at once, each from its lane of `y0` at `t0` to `t_end` over
+/// [`embedded::integrate`] of `L` cases at once, each from its lane of `y0` at `t0` to `t_end` over
 /// the same breakpoints and options. `observe(seen, t, y, f)` is called at `t0` with every lane
 /// seen, and after each trial with the lanes `seen` that have just accepted a step: for those
 /// lanes, `t`, `y` and `f` hold their new time, state and derivative (the other lanes hold values
-/// to be ignored). A lane is seen exactly where [`dopri5::integrate`] observes its case alone. Returns each lane's final state and work, or its error — exactly
-/// what [`dopri5::integrate`] returns for that case alone.
+/// to be ignored). A lane is seen exactly where [`embedded::integrate`] observes its case alone. Returns each lane's
+/// final state and work, or its error — exactly what [`embedded::integrate`] returns for that case
+/// alone.
 #[allow(clippy::type_complexity, clippy::too_many_arguments)]
 #[inline(always)]
-pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
-    system: &S,
+pub fn integrate<
+    const L: usize,
+    const N: usize,
+    const S: usize,
+    P: EmbeddedPair<S>,
+    Sys: LaneSystem<L, N>,
+>(
+    system: &Sys,
     t0: f64,
     y0: Block<L, N>,
     t_end: f64,
     breakpoints: &[f64],
-    opts: &Dopri5Options,
+    opts: &AdaptiveOptions,
     stop: Stop<'_>,
     mut observe: impl FnMut(&[bool; L], Lanes<L>, &Block<L, N>, &Block<L, N>),
 ) -> [Result<([f64; N], Stats), Error>; L] {
-    let ends: Vec<f64> = dopri5::segment_ends(t0, t_end, breakpoints).collect();
+    let ends: Vec<f64> = embedded::segment_ends(t0, t_end, breakpoints).collect();
     let span = t_end - t0;
     let mut y = y0;
     let mut stages = Stages {
-        k: [system.rhs(Lanes::splat(t0), &y); 7],
+        k: [system.rhs(Lanes::splat(t0), &y); S],
         end: y,
     };
     observe(&[true; L], Lanes::splat(t0), &y, &stages.k[0]);
@@ -252,14 +240,15 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
         None => {
             // Hairer's heuristic in every lane, its probe evaluations done together.
             let probes: [(f64, f64); L] = std::array::from_fn(|l| {
-                dopri5::probe_step(&lane(&y, l), &lane(&stages.k[0], l), span, opts)
+                embedded::probe_step(&lane(&y, l), &lane(&stages.k[0], l), span, opts)
             });
             let h0 = Lanes(probes.map(|p| p.0));
             let probe_y: Block<L, N> = std::array::from_fn(|s| y[s] + stages.k[0][s] * h0);
             let f1 = system.rhs(Lanes::splat(t0) + h0, &probe_y);
             spent.rhs_evals += 1;
             std::array::from_fn(|l| {
-                dopri5::initial_step_from_probe(
+                embedded::initial_step_from_probe(
+                    P::ORDER,
                     probes[l],
                     &lane(&y, l),
                     &lane(&stages.k[0], l),
@@ -296,9 +285,9 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
         if plans.iter().all(Option::is_none) {
             break;
         }
-        let error = step(system, t, &y, h, t1, &mut stages);
+        let error = step::<L, N, S, P, Sys>(system, t, &y, h, t1, &mut stages);
         let (errs, finite) = judged(&error, &y, &stages.end, opts);
-        let powers = ControllerPowers::of_lanes(errs);
+        let powers = ControllerPowers::of_lanes::<L, S, P>(errs);
         let mut restarting = [false; L];
         let mut accepted = [false; L];
         for l in 0..L {
@@ -306,7 +295,7 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
                 continue;
             };
             let clock = &mut clocks[l];
-            clock.stats.rhs_evals += 6;
+            clock.stats.rhs_evals += S as u64 - 1;
             let verdict = clock.judge(plan, errs[l], powers[l], finite[l], || {
                 y.iter().all(|v| v.0[l].is_finite())
             });
@@ -338,8 +327,8 @@ pub fn integrate<const L: usize, const N: usize, S: LaneSystem<L, N>>(
             let mask = accepted.map(|a| if a { u64::MAX } else { 0 });
             let Stages { k, end } = &mut stages;
             take_lanes(&mut y, end, &mask);
-            let [k1, .., k7] = k;
-            take_lanes(k1, k7, &mask);
+            let (first, rest) = k.split_at_mut(1);
+            take_lanes(&mut first[0], &rest[S - 2], &mask);
             let t_now = Lanes(std::array::from_fn(|l| clocks[l].t));
             observe(&accepted, t_now, &y, &stages.k[0]);
         }
