@@ -13,8 +13,10 @@ use std::path::Path;
 use std::time::Instant;
 
 use halfcar_benches::svg_chart::{Chart, Series};
+use halfcar_core::simulate::{simulate_observed, SEAT_ACCELERATION};
 use halfcar_core::{sweep, Case, Method};
 use halfcar_study::config::Study;
+use rayon::prelude::*;
 
 const TOLERANCES: [f64; 6] = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9];
 const REFERENCE_STEP_S: f64 = 1e-5;
@@ -24,32 +26,38 @@ fn study_cases(config: &str) -> Vec<Case> {
     (0..study.case_count()).map(|i| study.case(i)).collect()
 }
 
-/// Each case's seat RMS by RK4 at 0.01 ms, computed once and kept.
+/// Each case's seat RMS by RK4 at 0.01 ms, computed once and kept: `sqrt((1/T) ∫ a² dt)` by the
+/// trapezoidal rule over the RK4 grid (spec §7's integral form, the one the adaptive pairs carry).
+/// The thesis' sampled mean over the same grid counts `t = 0` and `t = T` as whole samples and so
+/// sits about `1/(2N)` — a millionth here — from the integral: as a reference it would floor
+/// every error at that.
 fn reference(name: &str, cases: &[Case]) -> Vec<f64> {
-    let path = format!("target/work_precision/{name}-rk4-1e-5.txt");
+    let path = format!("target/work_precision/{name}-rk4-1e-5-trapezoid.txt");
     if let Ok(text) = fs::read_to_string(&path) {
         let values: Vec<f64> = text.lines().filter_map(|l| l.parse().ok()).collect();
         if values.len() == cases.len() {
             return values;
         }
     }
-    let fine: Vec<Case> = cases
-        .iter()
+    let started = Instant::now();
+    let values: Vec<f64> = cases
+        .par_iter()
         .map(|c| {
             let mut c = c.clone();
             c.solver.method = Method::Rk4;
             c.solver.step_s = REFERENCE_STEP_S;
             c.solver.max_steps = u64::MAX;
-            c
-        })
-        .collect();
-    let started = Instant::now();
-    let values: Vec<f64> = sweep::run_all(&fine)
-        .into_iter()
-        .map(|o| {
-            o.expect("RK4 at 0.01 ms rides every case")
-                .metrics
-                .seat_acc_rms_m_s2
+            let (mut integral, mut last) = (0.0, None::<(f64, f64)>);
+            simulate_observed(&c, |sample| {
+                let a = sample.derivative[SEAT_ACCELERATION];
+                if let Some((t, previous)) = last {
+                    integral += 0.5 * (previous * previous + a * a) * (sample.t - t);
+                }
+                last = Some((sample.t, a));
+            })
+            .expect("RK4 at 0.01 ms rides every case");
+            let duration = last.map_or(0.0, |(t, _)| t);
+            (integral / duration).sqrt()
         })
         .collect();
     eprintln!(

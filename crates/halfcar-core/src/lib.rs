@@ -3,9 +3,10 @@
 //! The 7-degree-of-freedom nonlinear half-car of an electric vehicle with in-wheel motors: body heave
 //! and pitch, front and rear unsprung masses, front and rear motors on vibration isolators, and the
 //! driver's seat. Every spring is a Duffing spring (`k δ + k₃ δ³`), every damper a cubic damper
-//! (`c v + c₃ v³`). The crate computes the static equilibrium, integrates the ride over a road with RK4
-//! or Dormand–Prince 5(4), and reports the RMS of the seat's vertical acceleration — the figure by
-//! which the battery's position along the wheelbase is chosen.
+//! (`c v + c₃ v³`). The crate computes the static equilibrium, integrates the ride over a road with
+//! RK4 or an adaptive pair (Dormand–Prince 5(4), Tsitouras 5(4), Verner 6(5)), and reports the RMS
+//! of the seat's vertical acceleration — the figure by which the battery's position along the
+//! wheelbase is chosen.
 //!
 //! It is pure numerics: no files, no configuration format, no Python. The equations are those of
 //! halfcar's model specification; comments cite its sections (`spec §4`).
@@ -25,6 +26,7 @@
 //! # Ok::<(), halfcar_core::Error>(())
 //! ```
 
+pub mod batch_minimum;
 pub mod body;
 pub mod brent;
 mod case;

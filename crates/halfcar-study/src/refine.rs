@@ -1,12 +1,16 @@
-//! The continuous optimum: the grid's best battery position refined by Brent's method (minimising
-//! `output.objective`) on the
-//! interval between its neighbours (their three simulated values seeding its first parabola),
-//! each scenario in parallel.
+//! The continuous optimum: the grid's best battery position refined (minimising
+//! `output.objective`) on the interval between its neighbours, their three simulated values
+//! seeding the search. Each scenario's search advances in rounds of [`SEARCH_WIDTH`] trial
+//! positions ([`BatchMinimum`]), a round's trials riding together in one lane group, and the
+//! scenarios' searches run across the threads, each starting its next round as soon as its last
+//! one ends: refining costs two or three lane groups per scenario where Brent's method took about
+//! ten single simulations one after another.
 
-use halfcar_core::brent::{minimize, minimize_bracketed, minimize_from_edge};
+use halfcar_core::batch_minimum::{minimize_in_batches, BatchMinimum};
 use halfcar_core::grid::argmin;
+use halfcar_core::lockstep::{simulate_lockstep_until, LANES};
 use halfcar_core::ode::Stop;
-use halfcar_core::simulate::simulate_until;
+use halfcar_core::Case;
 use rayon::prelude::*;
 
 use crate::config::Study;
@@ -17,6 +21,8 @@ use crate::objective::objective_value;
 pub const POSITION_TOLERANCE_M: f64 = 1e-3;
 /// The most simulations one refinement may spend.
 pub const MAX_EVALUATIONS: usize = 40;
+/// Trial positions per scenario and round: one lane group's worth.
+pub const SEARCH_WIDTH: usize = LANES;
 
 /// A refined optimum.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -49,6 +55,14 @@ pub fn refine(
     }
 }
 
+/// One scenario's search: the case it varies, the flat index of its grid best, and the search.
+struct LineSearch {
+    template: Case,
+    best_flat: usize,
+    grid_best: (f64, f64),
+    search: BatchMinimum,
+}
+
 fn refine_lines(study: &Study, rms: &[Option<f64>], stop: Stop<'_>) -> Vec<Option<Refined>> {
     let Some(position) = study.axis(POSITION_KEY) else {
         return Vec::new();
@@ -57,58 +71,80 @@ fn refine_lines(study: &Study, rms: &[Option<f64>], stop: Stop<'_>) -> Vec<Optio
     lines
         .par_iter()
         .map(|line| {
-            let mut points: Vec<(f64, usize)> = line
-                .iter()
-                .map(|&flat| (study.battery_position_m(flat), flat))
-                .collect();
-            points.sort_by(|a, b| a.0.total_cmp(&b.0));
-            if points.len() < 2 {
+            let LineSearch {
+                template,
+                best_flat,
+                grid_best,
+                search,
+            } = start_search(study, rms, line)?;
+            let found = minimize_in_batches(search, |trials| {
+                // A short round is padded to a whole lane group with copies of its last trial,
+                // which cost nothing more and whose outcomes are dropped.
+                let lanes = if trials.len() > 1 {
+                    trials.len().max(LANES)
+                } else {
+                    1
+                };
+                let cases: Vec<Case> = (0..lanes)
+                    .map(|k| {
+                        let mut case = template.clone();
+                        case.vehicle.battery.position_m = trials[k.min(trials.len() - 1)];
+                        case
+                    })
+                    .collect();
+                simulate_lockstep_until(&cases, stop)
+                    .into_iter()
+                    .take(trials.len())
+                    .map(|outcome| objective_value(study, best_flat, outcome.ok()?))
+                    .collect()
+            });
+            if stop.requested() {
                 return None;
             }
-            let values: Vec<Option<f64>> = points.iter().map(|&(_, flat)| rms[flat]).collect();
-            let (best, best_rms) = argmin(&values)?;
-            let template = study.case(points[best].1);
-            let rms_at = |x: f64| {
-                let mut case = template.clone();
-                case.vehicle.battery.position_m = x;
-                let outcome = simulate_until(&case, stop, |_| {}).ok()?;
-                objective_value(study, points[best].1, outcome)
-            };
-            let neighbour = |i: usize| Some((points[i].0, values[i]?));
-            let at_best = (points[best].0, best_rms);
-            let (before, after) = (
-                best.checked_sub(1).and_then(neighbour),
-                points.get(best + 1).and_then(|_| neighbour(best + 1)),
-            );
-            let (tol, budget) = (POSITION_TOLERANCE_M, MAX_EVALUATIONS);
-            let found = match (before, after, best == 0 || best + 1 == points.len()) {
-                // The grid's three points around its best seed Brent's first parabola.
-                (Some(low), Some(high), _) => {
-                    Some(minimize_bracketed(rms_at, low, at_best, high, tol, budget))
-                }
-                // At the end of the grid one evaluation tells whether the minimum is at the end.
-                (Some(other), None, true) | (None, Some(other), true) => {
-                    Some(minimize_from_edge(rms_at, at_best, other, tol, budget))
-                }
-                // Beside a failed case the search starts afresh.
-                _ => minimize(
-                    rms_at,
-                    points[best.saturating_sub(1)].0,
-                    points[(best + 1).min(points.len() - 1)].0,
-                    tol,
-                    budget,
-                ),
-            };
+            let (grid_x, grid_value) = grid_best;
             Some(match found {
-                Some(m) if m.value < best_rms => Refined {
+                Some(m) if m.value < grid_value => Refined {
                     position_m: m.x,
                     rms_m_s2: m.value,
                 },
                 _ => Refined {
-                    position_m: points[best].0,
-                    rms_m_s2: best_rms,
+                    position_m: grid_x,
+                    rms_m_s2: grid_value,
                 },
             })
         })
         .collect()
+}
+
+/// The search along one line of the grid: on the interval between the grid's best and its
+/// neighbours, from the three simulated values (those that did not fail), or `None` where the line
+/// has fewer than two positions or no case that rode.
+fn start_search(study: &Study, rms: &[Option<f64>], line: &[usize]) -> Option<LineSearch> {
+    let mut points: Vec<(f64, usize)> = line
+        .iter()
+        .map(|&flat| (study.battery_position_m(flat), flat))
+        .collect();
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    if points.len() < 2 {
+        return None;
+    }
+    let values: Vec<Option<f64>> = points.iter().map(|&(_, flat)| rms[flat]).collect();
+    let (best, best_rms) = argmin(&values)?;
+    let (low, high) = (best.saturating_sub(1), (best + 1).min(points.len() - 1));
+    let known: Vec<(f64, f64)> = (low..=high)
+        .filter_map(|i| Some((points[i].0, values[i]?)))
+        .collect();
+    Some(LineSearch {
+        template: study.case(points[best].1),
+        best_flat: points[best].1,
+        grid_best: (points[best].0, best_rms),
+        search: BatchMinimum::new(
+            points[low].0,
+            points[high].0,
+            &known,
+            POSITION_TOLERANCE_M,
+            SEARCH_WIDTH,
+            MAX_EVALUATIONS,
+        ),
+    })
 }

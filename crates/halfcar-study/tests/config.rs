@@ -137,3 +137,36 @@ fn nan_and_duplicate_keys_are_rejected() {
     let err = Study::from_yaml("speed_kmh: 30\nspeed_kmh: 40\n", "c.yaml").unwrap_err();
     assert_eq!(err.location.map(|l| l.line), Some(2));
 }
+
+#[test]
+fn a_tolerance_without_a_method_asks_for_the_adaptive_default_and_a_method_is_kept() {
+    use halfcar_core::Method;
+    let study = Study::from_yaml("solver: {rtol: 1.0e-7}\n", "c.yaml").unwrap();
+    let solver = study.case(0).solver;
+    assert_eq!(solver.method, Method::ADAPTIVE_DEFAULT);
+    assert!(solver.method.is_adaptive());
+    assert_eq!(solver.rtol, 1e-7);
+    let atol_only = Study::from_yaml("solver: {atol: 1.0e-10}\n", "c.yaml").unwrap();
+    assert_eq!(atol_only.case(0).solver.method, Method::ADAPTIVE_DEFAULT);
+    // Named, a method is what it says; with neither a method nor a tolerance, the thesis' RK4.
+    for (name, method) in [
+        ("dopri5", Method::Dopri5),
+        ("tsit5", Method::Tsit5),
+        ("vern6", Method::Vern6),
+    ] {
+        let text = format!("solver: {{method: {name}, rtol: 1.0e-7}}\n");
+        let study = Study::from_yaml(&text, "c.yaml").unwrap();
+        assert_eq!(study.case(0).solver.method, method);
+    }
+    let plain = Study::from_yaml("solver: {step_s: 2.0e-4}\n", "c.yaml").unwrap();
+    assert_eq!(plain.case(0).solver.method, Method::Rk4);
+}
+
+#[test]
+fn an_unknown_method_lists_every_method() {
+    let err = Study::from_yaml("solver: {method: vern7}\n", "c.yaml").unwrap_err();
+    assert_eq!(err.path, "solver.method");
+    for name in ["rk4", "dopri5", "tsit5", "vern6", "spectral"] {
+        assert!(err.message.contains(name), "{err}");
+    }
+}
