@@ -68,7 +68,8 @@ fn each_pair_converges_at_its_order() {
 struct Arenstorf;
 
 const MU: f64 = 0.012277471;
-const PERIOD: f64 = 17.065_216_560_157_962;
+/// 17.0652165601579625588917206249 (Hairer, Nørsett & Wanner), as the nearest double.
+const PERIOD: f64 = 17.065_216_560_157_964;
 
 impl OdeSystem<4> for Arenstorf {
     fn rhs(&self, _t: f64, y: &SVector<f64, 4>) -> SVector<f64, 4> {

@@ -1,6 +1,6 @@
 //! The Butcher tableau of an explicit embedded Runge–Kutta pair: everything that tells
 //! Dormand–Prince, Tsitouras and Verner apart, so that one integrator ([`crate::ode::embedded`]) and
-//! its lane version ([`crate::ode::embedded_lanes`]) run them all.
+//! its lane version (`embedded_lanes.rs`) run them all.
 
 /// An explicit embedded pair of `S` stages whose last stage is evaluated at the solution (first
 /// same as last, FSAL): its row of `A` is the weights `b`, its node is 1, and it is the next step's
