@@ -59,9 +59,12 @@ def parameters(battery_m, amplitude_m, wavelength_m, speed_kmh):
     return p
 
 
-def _build(compile_):
-    """The pair force and the right-hand side, compiled by `compile_` (numba's `njit`, or nothing
-    for the plain Python version): one text of the equations for every peer."""
+def _build(compile_, lib=math):
+    """The pair force and the right-hand side, compiled by `compile_` (numba's `njit`, JAX's `jit`,
+    or nothing for the plain Python version) over the functions of `lib` (`math` or `jax.numpy`):
+    one text of the equations for every peer. Returns `accelerations(t, x, p)`, the seven
+    accelerations as a tuple (what JAX needs: no array written in place), and `rhs(t, x, p, out)`,
+    the whole derivative written into `out` (what numba's loops want)."""
 
     @compile_
     def pair(p, at, delta, rate):
@@ -71,14 +74,14 @@ def _build(compile_):
         )
 
     @compile_
-    def rhs(t, x, p, out):
+    def accelerations(t, x, p):
         # Road (spec section 6): the rear follows the front by l / V on the same sinusoid.
         a, kw, v = p[P_AMPLITUDE], p[P_WAVENUMBER], p[P_SPEED]
         phase_f = kw * v * t
         phase_r = kw * v * (t - p[P_DELAY])
-        u_f, u_r = a * math.sin(phase_f), a * math.sin(phase_r)
-        du_f, du_r = a * kw * v * math.cos(phase_f), a * kw * v * math.cos(phase_r)
-        s, c = math.sin(x[6]), math.cos(x[6])
+        u_f, u_r = a * lib.sin(phase_f), a * lib.sin(phase_r)
+        du_f, du_r = a * kw * v * lib.cos(phase_f), a * kw * v * lib.cos(phase_r)
+        s, c = lib.sin(x[6]), lib.cos(x[6])
         arm_r, arm_f, arm_s = p[P_ARM_R], p[P_ARM_F], p[P_ARM_S]
         pitch_rate = x[13] * c
         # Deflections and their rates (spec section 3), then the pair forces.
@@ -90,22 +93,29 @@ def _build(compile_):
         f_tf = pair(p, P_TIRE, x[3] - u_f, x[10] - du_f)
         f_st = pair(p, P_SEAT, x[4] - (x[5] - arm_s * s), x[11] - (x[12] - arm_s * pitch_rate))
         g = p[P_G]
+        # Equations of motion (spec section 4).
+        return (
+            -f_mr * p[P_INV_MM] - g,
+            -f_mf * p[P_INV_MM] - g,
+            (f_sr + f_mr - f_tr) * p[P_INV_MU] - g,
+            (f_sf + f_mf - f_tf) * p[P_INV_MU] - g,
+            -f_st * p[P_INV_MS] - g,
+            (-f_sr - f_sf + f_st) * p[P_INV_MB] - g,
+            (-f_st * arm_s + f_sf * arm_f - f_sr * arm_r) * c * p[P_INV_IB],
+        )
+
+    @compile_
+    def rhs(t, x, p, out):
+        acc = accelerations(t, x, p)
         for i in range(7):
             out[i] = x[7 + i]
-        # Equations of motion (spec section 4).
-        out[7] = -f_mr * p[P_INV_MM] - g
-        out[8] = -f_mf * p[P_INV_MM] - g
-        out[9] = (f_sr + f_mr - f_tr) * p[P_INV_MU] - g
-        out[10] = (f_sf + f_mf - f_tf) * p[P_INV_MU] - g
-        out[11] = -f_st * p[P_INV_MS] - g
-        out[12] = (-f_sr - f_sf + f_st) * p[P_INV_MB] - g
-        out[13] = (-f_st * arm_s + f_sf * arm_f - f_sr * arm_r) * c * p[P_INV_IB]
+            out[7 + i] = acc[i]
 
-    return rhs
+    return accelerations, rhs
 
 
-_rhs = _build(lambda f: f)
-rhs_jit = _build(njit(inline="always"))
+_, _rhs = _build(lambda f: f)
+_, rhs_jit = _build(njit(inline="always"))
 
 
 def rhs_numpy(t, x, p):

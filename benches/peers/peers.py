@@ -5,10 +5,14 @@
   one thread, over the same cases;
 - SciPy's `solve_ivp` (RK45, DOP853, LSODA) at rtol 1e-6 / atol 1e-9 with a plain numpy
   right-hand side and with a numba-compiled one, against halfcar's Dormand-Prince on one thread;
-- halfcar's whole adaptive sweep on every core, from the command line and from Python.
+- halfcar's whole adaptive sweep with each embedded pair (Dormand-Prince, Tsitouras 5(4), Verner
+  6(5)) on one thread and on every core, from Python, and from the command line;
+- diffrax (JAX on the CPU, float64), the modern peer, on the whole study: its Dopri5 and Tsit5 at
+  rtol 1e-6 / atol 1e-9, one compiled solve `vmap`ped over each scenario's battery positions,
+  against halfcar's same pair on one thread, the compile time reported apart.
 
 Every peer's seat-acceleration RMS is checked against halfcar's before its time is reported.
-Compilation (numba) happens before any clock starts. Run from the repository root:
+Compilation (numba, JAX) happens before any clock starts. Run from the repository root:
 
     python benches/peers/peers.py            # the whole study for RK4, a sample for SciPy
     python benches/peers/peers.py --quick    # a small sample everywhere
@@ -28,6 +32,7 @@ from scipy.integrate import solve_ivp
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import model  # noqa: E402
+from diffrax_study import diffrax_rms  # noqa: E402
 
 import halfcar  # noqa: E402
 
@@ -81,6 +86,14 @@ def config(grid, solver):
 
 RK4 = {"method": "rk4", "step_s": STEP_S}
 DOPRI5 = {"method": "dopri5", "rtol": RTOL, "atol": ATOL}
+# The whole study's adaptive runs: (name, solver, diffrax's twin of the pair or None).
+PAIRS = [
+    ("Dormand–Prince", DOPRI5, "Dopri5"),
+    ("Tsitouras 5(4)", {"method": "tsit5", "rtol": RTOL, "atol": ATOL}, "Tsit5"),
+    ("Verner 6(5)", {"method": "vern6", "rtol": RTOL, "atol": ATOL}, None),
+    # The issue's target: every case within 5e-5 of RK4, faster than Dormand-Prince at 1e-6.
+    ("Verner 6(5) rtol 1e-5", {"method": "vern6", "rtol": 1e-5, "atol": ATOL}, None),
+]
 
 
 def halfcar_rms(grid, solver, threads):
@@ -202,38 +215,52 @@ def main():
             rows.append((name, n_scipy, seconds, t_dp5, *worst_relative(rms, adaptive)))
             print(f"  {name}: {seconds:.1f} s", file=sys.stderr)
 
-    # 2-4. The whole study adaptively: accuracy against RK4, threads, Python against the CLI.
+    # 2-4. The whole study adaptively with each pair: accuracy against RK4, threads, diffrax.
     full_rk4, _ = halfcar_rms(STUDY, RK4, threads=threads) if not args.quick else (None, 0)
-    full_dp5, t_full = fastest(args.repeat, lambda: halfcar_rms(STUDY, DOPRI5, threads=threads))
-    _, t_full_1 = fastest(args.repeat, lambda: halfcar_rms(STUDY, DOPRI5, threads=1))
-    worst = worst_relative(full_dp5, full_rk4) if full_rk4 is not None else (math.nan, 0)
     if full_rk4 is not None:
         # Where RK4 at 0.1 ms diverges (spec section 10's harshest sinusoid), RK4 at 0.01 ms is the
         # reference instead.
-        fine = np.where(np.isfinite(full_rk4), full_rk4, math.nan)
         harsh = {"amplitude_m": [0.1], "wavelength_m": [0.2], "speed_kmh": [96.0], "battery_m": STUDY["battery_m"]}
         harsh_rk4, _ = halfcar_rms(harsh, {"method": "rk4", "step_s": STEP_S / 10}, threads=threads)
         index = {case: i for i, case in enumerate(cases(STUDY))}
         for case, value in zip(cases(harsh), harsh_rk4):
-            if not np.isfinite(fine[index[case]]):
-                fine[index[case]] = value
-        worst = worst_relative(full_dp5, fine)
-    rows.append((f"halfcar Dormand-Prince, whole study, {threads} threads, Python", n_study, t_full, t_full, *worst))
-    rows.append(("halfcar Dormand-Prince, whole study, 1 thread, Python", n_study, t_full_1, t_full, math.nan, 0))
-    if os.path.exists(args.cli):
-        _, t_cli = fastest(args.repeat, lambda: (None, cli_wall(args.cli, STUDY, DOPRI5, threads)))
-        rows.append((f"halfcar Dormand-Prince, whole study, {threads} threads, CLI", n_study, t_cli, t_full, math.nan, 0))
+            if not np.isfinite(full_rk4[index[case]]):
+                full_rk4[index[case]] = value
+    diffrax_grid = SAMPLE if args.quick else STUDY
+    n_diffrax = len(cases(diffrax_grid))
+    t_dopri5 = None
+    for name, solver, twin in PAIRS:
+        full, t_full = fastest(args.repeat, lambda: halfcar_rms(STUDY, solver, threads=threads))
+        single, t_full_1 = fastest(args.repeat, lambda: halfcar_rms(STUDY, solver, threads=1))
+        t_dopri5 = t_dopri5 or t_full
+        worst = worst_relative(full, full_rk4) if full_rk4 is not None else (math.nan, 0)
+        rows.append((f"halfcar {name}, whole study, {threads} threads, Python", n_study, t_full, t_dopri5, *worst))
+        rows.append((f"halfcar {name}, whole study, 1 thread, Python", n_study, t_full_1, t_full, math.nan, 0))
+        if solver is DOPRI5 and os.path.exists(args.cli):
+            _, t_cli = fastest(args.repeat, lambda: (None, cli_wall(args.cli, STUDY, solver, threads)))
+            rows.append((f"halfcar {name}, whole study, {threads} threads, CLI", n_study, t_cli, t_full, math.nan, 0))
+        if twin is None:
+            continue
+        if diffrax_grid is not STUDY:
+            single, t_full_1 = halfcar_rms(diffrax_grid, solver, threads=1)
+        rms, wall, cpu, compile_s, steps = diffrax_rms(cases(diffrax_grid), LENGTH_M, twin, RTOL, ATOL)
+        print(f"  diffrax {twin}: {wall:.1f} s wall, {cpu:.1f} s CPU, {steps} steps, compiled in {compile_s:.1f} s", file=sys.stderr)
+        label = f"diffrax {twin}, whole study, vmap, CPU seconds on {cpu / wall:.1f} cores (compile {compile_s:.1f} s apart)"
+        # Per core: diffrax's CPU seconds against halfcar's single-thread wall time.
+        rows.append((label, n_diffrax, cpu, t_full_1, *worst_relative(rms, single)))
 
-    print("\n| run | cases | wall s | ratio | worst rel. diff of RMS | solved by one only |")
+    print("\n| run | cases | seconds | ratio | worst rel. diff of RMS | solved by one only |")
     print("|---|---:|---:|---:|---:|---:|")
     for name, n, seconds, base, worst, mismatched in rows:
         diff = "" if math.isnan(worst) else f"{worst:.1e}"
         print(f"| {name} | {n} | {seconds:.2f} | {seconds / base:.2f} | {diff} | {mismatched} |")
     print(
-        "\nRatio: against the halfcar row above it (RK4: halfcar RK4; SciPy: halfcar Dormand-Prince on"
-        " the same cases; the whole study: the multi-threaded Python run). Differences: RK4 against"
-        " halfcar's RK4; SciPy against halfcar's Dormand-Prince; halfcar's whole Dormand-Prince"
-        " study against its RK4 at 0.1 ms, or at 0.01 ms where 0.1 ms diverges."
+        "\nRatio: against a halfcar row (RK4: halfcar RK4; SciPy: halfcar Dormand-Prince on the same"
+        " cases; a pair's whole study on every core: Dormand-Prince's; on one thread, or from the"
+        " CLI: the pair's multi-threaded run; diffrax, its CPU seconds: halfcar's same pair on one"
+        " thread). Differences: RK4 against halfcar's RK4; SciPy against halfcar's Dormand-Prince;"
+        " halfcar's whole study against its RK4 at 0.1 ms, or at 0.01 ms where 0.1 ms diverges;"
+        " diffrax against halfcar's same pair."
     )
 
 

@@ -98,7 +98,7 @@ const TABLE: &[(&str, Words)] = &[
     ("output.history_every_s", words("s", "≥ 0", "least time between two rows of a history, thinning it (0: every output point)")),
     ("output.objective", words("", "a ride column of results.csv (the ISO 2631-1 ones with metrics.iso2631)", "the column optimum.csv, the refinement, position_mean.csv and the figures minimise: `seat_acc_rms_m_s2` (the thesis'), `seat_acc_wk_rms_m_s2`, `body_pitch_acc_rms_rad_s2`, a suspension travel or a tyre load ratio, …")),
     ("output.figures", words("", "`true`, `false`", "draw the SVG figures next to the CSV files")),
-    ("output.refine_optimum", words("", "`true`, `false`", "refine each optimum between grid points by Brent's method (`battery_opt_refined_m`)")),
+    ("output.refine_optimum", words("", "`true`, `false`", "refine each optimum between grid points to a millimetre, trial positions four at a time (`battery_opt_refined_m`)")),
     ("frf.min_hz", words("Hz", "> 0", "lowest frequency of `halfcar frf`")),
     ("frf.max_hz", words("Hz", "> min_hz", "highest frequency of `halfcar frf`")),
     ("frf.points", words("", "1 … 100000", "number of frequencies, evenly spaced in log")),
