@@ -6,9 +6,6 @@
 //! Adaptive cases (Dormand–Prince, Tsitouras, Verner) keep each its own clock, step size and controller: each lane steps, rejects
 //! and stops as its case alone would, and only the arithmetic of the stages is done side by side.
 //!
-//! Adaptive cases may differ in their sinusoid too ([`can_share_a_group`]): each lane then rides its
-//! own road ([`SineLanes`](crate::road::SineLanes)), so that the refinements of several scenarios' optima share a group.
-//!
 //! Each lane performs exactly the arithmetic of the case run alone ([`crate::lanes`]), so the
 //! outcomes are bit for bit those of [`simulate`](crate::simulate::simulate). An RK4 group in which any case fails is run
 //! again case by case, so that each case fails alone and with its own error; an adaptive lane
@@ -27,7 +24,7 @@ use crate::ode::tableau::EmbeddedPair;
 use crate::ode::tsit5::Tsit5;
 use crate::ode::vern6::Vern6;
 use crate::ode::{OdeSystem, Stop};
-use crate::road::{LaneRoad, RecentRoad, Road, RoadAt};
+use crate::road::{RecentRoad, RoadAt, RoadSignal};
 use crate::simulate::{simulate_until, Case, CaseRecorder, Method, Outcome, SEAT_ACCELERATION};
 use crate::Error;
 
@@ -45,26 +42,6 @@ pub fn can_run_together(a: &Case, b: &Case) -> bool {
     let mut b = b.clone();
     b.vehicle.battery.position_m = a.vehicle.battery.position_m;
     &b == a
-}
-
-/// Whether `b` can ride in one adaptive group with `a`: as [`can_run_together`], or both
-/// adaptive over sinusoids of one length that differ in amplitude or wavelength (each lane keeps
-/// its own clock, so its own road costs nothing but its own numbers; the speed, and with it every
-/// lane's duration and rear-axle delay, stays shared).
-pub fn can_share_a_group(a: &Case, b: &Case) -> bool {
-    if can_run_together(a, b) {
-        return true;
-    }
-    match (&a.road, &b.road) {
-        (Road::Sine(ra), Road::Sine(rb)) if ra.length_m == rb.length_m => {}
-        _ => return false,
-    }
-    if !a.solver.method.is_adaptive() {
-        return false;
-    }
-    let mut b = b.clone();
-    b.road = a.road.clone();
-    can_run_together(a, &b)
 }
 
 /// The half-car of every lane over one road: `L` lanes, `N = 14 L` states, state `s` of lane `l`
@@ -100,13 +77,12 @@ impl<const L: usize, const N: usize> OdeSystem<N> for LockstepRide<'_, '_, L> {
 }
 
 /// The half-car of every lane, each lane at its own instant, with `∫ ÿ_S² dt` as a 15th state:
-/// [`simulate`](crate::simulate::simulate)'s adaptive ride in lanes.
+/// [`simulate`](crate::simulate::simulate)'s Dormand–Prince ride in lanes.
 struct ClockedRide<'a, const L: usize> {
     car: &'a HalfCar,
     arms: Arms<Lanes<L>>,
-    /// The road (one for all lanes, or each lane's own sinusoid), asked for every lane's own
-    /// instant at once.
-    road: &'a LaneRoad<L>,
+    /// The road, asked for every lane's own instant at once.
+    road: &'a RoadSignal,
 }
 
 impl<const L: usize> LaneSystem<L, 15> for ClockedRide<'_, L> {
@@ -128,9 +104,8 @@ impl<const L: usize> LaneSystem<L, 15> for ClockedRide<'_, L> {
     }
 }
 
-/// Simulates a group of [`LANES`] or [`WIDE_LANES`] cases that [`can_run_together`] (or, adaptive,
-/// [`can_share_a_group`]) with the first; returns exactly what
-/// [`simulate`](crate::simulate::simulate) returns for each. Any other slice is simulated case by
+/// Simulates a group of [`LANES`] or [`WIDE_LANES`] cases that [`can_run_together`] with the
+/// first; returns exactly what [`simulate`](crate::simulate::simulate) returns for each. Any other slice is simulated case by
 /// case.
 pub fn simulate_lockstep(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
     simulate_lockstep_until(cases, Stop::NEVER)
@@ -140,8 +115,7 @@ pub fn simulate_lockstep(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
 /// requested.
 pub fn simulate_lockstep_until(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcome, Error>> {
     let together = cases.iter().all(|c| can_run_together(&cases[0], c));
-    let shared = together || cases.iter().all(|c| can_share_a_group(&cases[0], c));
-    if !shared || (!together && !cases[0].solver.method.is_adaptive()) {
+    if !together {
         return one_by_one(cases, stop);
     }
     match (cases.len(), cases[0].solver.method) {
@@ -291,8 +265,7 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
     }
 }
 
-/// Adaptive groups of pair `P`: a clock per lane ([`embedded_lanes::integrate`]), over one road
-/// or each lane's own sinusoid.
+/// Adaptive groups of pair `P`: a clock per lane ([`embedded_lanes::integrate`]).
 struct ClockedGroup<const L: usize, const S: usize, P>(std::marker::PhantomData<P>);
 
 impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for ClockedGroup<L, S, P> {
@@ -307,17 +280,11 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
         else {
             return one_by_one(cases, stop);
         };
-        // Every lane's duration and breakpoints are the first case's: `can_share_a_group` keeps
-        // them shared where the roads differ.
         let signal = cases[0].road_signal();
-        let signals: Vec<_> = cases.iter().map(Case::road_signal).collect();
-        let Some(road) = LaneRoad::<L>::new(&signals) else {
-            return one_by_one(cases, stop);
-        };
         let system = ClockedRide::<L> {
             car: &cars[0],
             arms,
-            road: &road,
+            road: &signal,
         };
         let y0: Block<L, 15> = std::array::from_fn(|s| {
             Lanes(std::array::from_fn(
@@ -343,7 +310,7 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
                 // road at its own instant: for a seen lane, exactly what its case alone records.
                 let x: &[Lanes<L>; 14] = y[..14].try_into().expect("fourteen states");
                 let (travel, tires) =
-                    cars[0].suspension_and_tires_of(&system.arms, x, &road.at_lanes(t));
+                    cars[0].suspension_and_tires_of(&system.arms, x, &signal.at_lanes(t));
                 for l in (0..L).filter(|&l| seen[l]) {
                     recorders[l].add_point(
                         t.0[l],
@@ -513,40 +480,6 @@ mod tests {
                     .map(|o| o.as_ref().unwrap().stats.steps)
                     .collect();
                 assert!(steps.iter().any(|&s| s != steps[0]), "{steps:?}");
-            }
-        }
-    }
-
-    /// Eight cases of eight sinusoids at one speed, as a refinement packs them.
-    fn mixed_sines(method: Method) -> Vec<Case> {
-        let roads = [(0.01, 0.2), (0.1, 30.0), (0.05, 1.0), (0.02, 5.0)];
-        let mut cases = adaptive(wide_group(0.03, WIDE_LANES), method);
-        for (l, c) in cases.iter_mut().enumerate() {
-            let (amplitude_m, wavelength_m) = roads[l % roads.len()];
-            c.road = Road::Sine(SineRoad {
-                name: None,
-                amplitude_m: amplitude_m * (1.0 + l as f64 / 8.0),
-                wavelength_m,
-                length_m: 5.0,
-            });
-        }
-        cases
-    }
-
-    #[test]
-    fn lanes_of_different_sinusoids_give_each_case_exactly_its_single_run() {
-        for method in Method::ADAPTIVE {
-            let wide = mixed_sines(method);
-            assert!(wide.iter().all(|c| can_share_a_group(&wide[0], c)));
-            assert!(!can_run_together(&wide[0], &wide[1]));
-            for cases in [&wide[..], &wide[..LANES]] {
-                let outcomes = assert_clocked_group_is_exact(cases);
-                let rms: Vec<f64> = outcomes
-                    .iter()
-                    .map(|o| o.as_ref().unwrap().metrics.seat_acc_rms_m_s2)
-                    .collect();
-                // Each lane did ride its own road: the harsh short wave and the long one differ.
-                assert!(rms[0] != rms[1] && rms[1] != rms[2], "{rms:?}");
             }
         }
     }

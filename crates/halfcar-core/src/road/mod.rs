@@ -7,11 +7,9 @@ mod input;
 pub mod iri;
 pub mod profile;
 pub mod random;
-mod sine_lanes;
 
 pub use breakpoints::{merged_breakpoints, BREAKPOINT_MERGE};
 pub use input::{RecentRoad, RoadAt, RoadInput};
-pub use sine_lanes::{LaneRoad, SineLanes};
 
 use serde::{Deserialize, Serialize};
 
@@ -357,7 +355,17 @@ impl RoadSignal {
         let mut input = RoadInput::default().splat::<Lanes<L>>();
         match &self.shape {
             &Shape::Sine { amplitude, omega } => {
-                input = sine_lanes::input(k(amplitude), k(omega), (k(cos_lag), k(sin_lag)), t);
+                let (s, c) = trig::sin_cos_lanes(k(omega) * t);
+                let (s_rear, c_rear) = (
+                    s * k(cos_lag) - c * k(sin_lag),
+                    c * k(cos_lag) + s * k(sin_lag),
+                );
+                input = RoadInput {
+                    front: k(amplitude) * s,
+                    front_rate: k(amplitude) * k(omega) * c,
+                    rear: k(amplitude) * s_rear,
+                    rear_rate: k(amplitude) * k(omega) * c_rear,
+                };
             }
             &Shape::SineSquared {
                 half_height,
