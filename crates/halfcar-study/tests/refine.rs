@@ -1,6 +1,5 @@
-//! The refinement of many scenarios at once: their trial positions share lane groups (the
-//! sinusoids of one speed), and that changes nothing — each scenario's refined optimum is exactly
-//! what refining it alone gives, on one thread or two.
+//! The refinement of many scenarios in one run: each scenario's refined optimum is exactly what
+//! refining it alone gives, on one thread or two (the searches share threads, never answers).
 
 use halfcar_core::ode::Stop;
 use halfcar_core::simulate::simulate;
