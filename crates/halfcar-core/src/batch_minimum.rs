@@ -1,13 +1,16 @@
 //! A minimum found a batch of trial points at a time. Where each evaluation is a simulation and
 //! several simulations over one road cost little more than one (a lane group, [`crate::lanes`]),
-//! a round of `width` trials settles in two or three rounds what Brent's method
+//! a round of `width` trials settles in one or two rounds what Brent's method
 //! ([`crate::brent`]) settles in ten evaluations one after another.
 //!
 //! Each round brackets the minimum between the best point so far and its evaluated neighbours and
-//! centres a row of trials, just under two tolerances apart, on the vertex of the parabola through
-//! those three points (where a smooth minimum lies, so that one round usually ends the search);
-//! trials that would fall outside the bracket or on a point already known are spent halving the
-//! bracket's widest gaps instead (the safeguard, as the golden section is Brent's).
+//! centres a row of trials on the vertex of a parabola through the best point and two neighbours
+//! (where a smooth minimum lies, so that one round usually ends the search): the most closely
+//! spaced such triple, so that a row of earlier trials, not a distant grid point, shapes the next.
+//! The trials stand on a lattice through the best point just under two tolerances apart, so that
+//! the best point's two lattice neighbours close its bracket whatever their values; trials that
+//! would fall outside the bracket are spent halving its widest gaps instead (the safeguard, as the
+//! golden section is Brent's).
 //! It ends as Brent's method ends: once the best point lies within twice the tolerance of both
 //! ends of its bracket.
 
@@ -91,11 +94,8 @@ impl BatchMinimum {
         if (best.0 - low).max(high - best.0) <= 2.0 * self.tol {
             return Vec::new();
         }
-        let vertex = match (i.checked_sub(1), self.points.get(i + 1)) {
-            (Some(before), Some(&after)) => parabola_vertex(self.points[before], best, after),
-            _ => None,
-        };
-        // The trials stand `spacing` apart, centred where the minimum most likely is: the
+        let vertex = self.local_vertex(i, (low, high));
+        // The trials stand `spacing` apart, centred where the minimum most likely is: the local
         // parabola's vertex inside the bracket; beside an end of the bracket that is the best
         // point itself (the grid's end), the first trial one spacing inside; else the middle of
         // the wider side. A best trial between two others then settles the search.
@@ -116,17 +116,11 @@ impl BatchMinimum {
             _ if best.0 - low > high - best.0 => 0.5 * (low + best.0),
             _ => 0.5 * (best.0 + high),
         };
-        // A trial is new if it lies inside the bracket and half a tolerance from every point.
-        let mut taken = vec![low, best.0, high];
-        let mut trials = Vec::with_capacity(budget);
-        for k in 0..budget {
-            let x = centre - half_span + k as f64 * spacing;
-            let apart = taken.iter().all(|&p| (x - p).abs() >= 0.5 * self.tol);
-            if x > low && x < high && apart {
-                trials.push(x);
-                taken.push(x);
-            }
-        }
+        let mut trials = lattice_trials(best.0, (low, high), centre, spacing, self.tol, budget);
+        let mut taken: Vec<f64> = [low, best.0, high]
+            .into_iter()
+            .chain(trials.iter().copied())
+            .collect();
         // The rest halve the widest gaps, the bracket's ends counting as points.
         while trials.len() < budget {
             taken.sort_by(f64::total_cmp);
@@ -148,6 +142,22 @@ impl BatchMinimum {
         }
         trials.sort_by(f64::total_cmp);
         trials
+    }
+
+    /// Where the minimum most likely lies: the vertex, inside the bracket, of an upward parabola
+    /// through the best point (index `i`) and two of its neighbours, from the most closely spaced
+    /// such triple. A parabola models a function only locally: once a row of trials stands on one
+    /// side of the best point a few tolerances apart, it measures the slope and curvature there
+    /// far better than a grid point a decimetre away does — its vertex is a Newton step — which
+    /// matters where the minimum is cusped and the grid's own parabola misses it by millimetres.
+    fn local_vertex(&self, i: usize, bracket: (f64, f64)) -> Option<f64> {
+        let mut triples: Vec<&[(f64, f64)]> = (i.saturating_sub(2)..=i)
+            .filter_map(|first| self.points.get(first..first + 3))
+            .collect();
+        triples.sort_by(|a, b| (a[2].0 - a[0].0).total_cmp(&(b[2].0 - b[0].0)));
+        triples.into_iter().find_map(|t| {
+            parabola_vertex(t[0], t[1], t[2]).filter(|&v| v > bracket.0 && v < bracket.1)
+        })
     }
 
     /// Records the values at the points of the last [`BatchMinimum::trials`], in its order. A
@@ -176,9 +186,61 @@ impl BatchMinimum {
     }
 }
 
-/// The abscissa of the vertex of the parabola through three points, `a.0 < b.0 < c.0` with
-/// `b` the lowest; `None` where they are collinear.
+/// The `count` trial points nearest `centre` on the lattice `best + k·spacing` (`k ≠ 0`), each
+/// strictly inside the bracket `(low, high)` and half a tolerance from its ends. A lattice through
+/// the best point is what lets one round close the search: `best ± spacing`, once evaluated, lies
+/// within two tolerances of the best whichever way its value goes, whereas a row of trials off
+/// that lattice can leave its best a hair more than two tolerances from the next point and cost
+/// a whole round more for one trial. Where an end of the bracket sits within half a tolerance of
+/// `best ± spacing` yet more than two tolerances from the best, the midpoint between them takes
+/// that lattice point's place. Fewer than `count` points come back where the bracket is short.
+fn lattice_trials(
+    best: f64,
+    (low, high): (f64, f64),
+    centre: f64,
+    spacing: f64,
+    tol: f64,
+    count: usize,
+) -> Vec<f64> {
+    let k_min = ((low - best) / spacing).ceil();
+    let k_max = ((high - best) / spacing).floor();
+    // Walk outwards from `centre`, one lattice index to its left and one to its right, always
+    // taking the nearer.
+    let mut left = ((centre - best) / spacing)
+        .floor()
+        .clamp(k_min - 1.0, k_max);
+    let mut right = left + 1.0;
+    let mut trials = Vec::with_capacity(count);
+    while trials.len() < count && (left >= k_min || right <= k_max) {
+        let distance = |k: f64| (best + k * spacing - centre).abs();
+        let k = if left >= k_min && (right > k_max || distance(left) <= distance(right)) {
+            left -= 1.0;
+            left + 1.0
+        } else {
+            right += 1.0;
+            right - 1.0
+        };
+        if k == 0.0 {
+            continue;
+        }
+        let x = best + k * spacing;
+        let end = if k < 0.0 { low } else { high };
+        if (x - end).abs() >= 0.5 * tol && (x - low) * (high - x) > 0.0 {
+            trials.push(x);
+        } else if k.abs() == 1.0 && (end - best).abs() > 2.0 * tol {
+            trials.push(0.5 * (best + end));
+        }
+    }
+    trials
+}
+
+/// The abscissa of the vertex of the parabola through three points, `a.0 < b.0 < c.0`; `None`
+/// where the parabola does not open upwards (no minimum: collinear or concave).
 fn parabola_vertex(a: (f64, f64), b: (f64, f64), c: (f64, f64)) -> Option<f64> {
+    let curvature = (c.1 - b.1) / (c.0 - b.0) - (b.1 - a.1) / (b.0 - a.0);
+    if curvature.is_nan() || curvature <= 0.0 {
+        return None;
+    }
     let (p, q) = ((b.0 - a.0) * (b.1 - c.1), (b.0 - c.0) * (b.1 - a.1));
     let denominator = p - q;
     let vertex = b.0 - 0.5 * ((b.0 - a.0) * p - (b.0 - c.0) * q) / denominator;
@@ -225,6 +287,47 @@ mod tests {
         assert!(found.value < f(1.2));
         assert!(rounds <= 3, "{rounds} rounds");
         assert!(found.evaluations <= 4 * rounds);
+    }
+
+    #[test]
+    fn a_minimum_whose_curvature_changes_there_is_settled_in_two_rounds() {
+        // The ride over short waves has minima like this: a kink in slope and in curvature, which
+        // the grid's parabola misses by 12 mm. The first row measures the curvature beside it;
+        // the parabola through that row (not through a grid point 0.1 m away) finds it.
+        let x0 = 1.2605;
+        let f = |x: f64| {
+            let d = x - x0;
+            0.007 + 0.002 * d.abs() + if d < 0.0 { 2.5 } else { 1.5 } * d * d
+        };
+        let known: Vec<(f64, f64)> = [1.2, 1.3, 1.4].iter().map(|&x| (x, f(x))).collect();
+        let (found, rounds) = count_rounds(f, BatchMinimum::new(1.2, 1.4, &known, 1e-3, 4, 40));
+        assert!((found.x - x0).abs() <= 2e-3, "{found:?}");
+        assert_eq!(rounds, 2);
+    }
+
+    #[test]
+    fn a_row_whose_best_is_its_last_trial_is_closed_by_the_next_rounds_first() {
+        // Seat RMS along the A = 0.01 m, λ = 0.2 m, 96 km/h line of the sinusoid study: the grid's
+        // best (1.2 m) and its neighbours, then a first row still falling at its right end. The
+        // next row must hold a point within two tolerances right of 1.23855, so that a worse
+        // value there ends the search; a row centred off the lattice put it 2.18 mm away.
+        let known = [
+            (1.1, 8.022054819149803e-4),
+            (1.2, 5.497908654705814e-4),
+            (1.3, 5.919058339937971e-4),
+            (1.232850937809746, 5.240750654369783e-4),
+            (1.234750937809746, 5.237857225636335e-4),
+            (1.236650937809746, 5.236317064351823e-4),
+            (1.2385509378097461, 5.236131880670539e-4),
+        ];
+        let search = BatchMinimum::new(1.1, 1.3, &known, 1e-3, 4, 40);
+        let best = known[6].0;
+        let trials = search.trials();
+        assert_eq!(trials.len(), 4);
+        assert!(
+            trials.iter().any(|&x| x > best && x - best <= 2e-3),
+            "{trials:?}"
+        );
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! seeding the search. Each scenario's search advances in rounds of [`SEARCH_WIDTH`] trial
 //! positions ([`BatchMinimum`]), a round's trials riding together in one lane group, and the
 //! scenarios' searches run across the threads, each starting its next round as soon as its last
-//! one ends: refining costs two or three lane groups per scenario where Brent's method took about
+//! one ends: refining costs one or two lane groups per scenario where Brent's method took about
 //! ten single simulations one after another.
 
 use halfcar_core::batch_minimum::{minimize_in_batches, BatchMinimum};
@@ -70,6 +70,10 @@ fn refine_lines(study: &Study, rms: &[Option<f64>], stop: Stop<'_>) -> Vec<Optio
     let lines = study.grid().lines_along(position);
     lines
         .par_iter()
+        // Each line a task of its own, so that a thread that runs out takes single lines from the
+        // other: one line can cost a hundred times another (the λ = 0.2 m sinusoids' two rounds
+        // against one trial at the end of a long wave's grid).
+        .with_max_len(1)
         .map(|line| {
             let LineSearch {
                 template,
