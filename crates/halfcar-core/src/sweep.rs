@@ -298,6 +298,17 @@ mod tests {
                         false
                     }
                 };
+                // A later case reported before the cancel waits for it (units start in case
+                // order, so case 17's unit is already riding on another worker): otherwise a
+                // worker that raced ahead while the one riding case 17 was starved — by other
+                // tests, on a loaded machine — could finish the whole sweep before the cancel.
+                let waited = std::time::Instant::now();
+                while i > 17
+                    && !control.is_cancelled()
+                    && waited.elapsed() < std::time::Duration::from_secs(30)
+                {
+                    std::thread::sleep(std::time::Duration::from_millis(1));
+                }
                 done.lock().unwrap().push((i, ok));
                 if i == 17 {
                     control.cancel();
