@@ -295,7 +295,7 @@ fn equilibrium_of_a_sweep_writes_one_row_per_vehicle_as_modes_does() {
         "speed_kmh: [30, 40]\nvehicle: {battery: {position_m: [0.5, 1.5, 2.5]}}\n",
     );
     let out = tmp.path().join("out");
-    for command in ["equilibrium", "modes"] {
+    for command in ["modes", "equilibrium"] {
         halfcar()
             .args([command, "--config"])
             .arg(&config)
@@ -305,6 +305,8 @@ fn equilibrium_of_a_sweep_writes_one_row_per_vehicle_as_modes_does() {
             .code(0)
             .stderr(predicates::str::contains("3 vehicles (6 cases)"));
     }
+    // A directory holds the last command's files alone.
+    assert!(!out.join("modes.csv").exists());
     let rows = read_csv(&out.join("equilibrium.csv"));
     assert_eq!(&rows[0][0], "vehicle.battery.position_m");
     assert_eq!(&rows[0][1], "status");

@@ -419,12 +419,164 @@ fn a_search_is_the_same_for_any_thread_count_and_when_resumed() {
     let full = read(&one, "design.csv");
     let lines: Vec<&str> = full.lines().collect();
     assert!(lines.len() > 30);
-    fs::write(two.join("design.csv"), lines[..30].join("\n") + "\n").unwrap();
+    let cut = lines[..30].join("\n") + "\n";
+    fs::write(two.join("design.csv"), &cut).unwrap();
     fs::remove_file(two.join("pareto.csv")).unwrap();
+    // A file cut by hand is not believed …
+    optimize(&design, &two, &["--resume"])
+        .code(2)
+        .stderr(predicates::str::contains(
+            "was changed since halfcar wrote it",
+        ));
+    // … but the same rows as a checkpoint halfcar vouched for are resumed.
+    vouch_for(&two, &cut);
     optimize(&design, &two, &["--resume"]).code(0);
     for name in ["design.csv", "pareto.csv"] {
         assert_eq!(read(&one, name), read(&two, name), "{name} after resuming");
     }
     let run: serde_json::Value = serde_json::from_str(&read(&two, "run.json")).unwrap();
     assert_eq!(run["resumed_designs"], 29);
+}
+
+/// FNV-1a of `bytes`, as `design.memo.json` records a file.
+fn fnv1a(bytes: &[u8]) -> String {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for &byte in bytes {
+        hash ^= u64::from(byte);
+        hash = hash.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{hash:016x}")
+}
+
+/// Makes `design.memo.json` in `dir` vouch for `designs` as `design.csv`, as a checkpoint of the
+/// same search would have: what an interrupt at that point leaves.
+fn vouch_for(dir: &std::path::Path, designs: &str) {
+    let path = dir.join("design.memo.json");
+    let mut memo: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
+    memo["design_csv"] = serde_json::json!([fnv1a(designs.as_bytes())]);
+    fs::write(&path, memo.to_string()).unwrap();
+}
+
+#[test]
+fn a_resume_refuses_designs_of_another_configuration_or_an_edited_file() {
+    let tmp = tempfile::tempdir().unwrap();
+    let base = "model: {seat_offset: signed, motor_unbalance: true}\n\
+        road: {kind: sine_squared, height_m: 0.12, count: 2, obstacle_length_m: 10, length_m: 20}\n\
+        speed_kmh: 30\nsolver: {method: rk4, step_s: 1.0e-4}\n\
+        design:\n  variables: {vehicle.battery.position_m: {min: 0.5, max: 1.5}}\n  \
+        objectives: [seat_acc_rms_m_s2, front_tire_load_rms_ratio]\n  population: 8\n  generations: 1\n  \
+        constraints: {front_suspension_travel_max_m: {max: 0.2}}\n  seed: 1\n"
+        .to_owned();
+    let out = tmp.path().join("out");
+    let first = write_config(tmp.path(), "first.yaml", &base);
+    optimize(&first, &out, &[]).code(0);
+    let designs = fs::read_to_string(out.join("design.csv")).unwrap();
+    let changes = [
+        base.replace("length_m: 20", "length_m: 24"),
+        base.replace("seed: 1", "seed: 2"),
+        base.replace("population: 8", "population: 10"),
+        base.replace("max: 0.2", "max: 0.3"),
+        format!("{base}weights: {{speed_kmh: [1]}}\n").replace("speed_kmh: 30", "speed_kmh: [30]"),
+    ];
+    for (i, changed) in changes.iter().enumerate() {
+        let path = write_config(tmp.path(), &format!("changed-{i}.yaml"), changed);
+        optimize(&path, &out, &["--resume"])
+            .code(2)
+            .stderr(predicates::str::contains("the configuration changed"));
+        assert_eq!(
+            fs::read_to_string(out.join("design.csv")).unwrap(),
+            designs,
+            "{changed}"
+        );
+    }
+    // One number edited in the file: refused, and the file left as it was.
+    let lines: Vec<&str> = designs.lines().collect();
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let objective = header
+        .iter()
+        .position(|c| *c == "seat_acc_rms_m_s2")
+        .unwrap();
+    let mut row: Vec<String> = lines[1].split(',').map(str::to_owned).collect();
+    row[objective] = "0.001".into();
+    let edited = [lines[0].to_owned(), row.join(",")]
+        .into_iter()
+        .chain(lines[2..].iter().map(|l| l.to_string()))
+        .collect::<Vec<_>>()
+        .join("\n")
+        + "\n";
+    fs::write(out.join("design.csv"), &edited).unwrap();
+    optimize(&first, &out, &["--resume"])
+        .code(2)
+        .stderr(predicates::str::contains(
+            "was changed since halfcar wrote it",
+        ));
+    assert_eq!(fs::read_to_string(out.join("design.csv")).unwrap(), edited);
+}
+
+#[test]
+fn huge_or_tiny_equal_weights_give_exactly_the_plain_mean() {
+    let tmp = tempfile::tempdir().unwrap();
+    let base = "vehicle: {battery: {position_m: [0.6, 1.6]}}\n\
+        road: {count: 2, obstacle_length_m: 10, length_m: 20}\n\
+        speed_kmh: [30, 60]\noutput: {figures: false}\n";
+    let plain = write_config(tmp.path(), "plain.yaml", base);
+    run_quiet(&plain, &tmp.path().join("plain")).code(0);
+    let expected = fs::read_to_string(tmp.path().join("plain/position_mean.csv")).unwrap();
+    for weights in ["[1.0e308, 1.0e308]", "[5.0e-324, 5.0e-324]", "[3, 3]"] {
+        let config = write_config(
+            tmp.path(),
+            "weighted.yaml",
+            &format!("{base}weights: {{speed_kmh: {weights}}}\n"),
+        );
+        let out = tmp.path().join("weighted");
+        run_quiet(&config, &out).code(0);
+        let got = fs::read_to_string(out.join("position_mean.csv")).unwrap();
+        assert_eq!(got, expected, "weights {weights}");
+    }
+}
+
+#[test]
+fn a_search_whose_every_case_fails_says_why_and_exits_three() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "failing.yaml",
+        "road: {count: 2, obstacle_length_m: 10, length_m: 20}\n\
+         solver: {method: dopri5, max_steps: 10}\noutput: {figures: false}\n\
+         design: {variables: {vehicle.battery.position_m: {min: 0.5, max: 1.5}}, objectives: [seat_acc_rms_m_s2], scan_points: 3, iterations: 2}\n",
+    );
+    let out = tmp.path().join("out");
+    optimize(&config, &out, &[])
+        .code(3)
+        .stderr(predicates::str::contains("no design of the"))
+        .stderr(predicates::str::contains("step budget of 10 steps"));
+    let run: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    assert!(
+        run["failure"].as_str().unwrap().contains("step budget"),
+        "{run}"
+    );
+}
+
+#[test]
+fn an_objective_that_is_also_constrained_has_a_column_of_its_own() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "both.yaml",
+        "road: {count: 2, obstacle_length_m: 10, length_m: 20}\noutput: {figures: false}\n\
+         design: {variables: {vehicle.battery.position_m: {min: 0.5, max: 1.5}}, objectives: [seat_acc_rms_m_s2], \
+         constraints: {seat_acc_rms_m_s2: {max: 100}}, scan_points: 3, iterations: 2}\n",
+    );
+    let out = tmp.path().join("out");
+    optimize(&config, &out, &[]).code(0);
+    let rows = read_csv(&out.join("design.csv"));
+    let header: Vec<&str> = rows[0].iter().collect();
+    assert!(
+        header.contains(&"seat_acc_rms_m_s2") && header.contains(&"seat_acc_rms_m_s2_worst"),
+        "{header:?}"
+    );
+    let unique: std::collections::BTreeSet<&&str> = header.iter().collect();
+    assert_eq!(unique.len(), header.len());
 }

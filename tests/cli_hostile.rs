@@ -191,3 +191,113 @@ fn a_run_leaves_no_file_of_an_earlier_run_beside_its_own() {
     names.sort();
     assert_eq!(names, ["results.csv", "run.json"]);
 }
+
+/// The files in `dir` but hidden ones, sorted.
+fn files_in(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| !n.starts_with('.'))
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn every_command_leaves_no_file_of_another_command_beside_its_own() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    let config = write_config(
+        tmp.path(),
+        "design.yaml",
+        "road: {kind: sine_squared, count: 2, obstacle_length_m: 10, length_m: 20}\n\
+         speed_kmh: [30, 40]\n\
+         output: {figures: false}\n\
+         frf: {points: 20}\n\
+         design: {variables: {vehicle.battery.position_m: {min: 0.5, max: 1.5}}, objectives: [seat_acc_rms_m_s2], scan_points: 3, iterations: 2}\n",
+    );
+    let command = |name: &str| {
+        halfcar()
+            .args([name, "-q", "--config"])
+            .arg(&config)
+            .arg("--out")
+            .arg(&out)
+            .assert()
+            .code(0);
+        files_in(&out)
+    };
+    assert_eq!(
+        command("optimize"),
+        ["design.csv", "design.memo.json", "pareto.csv", "run.json"]
+    );
+    assert_eq!(command("run"), ["results.csv", "run.json"]);
+    assert_eq!(command("frf"), ["frf.csv", "run.json"]);
+    for (name, file) in [("modes", "modes.csv"), ("equilibrium", "equilibrium.csv")] {
+        let left = halfcar()
+            .args([name, "--config"])
+            .arg(&config)
+            .arg("--out")
+            .arg(&out)
+            .assert()
+            .code(0);
+        drop(left);
+        assert_eq!(files_in(&out), [file]);
+    }
+    assert_eq!(command("run"), ["results.csv", "run.json"]);
+}
+
+#[test]
+fn modes_and_equilibrium_wait_for_no_run_but_refuse_its_directory() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(tmp.path(), "long.yaml", ONE_LONG_CASE);
+    let out = tmp.path().join("out");
+    let mut first = spawn_run(&config, &out);
+    // A sweep, so that modes and equilibrium write files rather than print.
+    let config = write_config(tmp.path(), "sweep.yaml", "speed_kmh: [30, 40]\n");
+    let begun = Instant::now();
+    while !out.join("results.partial.csv").exists() {
+        assert!(
+            begun.elapsed() < Duration::from_secs(10),
+            "the run did not begin"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    for name in ["modes", "equilibrium", "frf"] {
+        let refused = halfcar()
+            .args([name, "--config"])
+            .arg(&config)
+            .arg("--out")
+            .arg(&out)
+            .assert()
+            .code(2);
+        let stderr = String::from_utf8_lossy(&refused.get_output().stderr).into_owned();
+        assert!(
+            stderr.contains("another halfcar run is writing to"),
+            "{name}: {stderr}"
+        );
+    }
+    first.kill().unwrap();
+    first.wait().unwrap();
+}
+
+#[test]
+fn a_pipe_named_as_a_road_profile_is_refused_at_once() {
+    let tmp = tempfile::tempdir().unwrap();
+    let fifo = tmp.path().join("road.csv");
+    let made = Process::new("mkfifo").arg(&fifo).status().unwrap();
+    assert!(made.success());
+    let config = write_config(
+        tmp.path(),
+        "pipe.yaml",
+        "road: {kind: profile, file: road.csv}\n",
+    );
+    let started = Instant::now();
+    halfcar()
+        .args(["check", "--config"])
+        .arg(&config)
+        .timeout(Duration::from_secs(20))
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("not a regular file"));
+    assert!(started.elapsed() < Duration::from_secs(20));
+}

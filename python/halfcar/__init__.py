@@ -13,7 +13,7 @@ Every number comes from the Rust core; configurations are read by the same loade
 line's.
 """
 
-from typing import Any
+import typing as _typing
 
 from . import comfort
 from ._api import (
@@ -54,7 +54,7 @@ __all__ = [
 ]
 
 
-def __getattr__(name: str) -> Any:
+def __getattr__(name: str) -> _typing.Any:
     # `halfcar.plot` on first use, so that matplotlib stays an optional extra.
     if name == "plot":
         import importlib

@@ -55,46 +55,52 @@ def test_a_short_simulation_finishes_while_a_long_one_runs_in_another_thread():
     assert finished["short"] < finished["long"], finished
 
 
-def test_ctrl_c_interrupts_a_long_sweep_within_a_second():
-    long_sweep = {
-        "vehicle": {"battery": {"position_m": {"from": -0.4, "to": 3.1, "step": 0.01}}},
-        "speed_kmh": [30, 40, 50, 60],
-    }
-    timer = threading.Timer(0.5, _thread.interrupt_main)
-    start = time.perf_counter()
+# Work that no machine finishes before its interrupt, however fast or however loaded: a road of
+# a thousand kilometres whose step budget never runs out. The promise tested is the latency from
+# the interrupt to the exception, measured from the moment the interrupt is sent.
+ENDLESS = dict(
+    ONE_CASE,
+    road=dict(ONE_CASE["road"], length_m=1_000_000),
+    solver=dict(ONE_CASE["solver"], max_steps=10**15),
+    output={"history_every_s": 10.0},
+)
+
+
+def _interrupted_within_a_second(call) -> None:
+    """Runs ``call`` while another thread interrupts it once it is under way; asserts that it
+    raises KeyboardInterrupt within a second of the interrupt."""
+    sent = {}
+
+    def interrupt() -> None:
+        sent["at"] = time.perf_counter()
+        _thread.interrupt_main()
+
+    # A short delay lets the call reach its work; if the machine is slow to start it, the
+    # interrupt simply arrives earlier in the call, which must stop all the same.
+    timer = threading.Timer(0.3, interrupt)
     timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        halfcar.run(long_sweep)
-    elapsed = time.perf_counter() - start
-    timer.cancel()
-    assert elapsed < 0.5 + 1.0, elapsed
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            call()
+    finally:
+        timer.cancel()
+    latency = time.perf_counter() - sent["at"]
+    assert latency < 1.0, latency
+
+
+def test_ctrl_c_interrupts_a_long_sweep_within_a_second():
+    endless_sweep = dict(ENDLESS, vehicle={"battery": {"position_m": [0.1, 1.1, 2.1]}}, speed_kmh=[40, 60, 80])
+    del endless_sweep["output"]
+    _interrupted_within_a_second(lambda: halfcar.run(endless_sweep))
 
 
 def test_ctrl_c_interrupts_one_long_case_within_a_second():
-    # One case of tens of seconds: the stop must reach inside the integration, not wait for it.
-    very_long = dict(ONE_CASE, road=dict(ONE_CASE["road"], length_m=50_000))
-    timer = threading.Timer(0.5, _thread.interrupt_main)
-    start = time.perf_counter()
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        halfcar.simulate(very_long)
-    elapsed = time.perf_counter() - start
-    timer.cancel()
-    assert elapsed < 0.5 + 1.0, elapsed
+    # One case that would take hours: the stop must reach inside the integration.
+    _interrupted_within_a_second(lambda: halfcar.simulate(ENDLESS))
 
 
 def test_ctrl_c_interrupts_a_long_lock_step_group_within_a_second():
-    # Eight positions of one long case go through the lanes together: one unit of work.
-    group = dict(
-        ONE_CASE,
-        vehicle={"battery": {"position_m": [0.1, 0.4, 0.7, 1.0, 1.3, 1.6, 1.9, 2.2]}},
-        road=dict(ONE_CASE["road"], length_m=20_000),
-    )
-    timer = threading.Timer(0.5, _thread.interrupt_main)
-    start = time.perf_counter()
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        halfcar.run(group, threads=1)
-    elapsed = time.perf_counter() - start
-    timer.cancel()
-    assert elapsed < 0.5 + 1.0, elapsed
+    # Eight positions of one endless case go through the lanes together: one unit of work.
+    group = dict(ENDLESS, vehicle={"battery": {"position_m": [0.1, 0.4, 0.7, 1.0, 1.3, 1.6, 1.9, 2.2]}})
+    del group["output"]
+    _interrupted_within_a_second(lambda: halfcar.run(group, threads=1))

@@ -2,7 +2,9 @@
 
 use std::path::PathBuf;
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
+
+use crate::commands::SweepOptions;
 
 /// Ride comfort of an electric vehicle with in-wheel motors, and where its battery should sit.
 #[derive(Debug, Parser)]
@@ -13,46 +15,48 @@ pub struct Cli {
     pub command: Command,
 }
 
+/// The flags of the commands that sweep a configuration's cases: `run` and `optimize`.
+#[derive(Debug, Args)]
+pub struct SweepFlags {
+    /// The YAML configuration (for `optimize`, with a `design:` group).
+    #[arg(long, short, value_name = "FILE")]
+    pub config: PathBuf,
+    /// Output directory (overrides the configuration's output.dir).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Worker threads, 1 to 1024 (default: all cores). Results do not depend on it.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..=1024))]
+    pub threads: Option<u16>,
+    /// Print nothing but errors (no progress bar, no summary).
+    #[arg(long, short)]
+    pub quiet: bool,
+    /// Continue an interrupted run or search from what its output directory keeps
+    /// (results.partial.csv of a run, design.csv of a search).
+    #[arg(long)]
+    pub resume: bool,
+}
+
+impl SweepFlags {
+    /// The options the command runs with.
+    pub fn options(self) -> SweepOptions {
+        SweepOptions {
+            config: self.config,
+            out: self.out,
+            threads: self.threads.map(usize::from),
+            quiet: self.quiet,
+            resume: self.resume,
+        }
+    }
+}
+
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Run every case of a configuration and write results.csv, optimum.csv, run.json, ...
-    Run {
-        /// The YAML configuration to run.
-        #[arg(long, short, value_name = "FILE")]
-        config: PathBuf,
-        /// Output directory (overrides the configuration's output.dir).
-        #[arg(long, value_name = "DIR")]
-        out: Option<PathBuf>,
-        /// Worker threads (default: all cores). Results do not depend on it.
-        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
-        threads: Option<u16>,
-        /// Print nothing but errors (no progress bar, no summary).
-        #[arg(long, short)]
-        quiet: bool,
-        /// Continue an interrupted run from the output directory's results.partial.csv.
-        #[arg(long)]
-        resume: bool,
-    },
+    Run(SweepFlags),
     /// Search the configuration's `design:` (variables with bounds, objectives, constraints) over
     /// its sweep as a duty cycle: the constrained optimum of one objective, or the Pareto front of
     /// several; writes design.csv, pareto.csv, pareto.svg and run.json.
-    Optimize {
-        /// The YAML configuration, with a `design:` group.
-        #[arg(long, short, value_name = "FILE")]
-        config: PathBuf,
-        /// Output directory (overrides the configuration's output.dir).
-        #[arg(long, value_name = "DIR")]
-        out: Option<PathBuf>,
-        /// Worker threads (default: all cores). Results do not depend on it.
-        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
-        threads: Option<u16>,
-        /// Print nothing but errors (no progress bar, no summary).
-        #[arg(long, short)]
-        quiet: bool,
-        /// Continue an interrupted search from the output directory's design.csv.
-        #[arg(long)]
-        resume: bool,
-    },
+    Optimize(SweepFlags),
     /// The static equilibrium: printed for a single case; a swept configuration writes
     /// equilibrium.csv (one row per distinct vehicle: road and speed change no equilibrium).
     Equilibrium {

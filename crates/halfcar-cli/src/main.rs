@@ -9,8 +9,6 @@ use std::process::ExitCode;
 use clap::{CommandFactory, Parser};
 
 use crate::cli::{Cli, Command};
-use crate::commands::optimize::OptimizeOptions;
-use crate::commands::run::RunOptions;
 use crate::commands::{
     check, equilibrium, exit, frf, keys, modes, optimize, road, run, CommandError,
 };
@@ -42,32 +40,8 @@ fn main() -> ExitCode {
 
 fn dispatch(command: Command) -> Result<u8, CommandError> {
     match command {
-        Command::Run {
-            config,
-            out,
-            threads,
-            quiet,
-            resume,
-        } => run::run(RunOptions {
-            config,
-            out,
-            threads: threads.map(usize::from),
-            quiet,
-            resume,
-        }),
-        Command::Optimize {
-            config,
-            out,
-            threads,
-            quiet,
-            resume,
-        } => optimize::optimize(OptimizeOptions {
-            config,
-            out,
-            threads: threads.map(usize::from),
-            quiet,
-            resume,
-        }),
+        Command::Run(flags) => run::run(flags.options()),
+        Command::Optimize(flags) => optimize::optimize(flags.options()),
         Command::Equilibrium { config, json, out } => equilibrium::equilibrium(&config, json, out),
         Command::Check { config } => check::check(&config),
         Command::Frf { config, out, quiet } => frf::frf(&config, out, quiet),

@@ -7,7 +7,7 @@ use crate::Status;
 #[non_exhaustive]
 pub enum Error {
     /// A parameter lies outside its valid range. `path` is its dotted key (`vehicle.seat.mass_kg`).
-    #[error("{path} = {value} is invalid: it must be {expected}")]
+    #[error("{path} = {} is invalid: it must be {expected}", readable(*.value))]
     InvalidParameter {
         /// Dotted key path of the parameter, as in the configuration file.
         path: String,
@@ -17,7 +17,7 @@ pub enum Error {
         expected: &'static str,
     },
     /// A parameter lies outside the range in which the model means anything.
-    #[error("{path} = {value} is outside {low} … {high}: {why}")]
+    #[error("{path} = {} is outside {} … {}: {why}", readable(*.value), readable(*.low), readable(*.high))]
     OutOfRange {
         /// Dotted key path of the parameter.
         path: String,
@@ -52,7 +52,7 @@ pub enum Error {
     },
     /// A spring with a negative cubic term loses all stiffness within the deflections the study can
     /// reach (its force stops growing with deflection).
-    #[error("{path} = {cubic} softens the spring to zero stiffness at |δ| = {zero_stiffness_at_m:.3} m, within the {reach_m:.3} m this study can reach (static load plus three road heights); use a cubic term >= {minimum:.6e}, or set model.allow_softening: true")]
+    #[error("{path} = {} softens the spring to zero stiffness at |δ| = {zero_stiffness_at_m:.3} m, within the {reach_m:.3} m this study can reach (static load plus three road heights); use a cubic term >= {minimum:.6e}, or set model.allow_softening: true", readable(*.cubic))]
     SofteningSpring {
         /// Dotted key of the cubic term.
         path: String,
@@ -113,6 +113,13 @@ pub enum Error {
         /// The budget (`solver.max_steps`).
         steps: u64,
     },
+    /// The eigenvalues of the model linearised at its static equilibrium (spec §5) did not
+    /// converge: its matrix spans more orders of magnitude than double precision resolves.
+    #[error("the modes of the linearised model did not converge after {iterations} QR iterations: its stiffnesses and masses span too many orders of magnitude")]
+    ModesNotConverged {
+        /// Iterations taken.
+        iterations: usize,
+    },
     /// The run was asked to stop (Ctrl-C, a cancelled sweep) before the end of its road.
     #[error("stopped on request at t = {t} s")]
     Stopped {
@@ -127,6 +134,18 @@ pub enum Error {
         /// The step size, s.
         step: f64,
     },
+}
+
+/// A number as a message shows it: as typed for ordinary magnitudes, and in the shortest
+/// scientific form that reads back exactly for the very large and very small (`1e-310`, never
+/// three hundred digits).
+pub fn readable(x: f64) -> String {
+    let magnitude = x.abs();
+    if x == 0.0 || !x.is_finite() || (1e-4..1e9).contains(&magnitude) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
 }
 
 impl Error {
@@ -153,7 +172,10 @@ impl Error {
             | Error::SofteningSpring { .. }
             | Error::StepTooCoarse { .. }
             | Error::StepBudget { .. } => Status::Invalid,
-            Error::EquilibriumNotConverged { .. } => Status::NoEquilibrium,
+            // Both say the linearisation at the static equilibrium is not to be had.
+            Error::EquilibriumNotConverged { .. } | Error::ModesNotConverged { .. } => {
+                Status::NoEquilibrium
+            }
             Error::Diverged { .. } => Status::Diverged,
             Error::MaxSteps { .. } => Status::MaxSteps,
             Error::StepSizeUnderflow { .. } => Status::StepUnderflow,

@@ -84,6 +84,10 @@ fn eigenvector(a: &StateMatrix, lambda: Complex<f64>) -> SVector<Complex<f64>, 1
     v
 }
 
+/// The QR iterations the eigenvalues of a 14-state matrix may take: a few dozen suffice for any
+/// vehicle halfcar accepts.
+const MAX_QR_ITERATIONS: usize = 10_000;
+
 /// The underdamped modes of `car` at its static equilibrium, sorted by frequency: one per complex
 /// pair of eigenvalues of the linearised model (overdamped, real eigenvalues are not modes of
 /// vibration and are left out).
@@ -91,8 +95,14 @@ pub fn modes(car: &HalfCar) -> Result<Vec<Mode>, Error> {
     let eq = equilibrium::solve(car)?;
     let a = state_matrix(car, &eq);
     let masses = car.masses();
-    let mut modes: Vec<Mode> = a
-        .schur()
+    // nalgebra's plain `schur()` iterates until it converges, which a matrix out of double
+    // precision's reach never does: a bounded QR iteration fails instead.
+    let schur = nalgebra::Schur::try_new(a, f64::EPSILON, MAX_QR_ITERATIONS).ok_or(
+        Error::ModesNotConverged {
+            iterations: MAX_QR_ITERATIONS,
+        },
+    )?;
+    let mut modes: Vec<Mode> = schur
         .complex_eigenvalues()
         .iter()
         .filter(|l| l.im > 0.0)

@@ -7,7 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::element::{Damper, Spring, SpringDamper};
-use crate::validate::{finite, join, non_negative, positive, within};
+use crate::validate::{finite, join, mass, non_negative, positive, within};
 use crate::Error;
 
 /// The complete half-car (spec §8): body, seat, and one [`Axle`] at each end.
@@ -223,14 +223,14 @@ fn validate_pair(path: &str, p: &SpringDamper) -> Result<(), Error> {
 
 impl Axle {
     fn validate(&self, path: &str) -> Result<(), Error> {
-        positive(&join(path, "unsprung_mass_kg"), self.unsprung_mass_kg)?;
+        mass(&join(path, "unsprung_mass_kg"), self.unsprung_mass_kg)?;
         validate_pair(&join(path, "suspension"), &self.suspension)?;
         let tire = join(path, "tire");
         validate_spring(&join(&tire, "spring"), &self.tire.spring)?;
         validate_damper(&join(&tire, "damper"), &self.tire.damper)?;
         positive(&join(&tire, "diameter_m"), self.tire.diameter_m)?;
         let motor = join(path, "motor");
-        positive(&join(&motor, "mass_kg"), self.motor.mass_kg)?;
+        mass(&join(&motor, "mass_kg"), self.motor.mass_kg)?;
         non_negative(
             &join(&motor, "unbalance_mass_kg"),
             self.motor.unbalance_mass_kg,
@@ -247,14 +247,14 @@ impl Vehicle {
         positive(&join(path, "wheelbase_m"), self.wheelbase_m)?;
         non_negative(&join(path, "gravity_m_s2"), self.gravity_m_s2)?;
         let chassis = join(path, "chassis");
-        positive(&join(&chassis, "mass_kg"), self.chassis.mass_kg)?;
+        mass(&join(&chassis, "mass_kg"), self.chassis.mass_kg)?;
         finite(&join(&chassis, "cg_m"), self.chassis.cg_m)?;
         positive(
             &join(&chassis, "pitch_inertia_kg_m2"),
             self.chassis.pitch_inertia_kg_m2,
         )?;
         let battery = join(path, "battery");
-        positive(&join(&battery, "mass_kg"), self.battery.mass_kg)?;
+        mass(&join(&battery, "mass_kg"), self.battery.mass_kg)?;
         // Behind the rear axle and ahead of the front is allowed (the thesis sweeps −0.4 … 3.1 m);
         // further than a wheelbase beyond either axle is no place on a car.
         let (low, high) = (-self.wheelbase_m, 2.0 * self.wheelbase_m);
@@ -271,7 +271,7 @@ impl Vehicle {
             self.battery.pitch_inertia_kg_m2,
         )?;
         let seat = join(path, "seat");
-        positive(&join(&seat, "mass_kg"), self.seat.mass_kg)?;
+        mass(&join(&seat, "mass_kg"), self.seat.mass_kg)?;
         let reach = "the seat must lie within a wheelbase of the axles (wheelbase_m)";
         within(
             &join(&seat, "position_m"),

@@ -26,6 +26,9 @@ pub struct Evaluated {
     /// The search step that first evaluated it (a generation of NSGA-II, an iteration otherwise;
     /// 0 the first).
     pub generation: usize,
+    /// Why its first failed case failed, in words, where one did and it was evaluated in this
+    /// process (`design.csv` keeps only the count).
+    pub first_failure: Option<String>,
 }
 
 impl Evaluated {
@@ -66,7 +69,7 @@ pub fn evaluate(
     let per_design = study.case_count();
     // The cases of every design that make a valid vehicle; a design that does not fails its case.
     let mut cases: Vec<Case> = Vec::new();
-    let mut slots: Vec<Option<usize>> = Vec::with_capacity(designs.len() * per_design);
+    let mut slots: Vec<Result<usize, String>> = Vec::with_capacity(designs.len() * per_design);
     for design in designs {
         let values: Vec<(&[String], f64)> = settings
             .variables
@@ -77,10 +80,10 @@ pub fn evaluate(
         for flat in 0..per_design {
             match study.case_with(flat, &values) {
                 Ok(case) => {
-                    slots.push(Some(cases.len()));
+                    slots.push(Ok(cases.len()));
                     cases.push(case);
                 }
-                Err(_) => slots.push(None),
+                Err(e) => slots.push(Err(format!("case {}: {}", flat + 1, e.message))),
             }
         }
     }
@@ -95,19 +98,25 @@ pub fn evaluate(
         .map(|(d, design)| {
             let mut rows: Vec<Vec<Option<f64>>> = Vec::with_capacity(per_design);
             let mut failed = 0;
+            let mut first_failure = None;
             for flat in 0..per_design {
-                let row = match slots[d * per_design + flat] {
-                    Some(k) => {
-                        let outcome = outcomes[k].as_ref()?;
+                let (row, why) = match &slots[d * per_design + flat] {
+                    Ok(k) => {
+                        let outcome = outcomes[*k].as_ref()?;
                         if matches!(outcome, Err(halfcar_core::Error::Stopped { .. })) {
                             return None;
                         }
-                        row_values(study, flat, outcome, &indices)
+                        let why = outcome.as_ref().err().map_or_else(
+                            || format!("case {}: a value it needs is empty", flat + 1),
+                            |e| format!("case {}: {e}", flat + 1),
+                        );
+                        (row_values(study, flat, outcome, &indices), why)
                     }
-                    None => vec![None; columns.len()],
+                    Err(why) => (vec![None; columns.len()], why.clone()),
                 };
                 if row.iter().any(Option::is_none) {
                     failed += 1;
+                    first_failure.get_or_insert(why);
                 }
                 rows.push(row);
             }
@@ -153,6 +162,7 @@ pub fn evaluate(
                 constraints: constraint_values,
                 failed_cases: failed,
                 generation,
+                first_failure,
             })
         })
         .collect()

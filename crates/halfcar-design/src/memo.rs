@@ -5,7 +5,11 @@
 
 use std::collections::HashMap;
 
+use halfcar_study::fingerprint::Fnv1a;
+use halfcar_study::Study;
+
 use crate::evaluate::Evaluated;
+use crate::settings::DesignSettings;
 
 /// The evaluated designs, in the order first evaluated.
 #[derive(Clone, Debug, Default)]
@@ -64,4 +68,16 @@ impl Memo {
     pub fn is_empty(&self) -> bool {
         self.designs.is_empty()
     }
+}
+
+/// A fingerprint of everything that changes a design's numbers: the study's own (its resolved
+/// cases, roads and their files, zipped keys), the weights of its duty cycle and every design
+/// setting (variables and bounds, objectives, constraints and their limits, aggregate, method,
+/// seed, population …). A resumed search refuses designs remembered under any other.
+pub fn fingerprint(study: &Study, settings: &DesignSettings) -> String {
+    let mut hash = Fnv1a::default();
+    hash.bytes(study.fingerprint().as_bytes());
+    hash.bytes(format!("weights {:?}", study.weights()).as_bytes());
+    hash.bytes(format!("design {settings:?}").as_bytes());
+    format!("{:016x}", hash.finish())
 }

@@ -67,6 +67,7 @@ mod tests {
             feasible,
             failed_cases: 0,
             generation: 0,
+            first_failure: None,
         }
     }
 

@@ -2,7 +2,7 @@
 //! constraints, and the search's seed and budget — checked on loading against the study.
 
 use halfcar_study::config::node::{Node, Value};
-use halfcar_study::objective::objective_columns;
+use halfcar_study::objective::refusal;
 use halfcar_study::{ConfigError, Study};
 
 /// Population of NSGA-II when `design.population` is not given (even, as the algorithm pairs).
@@ -170,9 +170,8 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
             ));
         }
     }
-    let allowed = objective_columns(study);
     let variables = variables(study, node.get("variables"), node)?;
-    let objectives = objectives(node.get("objectives"), node, &allowed)?;
+    let objectives = objectives(node.get("objectives"), node, study)?;
     let aggregate = match node.get("aggregate") {
         None => Aggregate::Mean,
         Some(n) => match &n.value {
@@ -187,7 +186,7 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
             }
         },
     };
-    let constraints = constraints(node.get("constraints"), &allowed)?;
+    let constraints = constraints(node.get("constraints"), study)?;
     let seed = count(node, "seed", 1, 0)? as u64;
     let population = count(node, "population", DEFAULT_POPULATION, 4)?;
     if population % 2 == 1 {
@@ -402,17 +401,10 @@ fn variables(
     Ok(out)
 }
 
-fn column_list_error(what: &str, column: &str, allowed: &[&str]) -> String {
-    format!(
-        "`{column}` is not a column of the ride to {what}; use one of {}",
-        allowed.join(", ")
-    )
-}
-
 fn objectives(
     node: Option<&Node>,
     design: &Node,
-    allowed: &[&str],
+    study: &Study,
 ) -> Result<Vec<String>, ConfigError> {
     let Some(node) = node else {
         return Err(ConfigError::new(
@@ -451,11 +443,11 @@ fn objectives(
                 format!("an objective is a column name, not {}", item.kind()),
             ));
         };
-        if !allowed.contains(&column.as_str()) {
+        if let Some(message) = refusal(study, column, "minimise") {
             return Err(ConfigError::new(
                 "design.objectives",
                 item.location,
-                column_list_error("minimise", column, allowed),
+                message,
             ));
         }
         if out.contains(column) {
@@ -470,7 +462,7 @@ fn objectives(
     Ok(out)
 }
 
-fn constraints(node: Option<&Node>, allowed: &[&str]) -> Result<Vec<Constraint>, ConfigError> {
+fn constraints(node: Option<&Node>, study: &Study) -> Result<Vec<Constraint>, ConfigError> {
     let Some(node) = node else {
         return Ok(Vec::new());
     };
@@ -485,12 +477,8 @@ fn constraints(node: Option<&Node>, allowed: &[&str]) -> Result<Vec<Constraint>,
     let mut out = Vec::new();
     for (key, limit) in entries {
         let name = format!("design.constraints.{}", key.name);
-        if !allowed.contains(&key.name.as_str()) {
-            return Err(ConfigError::new(
-                name,
-                key.location,
-                column_list_error("constrain", &key.name, allowed),
-            ));
+        if let Some(message) = refusal(study, &key.name, "constrain") {
+            return Err(ConfigError::new(name, key.location, message));
         }
         let Value::Map(sides) = &limit.value else {
             return Err(ConfigError::new(

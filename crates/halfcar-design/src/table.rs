@@ -1,5 +1,6 @@
 //! `design.csv` and `pareto.csv`: a column per variable key, per objective (the aggregated value,
-//! named as the `results.csv` column) and per constrained column (its worst case), then
+//! named as the `results.csv` column) and per constrained column (its worst case, `<name>_worst`
+//! where the column is also an objective), then
 //! `feasible`, `failed_cases` and `generation`.
 
 use halfcar_study::table::{Cell, Table};
@@ -13,9 +14,25 @@ pub const STATUS_COLUMNS: [&str; 3] = ["feasible", "failed_cases", "generation"]
 /// The columns of `design.csv` and `pareto.csv`.
 pub fn design_columns(settings: &DesignSettings) -> Vec<String> {
     let mut columns: Vec<String> = settings.variables.iter().map(|v| v.key.clone()).collect();
-    columns.extend(settings.value_columns());
+    columns.extend(settings.objectives.iter().cloned());
+    columns.extend(
+        settings
+            .constraints
+            .iter()
+            .map(|c| constraint_column(settings, &c.column)),
+    );
     columns.extend(STATUS_COLUMNS.iter().map(|c| c.to_string()));
     columns
+}
+
+/// The column holding a constrained column's worst case: its own name, or `<name>_worst` where
+/// it is also an objective (whose column holds the aggregate), so that no two columns share a name.
+pub fn constraint_column(settings: &DesignSettings, column: &str) -> String {
+    if settings.objectives.iter().any(|o| o == column) {
+        format!("{column}_worst")
+    } else {
+        column.to_owned()
+    }
 }
 
 /// The row of design `e`.
@@ -80,6 +97,7 @@ pub fn read_designs(
                 feasible: row[n + m + k].parse().ok()?,
                 failed_cases: row[n + m + k + 1].parse().ok()?,
                 generation: row[n + m + k + 2].parse().ok()?,
+                first_failure: None,
             })
         })
         .collect()

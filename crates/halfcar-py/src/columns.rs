@@ -3,7 +3,8 @@
 
 use halfcar_core::model::dof;
 use halfcar_study::keys::{POSITION_KEY, SPEED_KEY};
-use halfcar_study::table::{COMFORT_COLUMNS, HISTORY_ROAD_COLUMNS, METRIC_COLUMNS, MODE_COLUMNS};
+use halfcar_study::table::columns::{always_present_names, iso2631_names};
+use halfcar_study::table::{HISTORY_ROAD_COLUMNS, MODE_COLUMNS};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -13,8 +14,8 @@ use pyo3::types::PyDict;
 #[pyfunction]
 pub fn column_names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let out = PyDict::new(py);
-    out.set_item("metrics", METRIC_COLUMNS.to_vec())?;
-    out.set_item("comfort", COMFORT_COLUMNS.to_vec())?;
+    out.set_item("metrics", always_present_names())?;
+    out.set_item("comfort", iso2631_names())?;
     let states: Vec<&str> = dof::NAMES
         .iter()
         .chain(dof::VELOCITY_NAMES.iter())

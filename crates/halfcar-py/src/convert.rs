@@ -1,5 +1,6 @@
 //! Conversions between Python objects and the loader's and tables' types.
 
+use halfcar_study::config::depth::{too_deep, MAX_DEPTH};
 use halfcar_study::config::node::{Key, Node, Value};
 use halfcar_study::table::{Cell, Table};
 use halfcar_study::ConfigError;
@@ -10,6 +11,19 @@ use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 /// A Python configuration (dicts, lists, numbers, strings, booleans, None) as a document tree,
 /// so that it goes through exactly the loader a YAML file does. `path` names the position for errors.
 pub fn to_node(value: &Bound<'_, PyAny>, path: &str) -> Result<Node, ConfigError> {
+    to_node_at(value, path, 0)
+}
+
+/// [`to_node`] of a value `depth` levels down: deeper than the loader's bound is refused before
+/// going further, so that a dict that contains itself, or one nested ten thousand deep, is an
+/// error and never exhausts the stack.
+fn to_node_at(value: &Bound<'_, PyAny>, path: &str, depth: usize) -> Result<Node, ConfigError> {
+    let nests = value.is_instance_of::<PyDict>()
+        || value.is_instance_of::<PyList>()
+        || value.is_instance_of::<PyTuple>();
+    if nests && depth >= MAX_DEPTH {
+        return Err(too_deep(path, None));
+    }
     let node = if value.is_none() {
         Value::Null
     } else if let Ok(b) = value.cast::<PyBool>() {
@@ -42,7 +56,7 @@ pub fn to_node(value: &Bound<'_, PyAny>, path: &str) -> Result<Node, ConfigError
                     name,
                     location: None,
                 },
-                to_node(&v, &child)?,
+                to_node_at(&v, &child, depth + 1)?,
             ));
         }
         Value::Map(entries)
@@ -54,7 +68,7 @@ pub fn to_node(value: &Bound<'_, PyAny>, path: &str) -> Result<Node, ConfigError
             .enumerate()
         {
             let item = item.map_err(|e| ConfigError::new(path, None, e.to_string()))?;
-            items.push(to_node(&item, &format!("{path}[{i}]"))?);
+            items.push(to_node_at(&item, &format!("{path}[{i}]"), depth + 1)?);
         }
         Value::Seq(items)
     } else if let Ok(i) = value.extract::<i64>() {

@@ -116,6 +116,7 @@ pub fn design_optimize<'py>(
                             feasible,
                             failed_cases,
                             generation: step,
+                            first_failure: None,
                         })
                     },
                 )

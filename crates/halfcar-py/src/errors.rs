@@ -64,6 +64,9 @@ impl From<Error> for PyErr {
             }
             Error::Argument(message) => pyo3::exceptions::PyValueError::new_err(message),
             // The system refused threads: out of resources, as far as Python can tell.
+            Error::Workers(e) if e.threads > halfcar_study::sweep::MAX_THREADS => {
+                pyo3::exceptions::PyValueError::new_err(e.to_string())
+            }
             Error::Workers(e) => pyo3::exceptions::PyMemoryError::new_err(e.to_string()),
             Error::Python(e) => e,
         })

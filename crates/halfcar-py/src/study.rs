@@ -8,6 +8,7 @@ use halfcar_study::config::{history_rows_bound, MAX_HISTORY_ROWS};
 use halfcar_study::equilibrium::EquilibriumReport;
 use halfcar_study::summary::Summary;
 use halfcar_study::sweep::{sweep, watched, Finished, Watch};
+use halfcar_study::table::columns::{ColumnValue, RESULT_COLUMNS};
 use halfcar_study::table::sample_row;
 use halfcar_study::table::{self, Table};
 use halfcar_study::thinning::Thinning;
@@ -280,19 +281,13 @@ impl Study {
             PyList::new(py, dof::ACCELERATION_NAMES)?,
         )?;
         let metrics = PyDict::new(py);
-        metrics.set_item("seat_acc_rms_m_s2", outcome.metrics.seat_acc_rms_m_s2)?;
-        metrics.set_item("seat_acc_peak_m_s2", outcome.metrics.seat_acc_peak_m_s2)?;
-        metrics.set_item("l_cg_m", outcome.body.cg_m)?;
-        metrics.set_item("pitch_inertia_kg_m2", outcome.body.pitch_inertia_kg_m2)?;
-        metrics.set_item("seat_arm_m", outcome.seat_arm_m)?;
-        metrics.set_item("solver_steps", outcome.stats.steps)?;
-        metrics.set_item("rhs_evals", outcome.stats.rhs_evals)?;
-        if let Some(c) = outcome.metrics.comfort {
-            metrics.set_item("seat_acc_wk_rms_m_s2", c.wk_rms_m_s2)?;
-            metrics.set_item("seat_vdv_m_s1_75", c.vdv_m_s1_75)?;
-            metrics.set_item("seat_mtvv_m_s2", c.mtvv_m_s2)?;
-            metrics.set_item("seat_crest_factor", c.crest_factor)?;
-            metrics.set_item("comfort", c.comfort())?;
+        for column in &RESULT_COLUMNS {
+            match (column.value)(&outcome) {
+                ColumnValue::Number(x) => metrics.set_item(column.name, x)?,
+                ColumnValue::Count(n) => metrics.set_item(column.name, n)?,
+                ColumnValue::Words(w) => metrics.set_item(column.name, w)?,
+                ColumnValue::Absent => {}
+            }
         }
         out.set_item("metrics", metrics)?;
         Ok(out)

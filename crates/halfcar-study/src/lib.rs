@@ -16,6 +16,7 @@ pub mod key_reference;
 pub mod keys;
 pub mod objective;
 pub mod refine;
+pub mod regular_file;
 pub mod roads;
 pub mod sub_sweep;
 pub mod summary;

@@ -5,7 +5,7 @@
 
 use halfcar_core::Outcome;
 
-pub use crate::config::objective::{objective_columns, DEFAULT_OBJECTIVE};
+pub use crate::config::objective::{objective_columns, refusal, DEFAULT_OBJECTIVE};
 use crate::config::Study;
 use crate::table::{result_row, results_columns};
 

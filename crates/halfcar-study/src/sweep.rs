@@ -65,9 +65,21 @@ pub struct Swept {
     pub threads: usize,
 }
 
-/// A pool of `threads` workers (one per core for `None`).
+/// The most worker threads a pool may have: far beyond any machine's cores, and few enough to
+/// start in milliseconds (a million would take minutes before the first case).
+pub const MAX_THREADS: usize = 1024;
+
+/// A pool of `threads` workers (one per core for `None`), at most [`MAX_THREADS`].
 pub fn pool(threads: Option<usize>) -> Result<rayon::ThreadPool, NoWorkers> {
     let threads = threads.unwrap_or(0);
+    if threads > MAX_THREADS {
+        return Err(NoWorkers {
+            threads,
+            reason: format!(
+                "give a number of threads from 1 to {MAX_THREADS} (more than the machine's cores only takes time to start)"
+            ),
+        });
+    }
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

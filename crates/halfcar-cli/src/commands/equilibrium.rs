@@ -7,7 +7,7 @@ use anyhow::Context;
 use halfcar_study::equilibrium::EquilibriumReport;
 use halfcar_study::{table, Study};
 
-use crate::commands::{exit, CommandError};
+use crate::commands::{exit, output_dir, CommandError};
 use crate::output::write;
 
 /// Prints the equilibrium of the single case of `config` (as JSON or a table), or writes
@@ -30,13 +30,8 @@ pub fn equilibrium(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result
         }
         return Ok(exit::OK);
     }
-    let dir = out.unwrap_or_else(|| study.output.dir.clone());
-    write::prepare_dir(&dir).map_err(|e| {
-        CommandError::BadInput(format!(
-            "cannot write to the output directory {}: {e}; choose a writable directory",
-            dir.display()
-        ))
-    })?;
+    let taken = output_dir(&study, out.as_deref(), &[])?;
+    let dir = taken.path.clone();
     let table = table::equilibria(&study);
     let path = dir.join("equilibrium.csv");
     write::csv(&path, &table).with_context(|| format!("cannot write {}", path.display()))?;

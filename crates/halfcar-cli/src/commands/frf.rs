@@ -10,29 +10,21 @@ use halfcar_core::sweep::Control;
 use halfcar_study::table::{frf_blocks, frf_columns, Cell};
 use halfcar_study::{CaseFailure, Study};
 
-use crate::commands::{exit, CommandError};
+use crate::commands::{exit, output_dir, CommandError};
 use crate::output::figures::frf as frf_figure;
-use crate::output::{directory, progress, run_json, write};
+use crate::output::{progress, run_json, write};
 
-/// Cases computed together between two looks at Ctrl-C: a few hundred milliseconds of work.
-const CHUNK: usize = 256;
+/// The most `frf.csv` rows computed together between two looks at Ctrl-C: a few hundred
+/// milliseconds of work, and the bound of what the command holds in memory (about 30 MB of
+/// cells) whatever the cases and points.
+const CHUNK_ROWS: usize = 65_536;
 
 /// Writes the frequency response of every case of `config` into `out` (or `output.dir`).
 pub fn frf(config: &Path, out: Option<PathBuf>, quiet: bool) -> Result<u8, CommandError> {
     let start = Instant::now();
     let study = Study::from_file(config)?;
-    let (dir, key) = match &out {
-        Some(dir) => (dir.clone(), "--out"),
-        None => (study.output.dir.clone(), "output.dir"),
-    };
-    write::prepare_dir(&dir).map_err(|e| {
-        CommandError::BadInput(format!(
-            "{}: `{key}`: cannot write to the output directory {}: {e}; choose a writable directory",
-            study.source_name,
-            dir.display()
-        ))
-    })?;
-    let _held = directory::hold(&dir).map_err(|e| CommandError::BadInput(e.to_string()))?;
+    let taken = output_dir(&study, out.as_deref(), &[])?;
+    let dir = taken.path.clone();
     let control = Arc::new(Control::new());
     let handler = Arc::clone(&control);
     let _ = ctrlc::set_handler(move || handler.cancel());
@@ -54,7 +46,8 @@ pub fn frf(config: &Path, out: Option<PathBuf>, quiet: bool) -> Result<u8, Comma
                 eprintln!("halfcar: interrupted; frf.csv was not written");
                 return Ok(exit::INTERRUPTED);
             }
-            let to = (from + CHUNK).min(study.case_count());
+            let cases_per_chunk = (CHUNK_ROWS / study.frf.points.max(1)).max(1);
+            let to = (from + cases_per_chunk).min(study.case_count());
             for (flat, block) in (from..to).zip(frf_blocks(&study, from..to)) {
                 match block {
                     Ok(rows) => {

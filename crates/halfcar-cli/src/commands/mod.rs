@@ -9,7 +9,11 @@ pub mod optimize;
 pub mod road;
 pub mod run;
 
-use halfcar_study::ConfigError;
+use std::path::{Path, PathBuf};
+
+use halfcar_study::{ConfigError, Study};
+
+use crate::output::directory::{self, OutputDir};
 
 /// Exit statuses of the interface contract.
 pub mod exit {
@@ -23,6 +27,21 @@ pub mod exit {
     pub const BAD_INPUT: u8 = 2;
     /// Anything else (I/O).
     pub const OTHER: u8 = 1;
+}
+
+/// The options of the commands that sweep a configuration's cases (`run`, `optimize`).
+#[derive(Debug)]
+pub struct SweepOptions {
+    /// The configuration file.
+    pub config: PathBuf,
+    /// The output directory given on the command line.
+    pub out: Option<PathBuf>,
+    /// Worker threads.
+    pub threads: Option<usize>,
+    /// Print nothing but errors.
+    pub quiet: bool,
+    /// Continue an interrupted run or search.
+    pub resume: bool,
 }
 
 /// Why a command did not finish.
@@ -56,4 +75,23 @@ impl From<serde_json::Error> for CommandError {
     fn from(e: serde_json::Error) -> Self {
         CommandError::Other(anyhow::Error::new(e))
     }
+}
+
+/// The output directory of a command on `study`: `--out` (`out`) or else `output.dir`, made,
+/// proven writable and held; the earlier files of any command of halfcar in it removed, but
+/// those in `keep` (what a resume reads). The same for every command that writes files.
+pub fn output_dir(
+    study: &Study,
+    out: Option<&Path>,
+    keep: &[&str],
+) -> Result<OutputDir, CommandError> {
+    let dir = directory::take(out, &study.output.dir)
+        .map_err(|e| CommandError::BadInput(format!("{}: {e}", study.source_name)))?;
+    directory::clear_earlier(&dir.path, keep).map_err(|e| {
+        CommandError::Other(anyhow::Error::new(e).context(format!(
+            "cannot clear the earlier run's files from {}",
+            dir.path.display()
+        )))
+    })?;
+    Ok(dir)
 }

@@ -7,7 +7,7 @@ use anyhow::Context;
 use halfcar_study::sub_sweep::{is_vehicle_key, SubSweep};
 use halfcar_study::{table, Study};
 
-use crate::commands::{exit, CommandError};
+use crate::commands::{exit, output_dir, CommandError};
 use crate::output::write;
 
 /// Prints the modes of a single case (as JSON or a table), or writes `modes.csv` of a sweep into
@@ -36,13 +36,8 @@ pub fn modes(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result<u8, C
         }
         return Ok(exit::OK);
     }
-    let dir = out.unwrap_or_else(|| study.output.dir.clone());
-    write::prepare_dir(&dir).map_err(|e| {
-        CommandError::BadInput(format!(
-            "cannot write to the output directory {}: {e}; choose a writable directory",
-            dir.display()
-        ))
-    })?;
+    let taken = output_dir(&study, out.as_deref(), &[])?;
+    let dir = taken.path.clone();
     let table = table::modes(&study);
     let path = dir.join("modes.csv");
     write::csv(&path, &table).with_context(|| format!("cannot write {}", path.display()))?;

@@ -2,7 +2,7 @@
 //! design evaluated kept in `design.csv` as the search goes (the checkpoint `--resume` replays),
 //! then the result in `pareto.csv`, `pareto.svg` and `run.json`.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::Instant;
@@ -14,55 +14,34 @@ use halfcar_design::{evaluate, optimize as search, DesignSettings, Evaluated, Me
 use halfcar_study::sweep::pool;
 use halfcar_study::Study;
 
-use crate::commands::{exit, CommandError};
-use crate::output::{directory, figures, progress, run_json, write};
+use crate::commands::{exit, output_dir, CommandError, SweepOptions};
+use crate::output::design_memo::{self, Checkpoint};
+use crate::output::directory::DESIGN_MEMO;
+use crate::output::{figures, progress, run_json, write};
 
 /// Every evaluated design, rewritten atomically after each step of the search.
 pub const DESIGNS: &str = "design.csv";
 /// The result: the Pareto front, or the single optimum.
 pub const PARETO: &str = "pareto.csv";
 
-/// The options of `halfcar optimize`.
-pub struct OptimizeOptions {
-    /// The configuration file.
-    pub config: PathBuf,
-    /// The output directory given on the command line.
-    pub out: Option<PathBuf>,
-    /// Worker threads.
-    pub threads: Option<usize>,
-    /// Print nothing but errors.
-    pub quiet: bool,
-    /// Continue an interrupted search.
-    pub resume: bool,
-}
-
 /// Searches the design of `options.config`; returns the exit status.
-pub fn optimize(options: OptimizeOptions) -> Result<u8, CommandError> {
+pub fn optimize(options: SweepOptions) -> Result<u8, CommandError> {
     let study = Study::from_file(&options.config)?;
     let settings = DesignSettings::of(&study)?;
-    let (dir, key) = match &options.out {
-        Some(dir) => (dir.clone(), "--out"),
-        None => (study.output.dir.clone(), "output.dir"),
-    };
-    write::prepare_dir(&dir).map_err(|e| {
-        CommandError::BadInput(format!(
-            "{}: `{key}`: cannot write to the output directory {}: {e}; choose a writable directory",
-            study.source_name,
-            dir.display()
-        ))
-    })?;
-    let _held = directory::hold(&dir).map_err(|e| CommandError::BadInput(e.to_string()))?;
-    let memo = if options.resume {
-        previous_designs(&dir, &study, &settings)?
+    let keep: &[&str] = if options.resume {
+        &[DESIGNS, DESIGN_MEMO]
     } else {
-        directory::clear_earlier_optimize(&dir).with_context(|| {
-            format!(
-                "cannot clear the earlier search's files from {}",
-                dir.display()
-            )
-        })?;
-        Memo::new()
+        &[]
     };
+    let taken = output_dir(&study, options.out.as_deref(), keep)?;
+    let (dir, key) = (taken.path.clone(), taken.key);
+    let fingerprint = halfcar_design::memo::fingerprint(&study, &settings);
+    let (memo, resumed_hash) = if options.resume {
+        previous_designs(&dir, &study, &settings, &fingerprint)?
+    } else {
+        (Memo::new(), None)
+    };
+    let checkpoint = Mutex::new(Checkpoint::new(fingerprint, resumed_hash));
     let resumed = memo.len();
 
     let control = Arc::new(Control::new());
@@ -86,8 +65,14 @@ pub fn optimize(options: OptimizeOptions) -> Result<u8, CommandError> {
     };
     let checkpoint_error: Mutex<Option<std::io::Error>> = Mutex::new(None);
     let designs_path = dir.join(DESIGNS);
+    let write_designs = |memo: &Memo| {
+        checkpoint
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .write(&designs_path, &design_table(&settings, memo.designs()))
+    };
     let on_step = |memo: &Memo| {
-        if let Err(e) = write::csv(&designs_path, &design_table(&settings, memo.designs())) {
+        if let Err(e) = write_designs(memo) {
             *checkpoint_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
         }
     };
@@ -111,11 +96,8 @@ pub fn optimize(options: OptimizeOptions) -> Result<u8, CommandError> {
             anyhow::Error::new(e).context(format!("cannot write {}", designs_path.display())),
         ));
     }
-    write::csv(
-        &designs_path,
-        &design_table(&settings, found.memo.designs()),
-    )
-    .with_context(|| format!("cannot write {}", designs_path.display()))?;
+    write_designs(&found.memo)
+        .with_context(|| format!("cannot write {}", designs_path.display()))?;
     if found.stopped {
         eprintln!(
             "halfcar: interrupted after {} designs; they are kept in {}. Continue with: halfcar optimize --config {}{} --resume",
@@ -137,19 +119,24 @@ pub fn optimize(options: OptimizeOptions) -> Result<u8, CommandError> {
         start,
     )
     .with_context(|| format!("cannot write the search's results to {}", dir.display()))?;
+    if let Some(why) = no_design_rode(&found) {
+        eprintln!("halfcar: {why}");
+        return Ok(exit::FAILED_CASES);
+    }
     if !options.quiet {
         print_summary(&settings, &found, &dir);
     }
     Ok(exit::OK)
 }
 
-/// The designs of an interrupted search in `dir`, to replay; refused when they were written for
-/// another design.
+/// The designs of an interrupted search in `dir`, to replay, with the hash of their file; refused
+/// when they were written for another configuration or edited since.
 fn previous_designs(
     dir: &Path,
     study: &Study,
     settings: &DesignSettings,
-) -> Result<Memo, CommandError> {
+    fingerprint: &str,
+) -> Result<(Memo, Option<String>), CommandError> {
     let path = dir.join(DESIGNS);
     let refuse = |why: String| {
         CommandError::BadInput(format!(
@@ -158,6 +145,7 @@ fn previous_designs(
             path.display()
         ))
     };
+    let hash = design_memo::vouch(&path, fingerprint).map_err(refuse)?;
     let mut reader = csv::Reader::from_path(&path).map_err(|e| refuse(e.to_string()))?;
     let columns: Vec<String> = reader
         .headers()
@@ -173,7 +161,7 @@ fn previous_designs(
     let designs = read_designs(settings, &columns, &rows).ok_or_else(|| {
         refuse("it was written for other variables, objectives or constraints".into())
     })?;
-    Ok(Memo::from_designs(designs))
+    Ok((Memo::from_designs(designs), Some(hash)))
 }
 
 /// About how many cases the search rides, for the progress bar.
@@ -225,7 +213,7 @@ fn write_outputs(
     if study.output.figures {
         figures::pareto::pareto(&dir.join("pareto.svg"), settings, found, baseline)?;
     }
-    let description = run_json::describe_optimize(
+    let mut description = run_json::describe_optimize(
         study,
         settings,
         found,
@@ -234,7 +222,27 @@ fn write_outputs(
         resumed,
         start.elapsed(),
     );
+    if let (Some(why), serde_json::Value::Object(map)) = (no_design_rode(found), &mut description) {
+        map.insert("failure".into(), why.into());
+    }
     write::json(&dir.join("run.json"), &description)
+}
+
+/// Why the search has no answer, where no design rode its whole duty cycle: the first design's
+/// first failure, in words.
+fn no_design_rode(found: &Optimized) -> Option<String> {
+    let designs = found.memo.designs();
+    if designs.is_empty() || designs.iter().any(Evaluated::rode) {
+        return None;
+    }
+    let reason = designs
+        .iter()
+        .find_map(|d| d.first_failure.clone())
+        .unwrap_or_else(|| "its cases failed when the search first ran".into());
+    Some(format!(
+        "no design of the {} evaluated rode its whole duty cycle; the first failed in {reason}",
+        designs.len()
+    ))
 }
 
 fn print_summary(settings: &DesignSettings, found: &Optimized, dir: &Path) {

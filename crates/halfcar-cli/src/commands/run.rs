@@ -2,7 +2,7 @@
 //! streamed to disk and checkpointed as it goes; then the output files.
 
 use std::io;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -13,58 +13,33 @@ use halfcar_study::sweep::{self, Watch};
 use halfcar_study::table::Table;
 use halfcar_study::Study;
 
-use crate::commands::{exit, CommandError};
+use crate::commands::{exit, output_dir, CommandError, SweepOptions};
 use crate::output::partial::{self, Partial, Stream};
 use crate::output::report::Report;
-use crate::output::{directory, figures, history, progress, run_json, summary, write};
+use crate::output::{figures, history, progress, run_json, summary, write};
 
 /// How often a checkpoint vouches for the rows written so far.
 const CHECKPOINT_EVERY: Duration = Duration::from_secs(10);
 
-/// The options of `halfcar run`.
-pub struct RunOptions {
-    /// The configuration file.
-    pub config: PathBuf,
-    /// The output directory given on the command line.
-    pub out: Option<PathBuf>,
-    /// Worker threads.
-    pub threads: Option<usize>,
-    /// Print nothing but errors.
-    pub quiet: bool,
-    /// Continue an interrupted run.
-    pub resume: bool,
-}
-
 /// Runs the study of `options.config`; returns the exit status.
-pub fn run(options: RunOptions) -> Result<u8, CommandError> {
+pub fn run(options: SweepOptions) -> Result<u8, CommandError> {
     let study = Study::from_file(&options.config)?;
     // `run` sweeps the configuration as written; a `design:` in it is still checked, so that a
     // mistake there is not found only by `halfcar optimize`.
     if study.design().is_some() {
         halfcar_design::DesignSettings::of(&study)?;
     }
-    let (dir, key) = match &options.out {
-        Some(dir) => (dir.clone(), "--out"),
-        None => (study.output.dir.clone(), "output.dir"),
-    };
-    write::prepare_dir(&dir).map_err(|e| {
-        CommandError::BadInput(format!(
-            "{}: `{key}`: cannot write to the output directory {}: {e}; choose a writable directory",
-            study.source_name,
-            dir.display()
-        ))
-    })?;
     // Held until the run ends: a second run into the same directory is refused at once.
-    let _held = directory::hold(&dir).map_err(|e| CommandError::BadInput(e.to_string()))?;
+    let keep: &[&str] = if options.resume {
+        &[partial::RESULTS, partial::META]
+    } else {
+        &[]
+    };
+    let taken = output_dir(&study, options.out.as_deref(), keep)?;
+    let (dir, key) = (taken.path.clone(), taken.key);
     let previous = if options.resume {
         partial::load(&dir, &study).map_err(|e| CommandError::BadInput(e.to_string()))?
     } else {
-        directory::clear_earlier_run(&dir).with_context(|| {
-            format!(
-                "cannot clear the earlier run's files from {}",
-                dir.display()
-            )
-        })?;
         Partial::default()
     };
 
@@ -144,7 +119,7 @@ pub fn run(options: RunOptions) -> Result<u8, CommandError> {
 
 /// The command that continues this run where it stopped: the same configuration and, when it was
 /// given on the command line (`key` is `--out`), the same directory.
-fn resume_command(options: &RunOptions, dir: &Path, key: &str) -> String {
+fn resume_command(options: &SweepOptions, dir: &Path, key: &str) -> String {
     let out = if key == "--out" {
         format!(" --out {}", dir.display())
     } else {

@@ -4,7 +4,7 @@ use std::fs::{self, File, OpenOptions, TryLockError};
 use std::io;
 use std::path::{Path, PathBuf};
 
-use crate::output::{history, partial};
+use crate::output::{history, partial, write};
 
 /// The lock file a run holds in its output directory.
 pub const LOCK: &str = ".halfcar.lock";
@@ -69,23 +69,30 @@ pub fn hold(dir: &Path) -> Result<Held, LockError> {
 }
 
 /// The files `halfcar optimize` writes, `run.json` first.
-pub const OPTIMIZE_OUTPUTS: [&str; 4] = ["run.json", "design.csv", "pareto.csv", "pareto.svg"];
+pub const OPTIMIZE_OUTPUTS: [&str; 5] = [
+    "run.json",
+    "design.csv",
+    DESIGN_MEMO,
+    "pareto.csv",
+    "pareto.svg",
+];
 
-/// Removes the files an earlier search left in `dir`.
-pub fn clear_earlier_optimize(dir: &Path) -> io::Result<()> {
-    for name in OPTIMIZE_OUTPUTS {
-        let path = dir.join(name);
-        if fs::symlink_metadata(&path).is_ok_and(|m| m.is_file()) {
-            fs::remove_file(&path)?;
-        }
-    }
-    Ok(())
-}
+/// What vouches for an interrupted search's `design.csv`: the fingerprint of the configuration
+/// it was searched for and a hash of the file as halfcar wrote it.
+pub const DESIGN_MEMO: &str = "design.memo.json";
 
-/// Removes the files an earlier run left in `dir` (`run.json` first), so that what the directory
-/// holds afterwards is this run's alone.
-pub fn clear_earlier_run(dir: &Path) -> io::Result<()> {
-    for name in RUN_OUTPUTS {
+/// The files of `halfcar frf`, `modes` and `equilibrium`.
+pub const FREQUENCY_OUTPUTS: [&str; 4] = ["frf.csv", "frf.svg", "modes.csv", "equilibrium.csv"];
+
+/// Removes every file an earlier command of halfcar left in `dir` (`run.json` first), but those
+/// named in `keep` (what a resume reads), so that what the directory holds afterwards is this
+/// command's alone.
+pub fn clear_earlier(dir: &Path, keep: &[&str]) -> io::Result<()> {
+    let every = RUN_OUTPUTS
+        .iter()
+        .chain(&OPTIMIZE_OUTPUTS)
+        .chain(&FREQUENCY_OUTPUTS);
+    for name in every.filter(|name| !keep.contains(name)) {
         let path = dir.join(name);
         // Only files halfcar writes; a directory of that name is not an earlier run's output.
         if fs::symlink_metadata(&path).is_ok_and(|m| m.is_file()) {
@@ -93,4 +100,53 @@ pub fn clear_earlier_run(dir: &Path) -> io::Result<()> {
         }
     }
     history::clear_earlier_histories(dir)
+}
+
+/// An output directory taken for one command: made, proven writable, and held against every other
+/// command of halfcar until dropped.
+#[derive(Debug)]
+pub struct OutputDir {
+    /// Where the files go.
+    pub path: PathBuf,
+    /// Which setting chose it, as the user wrote it (`--out` or `output.dir`).
+    pub key: &'static str,
+    _held: Held,
+}
+
+/// Why an output directory cannot be taken.
+#[derive(Debug, thiserror::Error)]
+pub enum TakeError {
+    /// It cannot be made or written.
+    #[error("`{key}`: cannot write to the output directory {}: {error}; choose a writable directory", dir.display())]
+    Unwritable {
+        /// The setting that chose it.
+        key: &'static str,
+        /// The directory.
+        dir: PathBuf,
+        /// What went wrong.
+        error: io::Error,
+    },
+    /// Another command holds it, or its lock cannot be made.
+    #[error(transparent)]
+    Lock(#[from] LockError),
+}
+
+/// The directory a command writes to: `out` (the command line's `--out`) or else `output_dir`
+/// (the configuration's `output.dir`), created if needed and held.
+pub fn take(out: Option<&Path>, output_dir: &Path) -> Result<OutputDir, TakeError> {
+    let (path, key) = match out {
+        Some(dir) => (dir.to_path_buf(), "--out"),
+        None => (output_dir.to_path_buf(), "output.dir"),
+    };
+    write::prepare_dir(&path).map_err(|error| TakeError::Unwritable {
+        key,
+        dir: path.clone(),
+        error,
+    })?;
+    let held = hold(&path)?;
+    Ok(OutputDir {
+        path,
+        key,
+        _held: held,
+    })
 }

@@ -1,5 +1,6 @@
 //! The command line's output side: the files of a run and what a person reads on the terminal.
 
+pub mod design_memo;
 pub mod directory;
 pub mod figures;
 pub mod history;

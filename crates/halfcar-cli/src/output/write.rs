@@ -75,16 +75,26 @@ pub fn atomically(
     staged.commit()
 }
 
+/// Writes `table` as CSV to `out`.
+fn csv_to(out: &mut dyn Write, table: &Table) -> io::Result<()> {
+    let mut writer = ::csv::Writer::from_writer(out);
+    writer.write_record(&table.columns)?;
+    for row in &table.rows {
+        writer.write_record(row.iter().map(|c| c.to_text()))?;
+    }
+    writer.flush()
+}
+
 /// Writes `table` as CSV to `path`, atomically.
 pub fn csv(path: &Path, table: &Table) -> io::Result<()> {
-    atomically(path, |out| {
-        let mut writer = ::csv::Writer::from_writer(out);
-        writer.write_record(&table.columns)?;
-        for row in &table.rows {
-            writer.write_record(row.iter().map(|c| c.to_text()))?;
-        }
-        writer.flush()
-    })
+    atomically(path, |out| csv_to(out, table))
+}
+
+/// `table` as the bytes of its CSV file.
+pub fn csv_bytes(table: &Table) -> io::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    csv_to(&mut bytes, table)?;
+    Ok(bytes)
 }
 
 /// Writes `value` as pretty JSON to `path`, atomically.

@@ -19,11 +19,15 @@ pub use linearised::Linearised;
 pub use response::{gains, log_spaced, FrfInput, Gains, FRF_OUTPUTS, OUTPUT_COUNT};
 
 use crate::comfort::WkFilter;
-use crate::validate::positive;
+use crate::validate::within;
 use crate::{Case, Error};
 
 /// The most frequencies one response may have.
 pub const MAX_POINTS: usize = 100_000;
+
+/// The lowest and highest frequency `frf` may evaluate, Hz: far around ride dynamics (0.5–80 Hz),
+/// and where the log-spaced grid and every gain stay finite.
+pub const FREQUENCY_RANGE_HZ: (f64, f64) = (1e-3, 1e4);
 
 /// Where and how densely a frequency response is evaluated (`frf:` in a configuration).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -53,12 +57,15 @@ impl Default for FrfSettings {
 impl FrfSettings {
     /// Checks the settings; errors name the key under `frf`.
     pub fn validate(&self) -> Result<(), Error> {
-        positive("frf.min_hz", self.min_hz)?;
-        if !(self.max_hz > self.min_hz && self.max_hz.is_finite()) {
+        let (low, high) = FREQUENCY_RANGE_HZ;
+        let why = "a vehicle's response is studied from a thousandth of a hertz to ten kilohertz";
+        within("frf.min_hz", self.min_hz, low, high, why)?;
+        within("frf.max_hz", self.max_hz, low, high, why)?;
+        if self.max_hz <= self.min_hz {
             return Err(Error::InvalidParameter {
                 path: "frf.max_hz".into(),
                 value: self.max_hz,
-                expected: "a finite frequency in Hz above frf.min_hz",
+                expected: "a frequency in Hz above frf.min_hz",
             });
         }
         if self.points == 0 || self.points > MAX_POINTS {

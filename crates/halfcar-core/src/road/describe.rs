@@ -15,7 +15,9 @@ use crate::road::{Road, RoadSignal};
 
 /// The finest sampling of a road, m: five samples over the IRI's 250 mm base.
 pub const FINEST_SPACING_M: f64 = 0.05;
-/// The most samples a description takes; longer roads are sampled more coarsely.
+/// The most samples a description holds at once (200 km at the finest spacing); a longer road is
+/// described window by window, each as long, so that memory stays bounded and the spacing still
+/// resolves every wave.
 pub const MAX_SAMPLES: usize = 4_000_000;
 /// The ISO 8608 band the class is fitted over, cycles/m (wavelengths from 0.35 m to 91 m).
 pub const ISO_BAND_CYCLES_PER_M: (f64, f64) = (0.011, 2.83);
@@ -37,26 +39,55 @@ pub struct RoadDescription {
     pub psd_gd0_m3: f64,
 }
 
-/// The spacing a road of `length_m` is sampled at: [`FINEST_SPACING_M`], or coarser for a road
-/// longer than [`MAX_SAMPLES`] of them.
-pub fn sample_spacing_m(length_m: f64) -> f64 {
-    FINEST_SPACING_M.max(length_m / MAX_SAMPLES as f64)
+/// How many samples every `dx` metres a road of `length_m` has, its start and (or the last sample
+/// before) its end included.
+fn sample_count(length_m: f64, dx: f64) -> usize {
+    (length_m / dx + 1e-9).floor() as usize + 1
+}
+
+/// The road's heights at samples `range` of a sampling every `dx` metres from its start.
+fn heights_at(signal: &RoadSignal, range: std::ops::Range<usize>, dx: f64) -> Vec<f64> {
+    range.map(|i| signal.at(i as f64 * dx).front).collect()
 }
 
 /// The road's height every `dx` metres from its start to its end (or the last sample before it).
 pub fn sampled_heights(road: &Road, dx: f64) -> Vec<f64> {
     // Driven at 1 m/s by a car of no wheelbase, the front input at time t is the height at x = t.
     let signal = RoadSignal::new(road, 1.0, 0.0);
-    let count = (road.length_m() / dx + 1e-9).floor() as usize + 1;
-    (0..count).map(|i| signal.at(i as f64 * dx).front).collect()
+    heights_at(&signal, 0..sample_count(road.length_m(), dx), dx)
 }
 
-/// Describes `road`.
+/// Describes `road`, sampled every [`FINEST_SPACING_M`]: a road of more than [`MAX_SAMPLES`]
+/// samples window by window, its RMS over every sample, its IRI the mean of the windows' by their
+/// lengths (each window's golden car starts afresh, as a profiler's run does), its PSD fitted to
+/// the first window.
 pub fn describe(road: &Road) -> RoadDescription {
     let length_m = road.length_m();
-    let dx = sample_spacing_m(length_m);
-    let heights = sampled_heights(road, dx);
-    let mean_square = heights.iter().map(|h| h * h).sum::<f64>() / heights.len() as f64;
+    let dx = FINEST_SPACING_M;
+    let signal = RoadSignal::new(road, 1.0, 0.0);
+    let count = sample_count(length_m, dx);
+    let (mut sum_of_squares, mut iri_sum, mut iri_length) = (0.0, 0.0, 0.0);
+    let mut first = None;
+    let mut start = 0;
+    while start < count {
+        let end = (start + MAX_SAMPLES).min(count);
+        let window = heights_at(&signal, start..end, dx);
+        sum_of_squares += window.iter().map(|h| h * h).sum::<f64>();
+        let intervals = (window.len() - 1) as f64;
+        if intervals > 0.0 {
+            iri_sum += iri_m_km(&window, dx) * intervals;
+            iri_length += intervals;
+        }
+        first.get_or_insert(window);
+        start = end;
+    }
+    let heights = first.unwrap_or_default();
+    let mean_square = sum_of_squares / count as f64;
+    let iri = if iri_length > 0.0 {
+        iri_sum / iri_length
+    } else {
+        iri_m_km(&heights, dx)
+    };
     // A generated road is fitted over the band it was generated in (within ISO 8608's).
     let band = match road {
         Road::Iso8608(r) => (
@@ -69,7 +100,7 @@ pub fn describe(road: &Road) -> RoadDescription {
     RoadDescription {
         length_m,
         rms_height_m: mean_square.sqrt(),
-        iri_m_km: iri_m_km(&heights, dx),
+        iri_m_km: iri,
         iso8608_class: iso8608_class(psd_gd0_m3),
         psd_gd0_m3,
     }

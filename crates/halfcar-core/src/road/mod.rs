@@ -22,7 +22,7 @@ pub use crate::road::profile::ProfileRoad;
 use crate::road::profile::Stations;
 pub use crate::road::random::Iso8608Road;
 use crate::road::random::{Table, TABLE_SPACING_M};
-use crate::validate::{finite, join, positive};
+use crate::validate::{finite, join, positive, road_length};
 use crate::Error;
 
 /// A road profile, as the configuration describes it (`road.kind` selects the variant).
@@ -119,12 +119,12 @@ impl Road {
                     });
                 }
                 positive(&join(path, "obstacle_length_m"), r.obstacle_length_m)?;
-                positive(&join(path, "length_m"), r.length_m)
+                road_length(&join(path, "length_m"), r.length_m)
             }
             Road::Sine(r) => {
                 finite(&join(path, "amplitude_m"), r.amplitude_m)?;
                 positive(&join(path, "wavelength_m"), r.wavelength_m)?;
-                positive(&join(path, "length_m"), r.length_m)
+                road_length(&join(path, "length_m"), r.length_m)
             }
             Road::Iso8608(r) => r.validate(path),
             Road::Profile(ProfileRoad {
@@ -150,7 +150,7 @@ impl Road {
                     });
                 }
                 match length_m {
-                    Some(length) => positive(&join(path, "length_m"), *length),
+                    Some(length) => road_length(&join(path, "length_m"), *length),
                     None => Ok(()),
                 }
             }

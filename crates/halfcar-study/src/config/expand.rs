@@ -55,11 +55,14 @@ pub fn find_axes(root: &Node, skip: &[&str]) -> Result<Vec<Axis>, ConfigError> {
 
 /// Refuses a sweep of more than [`MAX_CASES`] cases, naming each axis' length; `root` locates it.
 pub fn limit_cases(root: &Node, axes: &[Axis]) -> Result<(), ConfigError> {
-    let mut total: usize = 1;
-    for axis in axes {
-        total = total.saturating_mul(axis.values.len());
-    }
-    if total > MAX_CASES {
+    // As a real number: the product of many long axes is far beyond any whole number type.
+    let total: f64 = axes.iter().map(|a| a.values.len() as f64).product();
+    if total > MAX_CASES as f64 {
+        let total = if total < 1e15 {
+            format!("{total:.0}")
+        } else {
+            format!("{total:.3e}")
+        };
         let sizes: Vec<String> = axes
             .iter()
             .map(|a| format!("{} ({})", a.key, a.values.len()))
@@ -136,7 +139,29 @@ fn walk(
         _ => {}
     }
     path.pop();
-    Ok(())
+    limit_values(node, axes)
+}
+
+/// The most values all swept keys may hold together before their product is taken: each key may
+/// have up to [`MAX_CASES`], zipped keys run together, and this bounds what the loader holds
+/// (about a hundred bytes a value) before [`limit_cases`] counts the cases.
+pub const MAX_SWEPT_VALUES: usize = 2 * MAX_CASES;
+
+/// Refuses, as soon as they are read, swept keys holding more than [`MAX_SWEPT_VALUES`] values in
+/// all.
+fn limit_values(node: &Node, axes: &[Axis]) -> Result<(), ConfigError> {
+    let held: usize = axes.iter().map(|a| a.values.len()).sum();
+    if held <= MAX_SWEPT_VALUES {
+        return Ok(());
+    }
+    let last = axes.last().map_or("", |a| a.key.as_str());
+    Err(ConfigError::new(
+        last,
+        node.location,
+        format!(
+            "the swept keys hold {held} values together, more than the {MAX_SWEPT_VALUES} a configuration may sweep; even zipped they would run more cases than the limit of {MAX_CASES}. Split it into several configurations"
+        ),
+    ))
 }
 
 fn road_axis(items: &[Node]) -> Result<Axis, ConfigError> {
@@ -293,10 +318,12 @@ fn range_values(
     let slack = if exact { 1.0 } else { 1.0 + 4.0 * f64::EPSILON };
     let steps = ((t - f) / s * slack).floor();
     if !steps.is_finite() || steps >= MAX_CASES as f64 {
-        let count = if steps.is_finite() {
-            format!("{:.3e}", steps + 1.0)
+        let count = if !steps.is_finite() {
+            "countless".to_owned()
+        } else if steps < 1e15 {
+            format!("{:.0}", steps + 1.0)
         } else {
-            "unboundedly many".to_owned()
+            format!("{:.3e}", steps + 1.0)
         };
         return Err(ConfigError::new(
             dotted,

@@ -1,6 +1,7 @@
 //! From a configuration document to validated cases: the loader the command line and Python share.
 
 mod case;
+pub mod depth;
 mod deserialize;
 pub mod error;
 pub mod expand;
@@ -18,6 +19,7 @@ pub use history::{
     history_rows_bound, thinned_rows_bound, MAX_HISTORY_ROWS, MAX_SWEEP_HISTORY_ROWS,
 };
 
+use std::io::Read;
 use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -26,7 +28,7 @@ use std::sync::{Arc, OnceLock};
 use halfcar_core::frequency::FrfSettings;
 use halfcar_core::grid::Grid;
 use halfcar_core::sweep::CaseSource;
-use halfcar_core::Case;
+use halfcar_core::{Case, Method};
 use rayon::prelude::*;
 use serde::Deserialize;
 
@@ -39,6 +41,9 @@ use crate::config::profile::Profiles;
 use crate::config::weights::Weights;
 use crate::fingerprint::Fnv1a;
 use halfcar_core::road::describe::RoadDescription;
+
+/// The largest configuration file read, bytes.
+pub const MAX_CONFIG_BYTES: u64 = 64 << 20;
 
 /// The top-level keys a configuration may have.
 pub const TOP_LEVEL_KEYS: [&str; 11] = [
@@ -116,6 +121,8 @@ pub struct Study {
     first: Case,
     /// Whether any case asks for the ISO 2631-1 metrics.
     comfort: bool,
+    /// Whether any case is ridden by its spectrum (`solver.method: spectral`).
+    spectral: bool,
     /// How much each value of a swept key counts in the position means (`weights:`).
     weights: Weights,
     /// The design study's settings (`design:`), read by `halfcar optimize`; `run` ignores them.
@@ -128,10 +135,19 @@ impl Study {
     /// Reads and validates the configuration file at `path`.
     pub fn from_file(path: &Path) -> Result<Study, ConfigError> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            ConfigError::new("", None, format!("cannot read the configuration: {e}"))
-                .in_source(&name)
-        })?;
+        let cannot = |why: String| ConfigError::new("", None, why).in_source(&name);
+        let mut text = String::new();
+        crate::regular_file::open(path, "the configuration")
+            .map_err(cannot)?
+            .take(MAX_CONFIG_BYTES + 1)
+            .read_to_string(&mut text)
+            .map_err(|e| cannot(format!("cannot read the configuration: {e}")))?;
+        if text.len() as u64 > MAX_CONFIG_BYTES {
+            return Err(cannot(format!(
+                "the configuration is larger than {} MiB; a sweep's values belong in ranges (`{{from, to, step}}`), not in the file",
+                MAX_CONFIG_BYTES >> 20
+            )));
+        }
         let root = crate::config::yaml::parse(&text).map_err(|e| e.in_source(&name))?;
         // A road profile's file is found next to the configuration that names it.
         let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
@@ -224,6 +240,12 @@ impl Study {
     /// Whether any case asks for the ISO 2631-1 metrics (`metrics.iso2631`).
     pub fn has_comfort(&self) -> bool {
         self.comfort
+    }
+
+    /// Whether any case is ridden by its spectrum (`solver.method: spectral`), which gives no
+    /// peaks, maxima, doses or lift-off times.
+    pub fn has_spectral(&self) -> bool {
+        self.spectral
     }
 
     /// Builds and validates case `flat`; an error names the key and, in a sweep, the case.
@@ -373,6 +395,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
             return Err(unknown_key(&key.name, key.location, "", &TOP_LEVEL_KEYS));
         }
     }
+    depth::check_depth(&root)?;
     reject_non_finite(&root, &mut Vec::new())?;
     let output_location = |key: &str| {
         root.get("output")
@@ -412,6 +435,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         profiles: Profiles::new(base),
         first: Case::default(),
         comfort: false,
+        spectral: false,
         weights,
         design,
         road_descriptions: Arc::default(),
@@ -421,12 +445,16 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     // the first case is kept.
     study.first = study.build(0)?;
     let comfort = AtomicBool::new(study.first.metrics.iso2631);
+    let spectral = AtomicBool::new(study.first.solver.method == Method::Spectral);
     let first_error = (1..study.grid.len())
         .into_par_iter()
         .find_map_first(|flat| match study.build(flat) {
             Ok(case) => {
                 if case.metrics.iso2631 {
                     comfort.store(true, Ordering::Relaxed);
+                }
+                if case.solver.method == Method::Spectral {
+                    spectral.store(true, Ordering::Relaxed);
                 }
                 None
             }
@@ -436,6 +464,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         return Err(e);
     }
     study.comfort = comfort.into_inner();
+    study.spectral = spectral.into_inner();
     history::check(&study, history_locations)?;
     objective::check(&study, objective_location)?;
     Ok(study)

@@ -4,43 +4,44 @@
 use crate::config::error::ConfigError;
 use crate::config::node::Location;
 use crate::config::Study;
-use crate::table::{COMFORT_COLUMNS, METRIC_COLUMNS};
+use crate::table::columns::{present_columns, result_column, Presence};
 
 /// The thesis' objective, and the default.
 pub const DEFAULT_OBJECTIVE: &str = "seat_acc_rms_m_s2";
 
-/// How many of `results.csv`'s metric columns are values of the ride, lower better (the case's
-/// geometry and the solver's counts after them are not).
-const RIDE_METRICS: usize = 11;
-
-/// The columns `output.objective` may name in `study`: the ride metrics, and the ISO 2631-1 ones
-/// when any case computes them (`metrics.iso2631`).
+/// The columns `output.objective` may name in `study`: the ride metrics (lower better), the
+/// ISO 2631-1 ones when any case computes them (`metrics.iso2631`), and of those only what a
+/// spectral ride computes when any case is spectral.
 pub fn objective_columns(study: &Study) -> Vec<&'static str> {
-    let mut columns: Vec<&'static str> = METRIC_COLUMNS[..RIDE_METRICS].to_vec();
-    if study.has_comfort() {
-        // All but the comfort label, which is words.
-        columns.extend(&COMFORT_COLUMNS[..COMFORT_COLUMNS.len() - 1]);
+    present_columns(study.has_comfort())
+        .filter(|c| c.is_rankable() && (c.spectral || !study.has_spectral()))
+        .map(|c| c.name)
+        .collect()
+}
+
+/// Why `column` cannot be ranked by in `study`, if it cannot: `what` names the use
+/// ("rank battery positions by", "minimise"), and the message lists what can be.
+pub fn refusal(study: &Study, column: &str, what: &str) -> Option<String> {
+    let allowed = objective_columns(study);
+    if allowed.contains(&column) {
+        return None;
     }
-    columns
+    let choices = allowed.join(", ");
+    Some(match result_column(column) {
+        Some(c) if c.is_rankable() && c.presence == Presence::Iso2631 && !study.has_comfort() => {
+            format!("`{column}` is computed only with `metrics.iso2631: true`; add that to the configuration, or {what} one of {choices}")
+        }
+        Some(c) if c.is_rankable() && !c.spectral => format!(
+            "`{column}` needs a time history, which `solver.method: spectral` does not give; {what} one of {choices}, or ride the road with rk4, dopri5, tsit5 or vern6"
+        ),
+        _ => format!("`{column}` is not a column of the ride to {what}; use one of {choices}"),
+    })
 }
 
 /// `output.objective` must name one of [`objective_columns`]; `at` locates the key.
 pub(crate) fn check(study: &Study, at: Option<Location>) -> Result<(), ConfigError> {
-    let objective = study.output.objective.as_str();
-    let allowed = objective_columns(study);
-    if allowed.contains(&objective) {
-        return Ok(());
+    match refusal(study, &study.output.objective, "rank battery positions by") {
+        None => Ok(()),
+        Some(message) => Err(ConfigError::new("output.objective", at, message)),
     }
-    let message = if COMFORT_COLUMNS.contains(&objective) {
-        format!(
-            "`{objective}` is computed only with `metrics.iso2631: true`; set it, or rank by one of {}",
-            allowed.join(", ")
-        )
-    } else {
-        format!(
-            "`{objective}` is not a column of the ride to rank battery positions by; use one of {}",
-            allowed.join(", ")
-        )
-    };
-    Err(ConfigError::new("output.objective", at, message))
 }

@@ -9,14 +9,14 @@ use halfcar_core::profile_road::Stations;
 
 use crate::crg::{self, Surface};
 use crate::fingerprint::Fnv1a;
+use crate::regular_file;
 
 /// The most of a profile CSV read, bytes (some ten million stations).
 pub const MAX_PROFILE_BYTES: u64 = 512 << 20;
 
 /// The stations of the CSV at `path` (named `shown` in messages), or what is wrong with it.
 pub fn read(path: &Path, shown: &str) -> Result<Stations, String> {
-    let file = std::fs::File::open(path)
-        .map_err(|e| format!("cannot read the road profile {shown}: {e}"))?;
+    let file = regular_file::open(path, &format!("the road profile {shown}"))?;
     // Through a limit, so that a device or a pipe named as the profile cannot exhaust memory; a
     // file cut there ends in a short row or an unfinished number, and is refused as such.
     let mut reader = csv::ReaderBuilder::new()

@@ -14,7 +14,10 @@ pub struct Weights {
 }
 
 impl Weights {
-    /// The weights of axis `a`'s values (as given; a mean divides by their sum), if it has some.
+    /// The weights of axis `a`'s values, if it has some: as given, scaled by one power of two so
+    /// that the largest lies in [1, 2). The scaling is exact, so every weighted mean `Σ w·v / Σ w`
+    /// is bit for bit that of the weights as given — without their overflow (`[1e308, 1e308]`
+    /// sums to infinity) or underflow.
     pub fn of(&self, a: usize) -> Option<&[f64]> {
         self.by_axis.get(a)?.as_deref()
     }
@@ -134,14 +137,45 @@ pub(crate) fn parse(node: Option<&Node>, axes: &[Axis]) -> Result<Weights, Confi
             }
             list.push(w);
         }
-        if list.iter().sum::<f64>() <= 0.0 {
+        let largest = list.iter().copied().fold(0.0, f64::max);
+        if largest <= 0.0 {
             return Err(ConfigError::new(
                 name,
                 value.location,
                 "the weights are all zero: at least one value must count",
             ));
         }
+        // The exponent of the largest weight; subnormal ones count from where they stand.
+        let exponent = largest.log2().floor() as i32;
+        for w in &mut list {
+            *w = times_power_of_two(*w, -exponent);
+        }
         weights.by_axis[a] = Some(list);
     }
     Ok(weights)
+}
+
+/// `x · 2^k`, exact wherever the result is a normal number (`2^k` itself may not be one: a
+/// subnormal weight is scaled up by more than 2^1023).
+fn times_power_of_two(mut x: f64, mut k: i32) -> f64 {
+    while k != 0 {
+        let step = k.clamp(-1000, 1000);
+        x *= 2f64.powi(step);
+        k -= step;
+    }
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::times_power_of_two;
+
+    #[test]
+    fn scaling_by_a_power_of_two_is_exact_and_reaches_past_the_largest_double() {
+        assert_eq!(times_power_of_two(0.4, 2), 1.6);
+        assert_eq!(times_power_of_two(1e308, -1023), 1e308 / 2f64.powi(1023));
+        let tiny = 5e-324;
+        assert_eq!(times_power_of_two(tiny, 1074), 1.0);
+        assert_eq!(times_power_of_two(3.0, 0), 3.0);
+    }
 }

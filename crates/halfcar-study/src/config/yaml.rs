@@ -58,6 +58,12 @@ fn in_words(message: &str) -> String {
     if message.starts_with("budget breached") {
         return "this configuration expands to more YAML nodes, aliases or nesting than any configuration needs; is an alias (`*name`) repeated by mistake?".to_owned();
     }
+    if message.contains("recursion limit") {
+        return format!(
+            "the configuration nests mappings and lists too deep for any configuration (halfcar's deepest key is six levels down, the bound {})",
+            crate::config::depth::MAX_DEPTH
+        );
+    }
     if message.contains("recursive references") {
         return "an alias refers to the anchor it stands inside (as in `&a [*a]`): a configuration cannot contain itself".to_owned();
     }

@@ -20,6 +20,8 @@ use std::path::Path;
 
 use halfcar_core::profile_road::Stations;
 
+use crate::regular_file;
+
 pub use surface::Surface;
 
 /// The largest OpenCRG file read, bytes: 100 km of road every centimetre, 25 long sections wide,
@@ -31,8 +33,7 @@ pub fn read(path: &Path, shown: &str) -> Result<Surface, String> {
     let cannot = |e: std::io::Error| format!("cannot read the OpenCRG file {shown}: {e}");
     let mut bytes = Vec::new();
     // Read through a limit, so that a device or a pipe named as the file cannot exhaust memory.
-    std::fs::File::open(path)
-        .map_err(cannot)?
+    regular_file::open(path, &format!("the OpenCRG file {shown}"))?
         .take(MAX_FILE_BYTES + 1)
         .read_to_end(&mut bytes)
         .map_err(cannot)?;

@@ -2,6 +2,7 @@
 //! the modes, a time history — built once, then written as CSV by the command line or handed to
 //! pandas by Python.
 
+pub mod columns;
 mod equilibria;
 mod frf;
 mod history;
@@ -19,7 +20,7 @@ pub use history::{
 pub use modes::{modes, MODE_COLUMNS};
 pub use optimum::optimum;
 pub use position_mean::{averaged_axes, position_mean};
-pub use results::{result_row, results_columns, COMFORT_COLUMNS, IRI_COLUMN, METRIC_COLUMNS};
+pub use results::{result_row, results_columns, IRI_COLUMN};
 
 use crate::config::node::Value;
 use crate::config::Study;

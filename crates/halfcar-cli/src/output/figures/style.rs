@@ -3,6 +3,7 @@
 
 use halfcar_study::config::expand::Axis;
 use halfcar_study::key_reference::unit_of;
+use halfcar_study::table::columns::result_column;
 use plotters::style::RGBColor;
 
 /// Colours that stay apart on white (the common "category 10" cycle).
@@ -89,72 +90,18 @@ pub fn key_axis(key: &str) -> String {
     }
 }
 
-/// The words and unit of a `results.csv` metric a figure draws (`output.objective`).
-const METRIC_WORDS: [(&str, &str, &str); 15] = [
-    ("seat_acc_rms_m_s2", "seat acceleration RMS", "m/s²"),
-    ("seat_acc_peak_m_s2", "seat acceleration peak", "m/s²"),
-    (
-        "body_pitch_acc_rms_rad_s2",
-        "body pitch acceleration RMS",
-        "rad/s²",
-    ),
-    (
-        "front_suspension_travel_max_m",
-        "front suspension travel, largest",
-        "m",
-    ),
-    (
-        "rear_suspension_travel_max_m",
-        "rear suspension travel, largest",
-        "m",
-    ),
-    (
-        "front_suspension_travel_rms_m",
-        "front suspension travel RMS",
-        "m",
-    ),
-    (
-        "rear_suspension_travel_rms_m",
-        "rear suspension travel RMS",
-        "m",
-    ),
-    (
-        "front_tire_load_rms_ratio",
-        "front dynamic tyre load RMS over static",
-        "",
-    ),
-    (
-        "rear_tire_load_rms_ratio",
-        "rear dynamic tyre load RMS over static",
-        "",
-    ),
-    ("front_tire_lift_off_s", "front tyre lift-off time", "s"),
-    ("rear_tire_lift_off_s", "rear tyre lift-off time", "s"),
-    (
-        "seat_acc_wk_rms_m_s2",
-        "Wk-weighted seat acceleration RMS",
-        "m/s²",
-    ),
-    ("seat_vdv_m_s1_75", "seat vibration dose value", "m/s^1.75"),
-    ("seat_mtvv_m_s2", "seat MTVV", "m/s²"),
-    ("seat_crest_factor", "seat crest factor", ""),
-];
-
 /// A metric column in words, with its unit when it has one: "seat acceleration RMS (m/s²)".
 pub fn metric_axis(column: &str) -> String {
-    match METRIC_WORDS.iter().find(|(c, _, _)| *c == column) {
-        Some((_, words, "")) => (*words).to_owned(),
-        Some((_, words, unit)) => format!("{words} ({unit})"),
+    match result_column(column) {
+        Some(c) if c.unit.is_empty() => c.words.to_owned(),
+        Some(c) => format!("{} ({})", c.words, c.unit),
         None => column.replace('_', " "),
     }
 }
 
 /// A metric column's words alone: "seat acceleration RMS".
 pub fn metric_words(column: &str) -> String {
-    METRIC_WORDS
-        .iter()
-        .find(|(c, _, _)| *c == column)
-        .map_or_else(|| column.replace('_', " "), |(_, w, _)| (*w).to_owned())
+    result_column(column).map_or_else(|| column.replace('_', " "), |c| c.words.to_owned())
 }
 
 /// A metric column's words, capitalised for a title: "Seat acceleration RMS".

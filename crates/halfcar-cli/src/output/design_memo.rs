@@ -1,0 +1,98 @@
+//! `design.csv` and what vouches for it: `design.memo.json` holds the fingerprint of the
+//! configuration the designs were evaluated for and a hash of `design.csv` as halfcar wrote it,
+//! so that `optimize --resume` refuses designs of another configuration and a hand-edited file
+//! rather than believe their numbers.
+//!
+//! Each checkpoint writes the memo first, naming the file's hash before and after, then the file:
+//! a search killed between the two leaves a file whose hash the memo still accepts.
+
+use std::io;
+use std::path::{Path, PathBuf};
+
+use halfcar_study::fingerprint::Fnv1a;
+use halfcar_study::table::Table;
+use serde_json::json;
+
+use crate::output::directory::DESIGN_MEMO;
+use crate::output::write;
+
+/// The hash of a file's bytes, as the memo records it.
+fn hash_of(bytes: &[u8]) -> String {
+    let mut hash = Fnv1a::default();
+    hash.bytes(bytes);
+    format!("{:016x}", hash.finish())
+}
+
+/// Writes the designs as `path` (`design.csv`) and the memo beside it, for a search of the
+/// configuration whose fingerprint is `fingerprint`.
+#[derive(Debug)]
+pub struct Checkpoint {
+    fingerprint: String,
+    /// The hash of the file as last written, which the next memo still accepts.
+    last: Option<String>,
+}
+
+impl Checkpoint {
+    /// Checkpoints of a search of the configuration with `fingerprint`, continuing from a file
+    /// whose bytes hash to `resumed` (a resume), if any.
+    pub fn new(fingerprint: String, resumed: Option<String>) -> Self {
+        Self {
+            fingerprint,
+            last: resumed,
+        }
+    }
+
+    /// Writes `table` to `path`, the memo first.
+    pub fn write(&mut self, path: &Path, table: &Table) -> io::Result<()> {
+        let bytes = write::csv_bytes(table)?;
+        let now = hash_of(&bytes);
+        let accepted: Vec<&str> = self
+            .last
+            .iter()
+            .map(String::as_str)
+            .chain([now.as_str()])
+            .collect();
+        let memo = json!({
+            "fingerprint": self.fingerprint,
+            "design_csv": accepted,
+        });
+        write::json(&memo_path(path), &memo)?;
+        write::atomically(path, |out| out.write_all(&bytes))?;
+        self.last = Some(now);
+        Ok(())
+    }
+}
+
+fn memo_path(designs: &Path) -> PathBuf {
+    designs.with_file_name(DESIGN_MEMO)
+}
+
+/// Checks that `designs` (`design.csv`) was written by halfcar for the configuration with
+/// `fingerprint`; returns the hash of its bytes, or why it cannot be resumed, in words.
+pub fn vouch(designs: &Path, fingerprint: &str) -> Result<String, String> {
+    let memo_path = memo_path(designs);
+    let memo = std::fs::read_to_string(&memo_path).map_err(|e| {
+        format!(
+            "{} cannot be read ({e}): the designs are not vouched for by this version of halfcar",
+            memo_path.display()
+        )
+    })?;
+    let memo: serde_json::Value = serde_json::from_str(&memo)
+        .map_err(|e| format!("{} is not halfcar's ({e})", memo_path.display()))?;
+    if memo["fingerprint"] != json!(fingerprint) {
+        return Err(
+            "the configuration changed since the interrupted search (a road, a speed, the vehicle, a weight or a design setting such as a bound, a limit, the seed or the population); its designs' numbers would not be this configuration's"
+                .into(),
+        );
+    }
+    let bytes = std::fs::read(designs).map_err(|e| e.to_string())?;
+    let hash = hash_of(&bytes);
+    let accepted = memo["design_csv"].as_array().into_iter().flatten();
+    if !accepted.into_iter().any(|h| h == &json!(hash)) {
+        return Err(format!(
+            "{} was changed since halfcar wrote it; an edited design's numbers are not believed",
+            designs.display()
+        ));
+    }
+    Ok(hash)
+}

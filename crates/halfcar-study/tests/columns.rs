@@ -1,0 +1,117 @@
+//! The one list of result columns is the whole list: every metric a ride computes has its entry,
+//! `results.csv` writes exactly the list's columns after `status`, and what a column may be used
+//! for (ranking, a spectral ride) follows from its entry.
+
+use halfcar_core::simulate::simulate;
+use halfcar_study::objective::objective_columns;
+use halfcar_study::table::columns::{result_column, ColumnKind, Presence, RESULT_COLUMNS};
+use halfcar_study::table::{result_row, results_columns, Cell};
+use halfcar_study::Study;
+
+/// The field names of a value's `Debug` form, `name: ` before each value.
+fn debug_fields(text: &str) -> Vec<String> {
+    text.split(|c| c == '{' || c == ',')
+        .filter_map(|part| {
+            let (name, _) = part.split_once(':')?;
+            let name = name.trim();
+            name.chars()
+                .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+                .then(|| name.to_owned())
+        })
+        .filter(|n| !n.is_empty())
+        .collect()
+}
+
+fn comfort_study() -> Study {
+    Study::from_yaml(
+        "speed_kmh: 40\nmetrics: {iso2631: true}\nroad: {length_m: 30, obstacle_length_m: 10, count: 2}\n",
+        "columns.yaml",
+    )
+    .unwrap()
+}
+
+#[test]
+fn every_metric_a_ride_computes_has_its_entry() {
+    let study = comfort_study();
+    let outcome = simulate(&study.case(0)).unwrap();
+    let metrics = format!("{:?}", outcome.metrics.chassis);
+    let fields = debug_fields(&metrics);
+    assert_eq!(fields.len(), 9, "{metrics}");
+    for field in fields {
+        assert!(result_column(&field).is_some(), "{field} has no entry");
+    }
+    let comfort = format!("{:?}", outcome.metrics.comfort.unwrap());
+    for field in debug_fields(&comfort) {
+        let named = [format!("seat_{field}"), format!("seat_acc_{field}")];
+        assert!(
+            named.iter().any(|n| result_column(n).is_some()),
+            "the ISO 2631-1 metric {field} has no entry"
+        );
+    }
+    for field in ["seat_acc_rms_m_s2", "seat_acc_peak_m_s2", "comfort"] {
+        assert!(result_column(field).is_some(), "{field} has no entry");
+    }
+}
+
+#[test]
+fn results_csv_writes_exactly_the_list_after_status() {
+    let study = comfort_study();
+    let columns = results_columns(&study);
+    let status = columns.iter().position(|c| c == "status").unwrap();
+    let listed: Vec<&str> = RESULT_COLUMNS.iter().map(|c| c.name).collect();
+    assert_eq!(&columns[status + 1..status + 1 + listed.len()], &listed[..]);
+    let outcome = simulate(&study.case(0)).unwrap();
+    let row = result_row(&study, 0, &Ok(outcome));
+    assert_eq!(row.len(), columns.len());
+    for (c, column) in RESULT_COLUMNS.iter().enumerate() {
+        let cell = &row[status + 1 + c];
+        match column.kind {
+            ColumnKind::ComfortLabel => assert!(matches!(cell, Cell::Text(_)), "{}", column.name),
+            ColumnKind::SolverCount => {
+                assert!(
+                    matches!(cell, Cell::Integer(n) if *n > 0),
+                    "{}",
+                    column.name
+                )
+            }
+            _ => assert!(cell.as_f64().is_some_and(f64::is_finite), "{}", column.name),
+        }
+    }
+    let plain = Study::from_yaml("speed_kmh: 40\n", "plain.yaml").unwrap();
+    let plain_columns = results_columns(&plain);
+    for column in &RESULT_COLUMNS {
+        assert_eq!(
+            plain_columns.iter().any(|c| c == column.name),
+            column.presence == Presence::Always,
+            "{}",
+            column.name
+        );
+    }
+}
+
+#[test]
+fn a_spectral_study_ranks_only_what_its_spectrum_gives() {
+    let spectral = Study::from_yaml(
+        "road: {kind: iso8608, class: C, length_m: 100}\nsolver: {method: spectral}\n",
+        "spectral.yaml",
+    )
+    .unwrap();
+    let allowed = objective_columns(&spectral);
+    assert!(allowed.contains(&"seat_acc_rms_m_s2"));
+    assert!(!allowed.contains(&"seat_acc_peak_m_s2"));
+    assert!(!allowed.contains(&"front_tire_lift_off_s"));
+    for bad in ["seat_acc_peak_m_s2", "rear_tire_lift_off_s"] {
+        let yaml = format!(
+            "road: {{kind: iso8608, class: C, length_m: 100}}\nsolver: {{method: spectral}}\noutput: {{objective: {bad}}}\n"
+        );
+        let error = Study::from_yaml(&yaml, "spectral.yaml").unwrap_err();
+        assert_eq!(error.path, "output.objective");
+        assert!(error.message.contains("time history"), "{}", error.message);
+    }
+    let geometry = Study::from_yaml("output: {objective: l_cg_m}\n", "g.yaml").unwrap_err();
+    assert!(
+        geometry.message.contains("not a column of the ride"),
+        "{}",
+        geometry.message
+    );
+}

@@ -1,0 +1,2 @@
+metrics: {iso2631: true}
+output: {objective: comfort}

@@ -1,0 +1,2 @@
+vehicle:
+  seat: {mass_kg: 1.0e-310}
