@@ -163,7 +163,7 @@ fn bad_configs_exit_two_name_the_key_and_write_nothing() {
             "mass.yaml",
             "vehicle:\n  seat: {mass_kg: 0}\n",
             "vehicle.seat.mass_kg",
-            "> 0",
+            "0 is outside 0.001 … 1000000",
         ),
         (
             "damping.yaml",
@@ -304,6 +304,9 @@ fn equilibrium_of_a_sweep_writes_one_row_per_vehicle_as_modes_does() {
             .assert()
             .code(0)
             .stderr(predicates::str::contains("3 vehicles (6 cases)"));
+        if command == "modes" {
+            assert_eq!(read_csv(&out.join("modes.csv")).len(), 1 + 3 * 7);
+        }
     }
     // A directory holds the last command's files alone.
     assert!(!out.join("modes.csv").exists());
@@ -328,7 +331,6 @@ fn equilibrium_of_a_sweep_writes_one_row_per_vehicle_as_modes_does() {
         rows[2][theta_at].parse::<f64>().unwrap(),
         json["theta_rad"].as_f64().unwrap()
     );
-    assert_eq!(read_csv(&out.join("modes.csv")).len(), 1 + 3 * 7);
 }
 
 #[test]

@@ -166,6 +166,23 @@ fn a_second_run_into_the_same_directory_is_refused_at_once() {
         stderr.contains("another halfcar run is writing to"),
         "{stderr}"
     );
+    // Every other command that writes files respects the lock too (a sweep, so that modes and
+    // equilibrium write files rather than print).
+    let sweep = write_config(tmp.path(), "sweep.yaml", "speed_kmh: [30, 40]\n");
+    for name in ["modes", "equilibrium", "frf"] {
+        let refused = halfcar()
+            .args([name, "--config"])
+            .arg(&sweep)
+            .arg("--out")
+            .arg(&out)
+            .assert()
+            .code(2);
+        let stderr = String::from_utf8_lossy(&refused.get_output().stderr).into_owned();
+        assert!(
+            stderr.contains("another halfcar run is writing to"),
+            "{name}: {stderr}"
+        );
+    }
     first.kill().unwrap();
     first.wait().unwrap();
 }
@@ -247,40 +264,6 @@ fn every_command_leaves_no_file_of_another_command_beside_its_own() {
 }
 
 #[test]
-fn modes_and_equilibrium_wait_for_no_run_but_refuse_its_directory() {
-    let tmp = tempfile::tempdir().unwrap();
-    let config = write_config(tmp.path(), "long.yaml", ONE_LONG_CASE);
-    let out = tmp.path().join("out");
-    let mut first = spawn_run(&config, &out);
-    // A sweep, so that modes and equilibrium write files rather than print.
-    let config = write_config(tmp.path(), "sweep.yaml", "speed_kmh: [30, 40]\n");
-    let begun = Instant::now();
-    while !out.join("results.partial.csv").exists() {
-        assert!(
-            begun.elapsed() < Duration::from_secs(10),
-            "the run did not begin"
-        );
-        std::thread::sleep(Duration::from_millis(5));
-    }
-    for name in ["modes", "equilibrium", "frf"] {
-        let refused = halfcar()
-            .args([name, "--config"])
-            .arg(&config)
-            .arg("--out")
-            .arg(&out)
-            .assert()
-            .code(2);
-        let stderr = String::from_utf8_lossy(&refused.get_output().stderr).into_owned();
-        assert!(
-            stderr.contains("another halfcar run is writing to"),
-            "{name}: {stderr}"
-        );
-    }
-    first.kill().unwrap();
-    first.wait().unwrap();
-}
-
-#[test]
 fn a_pipe_named_as_a_road_profile_is_refused_at_once() {
     let tmp = tempfile::tempdir().unwrap();
     let fifo = tmp.path().join("road.csv");
@@ -300,4 +283,37 @@ fn a_pipe_named_as_a_road_profile_is_refused_at_once() {
         .code(2)
         .stderr(predicates::str::contains("not a regular file"));
     assert!(started.elapsed() < Duration::from_secs(20));
+}
+
+#[test]
+fn a_step_too_fine_to_ride_fails_its_case_when_ridden_and_nothing_that_takes_no_step() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "fine.yaml",
+        "vehicle: {battery: {position_m: [0.5, 1.1]}}\nsolver: {method: rk4, step_s: 1.0e-300}\n",
+    );
+    // The road, the modes and the equilibrium take no step: nothing to refuse.
+    for command in ["road", "modes", "equilibrium"] {
+        let mut call = halfcar();
+        call.args([command, "--config"]).arg(&config);
+        if command != "road" {
+            call.arg("--out").arg(tmp.path().join(command));
+        }
+        let output = call.output().unwrap();
+        assert_eq!(output.status.code(), Some(0), "{command}: {output:?}");
+    }
+    // A ride would: each case fails alone, saying why, and the run exits 3.
+    let out = tmp.path().join("run");
+    run_quiet(&config, &out).code(3);
+    let rows = read_csv(&out.join("results.csv"));
+    let status = rows[0].iter().position(|c| c == "status").unwrap();
+    assert_eq!(rows.len(), 3, "{rows:?}");
+    for row in &rows[1..] {
+        assert_eq!(&row[status], "invalid", "{row:?}");
+    }
+    let run: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("run.json")).unwrap()).unwrap();
+    let text = run.to_string();
+    assert!(text.contains("RK4 steps"), "{text}");
 }

@@ -409,18 +409,18 @@ fn results_carry_each_roads_iri_where_roads_are_swept_and_a_crg_road_runs_as_its
 }
 
 #[test]
-fn the_readmes_key_table_is_what_halfcar_keys_prints() {
+fn the_guides_key_table_is_what_halfcar_keys_prints() {
     let output = halfcar().arg("keys").output().unwrap();
     assert_eq!(output.status.code(), Some(0), "{output:?}");
     let table = String::from_utf8(output.stdout).unwrap();
-    let readme_path = common::repo_root().join("README.md");
+    let readme_path = common::repo_root().join("docs/configuration.md");
     let readme = fs::read_to_string(&readme_path).unwrap();
     let (begin, end) = (
         "<!-- halfcar keys: begin -->\n",
         "<!-- halfcar keys: end -->",
     );
-    let start = readme.find(begin).expect("the README's key table begins") + begin.len();
-    let stop = readme.find(end).expect("the README's key table ends");
+    let start = readme.find(begin).expect("the guide's key table begins") + begin.len();
+    let stop = readme.find(end).expect("the guide's key table ends");
     if std::env::var_os("HALFCAR_BLESS").is_some() {
         fs::write(
             &readme_path,
@@ -432,7 +432,7 @@ fn the_readmes_key_table_is_what_halfcar_keys_prints() {
     assert_eq!(
         &readme[start..stop],
         table,
-        "the README's key table is stale: run the tests with HALFCAR_BLESS=1 to rewrite it"
+        "the key table of docs/configuration.md is stale: run the tests with HALFCAR_BLESS=1 to rewrite it"
     );
     // The JSON has the same keys, each with the fields a tool reads.
     let output = halfcar().args(["keys", "--json"]).output().unwrap();

@@ -424,18 +424,18 @@ fn the_python_wheel_compiles_no_command_line_crate() {
 }
 
 #[test]
-fn the_readmes_rust_snippet_is_the_compiled_example() {
-    let readme = fs::read_to_string(repo_root().join("README.md")).unwrap();
+fn the_guides_rust_snippet_is_the_compiled_example() {
+    let readme = fs::read_to_string(repo_root().join("docs/rust.md")).unwrap();
     let start = readme
         .find("```rust\n")
-        .expect("the README has a Rust snippet")
+        .expect("docs/rust.md has a Rust snippet")
         + "```rust\n".len();
     let end = start + readme[start..].find("```").unwrap();
     let example = repo_root().join("crates/halfcar-core/examples/battery_position.rs");
     assert_eq!(
         &readme[start..end],
         fs::read_to_string(&example).unwrap(),
-        "the README's snippet and {} differ: `cargo test` compiles the example, so the snippet must be it",
+        "the snippet of docs/rust.md and {} differ: `cargo test` compiles the example, so the snippet must be it",
         example.display()
     );
 }

@@ -3,8 +3,10 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use halfcar_core::ode::dopri5::Dopri5;
+use halfcar_core::ode::{embedded, rk4};
 use halfcar_core::simulate::Ride;
-use halfcar_core::{dopri5, equilibrium, rk4, Case, OdeSystem};
+use halfcar_core::{equilibrium, Case, OdeSystem};
 
 fn bench_hot_loop(c: &mut Criterion) {
     let case = Case::default();
@@ -27,7 +29,7 @@ fn bench_hot_loop(c: &mut Criterion) {
     });
     c.bench_function("dopri5_step", |b| {
         b.iter(|| {
-            dopri5::step(
+            embedded::step::<14, 7, Dopri5, _>(
                 &ride,
                 black_box(t),
                 black_box(&x),

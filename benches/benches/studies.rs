@@ -1,7 +1,7 @@
 //! Whole cases of each study, and sweep throughput.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use halfcar_core::lockstep::{simulate_lockstep, LANES};
+use halfcar_core::lanes::lockstep::{simulate_lockstep, LANES};
 use halfcar_core::{simulate, sweep, Case, Method, Road, SineRoad};
 
 fn humps_case() -> Case {

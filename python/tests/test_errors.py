@@ -106,7 +106,6 @@ def test_comfort_metrics_refuse_signals_that_mean_nothing(signal, fs, words):
     [
         ({"speed_kmh": {"from": 1, "to": 2, "step": 1e-16}}, "speed_kmh"),
         ({"speed_kmh": {"from": 1, "to": 1e300, "step": 1}}, "speed_kmh"),
-        ({"solver": {"method": "rk4", "step_s": 1e-300}}, "solver.step_s"),
         ({"road": {"kind": "iso8608", "harmonics": 100_000_000}}, "road.harmonics"),
         ({"speed_kmh": 1e5}, "speed_kmh"),
         ({"vehicle": {"battery": {"position_m": 100.0}}}, "vehicle.battery.position_m"),
@@ -116,3 +115,15 @@ def test_hostile_values_are_config_errors_naming_their_key(config, key):
     with pytest.raises(halfcar.ConfigError) as info:
         halfcar.run(config)
     assert info.value.path == key, str(info.value)
+
+
+def test_a_step_too_fine_to_ride_fails_the_ride_but_not_what_takes_no_step():
+    config = {"solver": {"method": "rk4", "step_s": 1e-300}}
+    x, u = halfcar.road_profile(config)
+    assert len(x) == len(u) > 1
+    assert halfcar.road(config)["length_m"] > 0
+    results = halfcar.run(config)
+    assert [f.status for f in results.failures] == ["invalid"]
+    assert "RK4 steps" in results.failures[0].reason
+    with pytest.raises(halfcar.SimulationError, match="RK4 steps"):
+        halfcar.simulate(config)

@@ -40,3 +40,13 @@ def test_the_package_exports_only_its_own_names():
     public = {name for name in dir(halfcar) if not name.startswith("_")}
     assert "Any" not in public
     assert set(halfcar.__all__) <= public
+
+
+ONE_HUMP = {"speed_kmh": 30, "road": {"length_m": 5, "obstacle_length_m": 5, "count": 1}}
+
+
+@pytest.mark.parametrize("call", ["run", "simulate", "frf", "modes", "equilibrium", "road", "road_profile"])
+def test_a_broken_design_group_is_refused_by_every_call_as_the_command_line_refuses_it(call):
+    config = dict(ONE_HUMP, design={"variables": {"vehicle.battery.x_m": {"min": 0.0}}, "objectives": ["seat_acc_rms_m_s2"]})
+    with pytest.raises(halfcar.ConfigError, match=r"design\.variables"):
+        getattr(halfcar, call)(config)

@@ -1,7 +1,7 @@
 //! The work-precision study of the adaptive pairs: for `dopri5`, `tsit5` and `vern6` at rtol 1e-4
 //! … 1e-9 (atol a thousandth of it), the whole sinusoid study and the whole humps study on every
 //! core, each case's seat RMS against RK4 at 0.01 ms. Writes `benches/work_precision.csv` and
-//! `benches/work_precision.svg`. Run from the repository root:
+//! `docs/figures/work_precision.svg`. Run from the repository root:
 //!
 //!     cargo run --release -p halfcar-benches --bin work_precision
 //!
@@ -202,7 +202,7 @@ fn main() {
     let title =
         format!("Work against precision, rtol 1e-4 … 1e-9 (atol = rtol/1000), {threads} threads");
     fs::write(
-        "benches/work_precision.svg",
+        "docs/figures/work_precision.svg",
         halfcar_benches::svg_chart::render(&title, &charts, 2),
     )
     .expect("benches/ is writable");

@@ -109,7 +109,7 @@ pub enum Command {
         json: bool,
     },
     /// Print every configuration key: unit, default, allowed values and what it sets (the
-    /// README's table).
+    /// guide's table in docs/configuration.md).
     Keys {
         /// Print JSON (a list of keys) instead of a Markdown table.
         #[arg(long)]

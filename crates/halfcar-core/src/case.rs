@@ -39,7 +39,7 @@ impl Method {
     ];
 
     /// The method of a configuration that asks for `rtol` or `atol` but names none: the fastest
-    /// pair at `rtol` 1e-6 for an error no worse than Dormand–Prince's (the README's
+    /// pair at `rtol` 1e-6 for an error no worse than Dormand–Prince's (the guide's
     /// work-precision study).
     pub const ADAPTIVE_DEFAULT: Method = Method::Vern6;
 
@@ -106,6 +106,10 @@ impl Solver {
 /// The valid methods of a road without a spectrum, in words.
 pub(crate) const SPECTRAL_NEEDS_A_SPECTRUM: &str =
     "rk4, dopri5, tsit5 or vern6 for this road (the spectral method needs road.kind: iso8608, whose spectrum it integrates)";
+
+/// The most steps an RK4 ride may take: about an hour of one core's work, where the thesis' whole
+/// study takes twenty seconds.
+pub const MAX_RK4_STEPS: f64 = 1e10;
 
 /// The fastest speed a case may ride, km/h.
 pub const MAX_SPEED_KMH: f64 = 400.0;
@@ -198,18 +202,27 @@ impl Case {
                 expected: "a whole number >= 1",
             });
         }
-        if self.solver.method == Method::Rk4 {
-            // The budget bounds RK4 as it bounds Dormand–Prince: a run that would not end is refused.
-            let duration_s = self.road.length_m() / self.speed_m_s();
-            let steps = duration_s / self.solver.step_s;
-            if steps > self.solver.max_steps as f64 {
-                return Err(Error::StepBudget {
-                    step_s: self.solver.step_s,
-                    steps,
-                    duration_s,
-                    max_steps: self.solver.max_steps,
-                });
-            }
+        Ok(())
+    }
+
+    /// RK4's steps are known before it runs: a ride of more than [`MAX_RK4_STEPS`] (hours of
+    /// work) is a mistaken step, refused where steps are to be taken — not on loading, since a
+    /// road described or a model linearised takes none. `max_steps` is the adaptive methods'
+    /// budget, which an ordinary long road at the thesis' 0.1 ms (a 20 km road at 60 km/h: 12
+    /// million steps) must not meet.
+    pub fn check_step_budget(&self) -> Result<(), Error> {
+        if self.solver.method != Method::Rk4 {
+            return Ok(());
+        }
+        let duration_s = self.road.length_m() / self.speed_m_s();
+        let steps = duration_s / self.solver.step_s;
+        if steps > MAX_RK4_STEPS {
+            return Err(Error::StepBudget {
+                step_s: self.solver.step_s,
+                steps,
+                duration_s,
+                max_steps: MAX_RK4_STEPS as u64,
+            });
         }
         Ok(())
     }

@@ -76,7 +76,7 @@ pub enum Error {
         limit_s: f64,
     },
     /// RK4 at this step would take more steps over the road than the step budget allows.
-    #[error("solver.step_s = {step_s:e} takes {steps:.3e} RK4 steps over this {duration_s:.4} s ride, more than solver.max_steps = {max_steps}; use a coarser step or raise solver.max_steps")]
+    #[error("solver.step_s = {step_s:e} takes {steps:.3e} RK4 steps over this {duration_s:.4} s ride, more than the {max_steps} an RK4 ride may take (hours of work); use a coarser step, a shorter road, or an adaptive method (solver.method: vern6)")]
     StepBudget {
         /// The step, s.
         step_s: f64,

@@ -45,13 +45,9 @@ pub mod params;
 pub mod road;
 pub mod simulate;
 mod status;
+pub mod stepping;
 pub mod sweep;
 mod validate;
-
-// The short public paths of the modules that live in the concept folders.
-pub use lanes::{lockstep, trig};
-pub use ode::{dopri5, rk4};
-pub use road::{profile as profile_road, random as random_road};
 
 pub use body::BodyProperties;
 pub use element::{Damper, Spring, SpringDamper};

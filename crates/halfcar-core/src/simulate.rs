@@ -9,13 +9,9 @@ use crate::frequency::spectral::{spectral_metrics, spectral_rms};
 use crate::frequency::Linearised;
 use crate::metrics::{rms_from_integral, ChassisRecorder, Metrics, SampledRms};
 use crate::model::{dof, HalfCar, State};
-use crate::ode::dopri5::Dopri5;
-use crate::ode::embedded;
-use crate::ode::rk4;
-use crate::ode::tsit5::Tsit5;
-use crate::ode::vern6::Vern6;
-use crate::ode::{OdeSystem, Stats, Stop};
+use crate::ode::{OdeSystem, Problem, Stats, Stop};
 use crate::road::{RecentRoad, RoadAt, RoadInput, RoadSignal};
+use crate::stepping::integrate;
 use crate::Error;
 
 pub use crate::case::{Case, Method, MetricOptions, Solver, MAX_SPEED_KMH};
@@ -125,43 +121,6 @@ impl<R: RoadAt> OdeSystem<25> for RideWithComfort<'_, R> {
     }
 }
 
-/// Integrates `system` from `y0` over `[0, t_end]` with the case's solver.
-fn integrate<const N: usize, S: OdeSystem<N>>(
-    solver: &Solver,
-    system: &S,
-    y0: SVector<f64, N>,
-    t_end: f64,
-    breakpoints: &[f64],
-    stop: Stop<'_>,
-    observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
-) -> Result<(SVector<f64, N>, Stats), Error> {
-    match solver.method {
-        Method::Rk4 => {
-            rk4::integrate_until(system, y0, t_end, solver.step_s, breakpoints, stop, observe)
-        }
-        Method::Spectral => Err(Error::InvalidChoice {
-            path: "solver.method".into(),
-            value: "spectral".into(),
-            valid: "rk4, dopri5, tsit5 or vern6 for a ride in time (the spectral method does not step in time)",
-        }),
-        Method::Dopri5 | Method::Tsit5 | Method::Vern6 => {
-            let options = solver.adaptive_options();
-            let (t0, opts) = (0.0, &options);
-            match solver.method {
-                Method::Tsit5 => embedded::integrate_until::<N, 7, Tsit5, S>(
-                    system, t0, y0, t_end, breakpoints, opts, stop, observe,
-                ),
-                Method::Vern6 => embedded::integrate_until::<N, 9, Vern6, S>(
-                    system, t0, y0, t_end, breakpoints, opts, stop, observe,
-                ),
-                _ => embedded::integrate_until::<N, 7, Dopri5, S>(
-                    system, t0, y0, t_end, breakpoints, opts, stop, observe,
-                ),
-            }
-        }
-    }
-}
-
 /// What one simulated case produced.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Outcome {
@@ -219,6 +178,7 @@ pub fn simulate_until(
         // No time history: nothing to observe.
         return spectral_outcome(case);
     }
+    case.check_step_budget()?;
     let car = case.model();
     let signal = case.road_signal();
     let road = RecentRoad::new(&signal);
@@ -249,9 +209,8 @@ pub fn simulate_until(
         let (y, stats) = integrate(
             &case.solver,
             &system,
-            augmented::<25>(&equilibrium.state()),
-            duration,
-            &breakpoints,
+            &Problem::new(augmented::<25>(&equilibrium.state()), duration)
+                .with_breakpoints(&breakpoints),
             stop,
             |t, y, dy| {
                 let dx = head(dy);
@@ -285,9 +244,7 @@ pub fn simulate_until(
                 let (_, stats) = integrate(
                     &case.solver,
                     &ride,
-                    equilibrium.state(),
-                    duration,
-                    &breakpoints,
+                    &Problem::new(equilibrium.state(), duration).with_breakpoints(&breakpoints),
                     stop,
                     |t, x, dx| on_point(t, x, dx),
                 )?;
@@ -297,9 +254,8 @@ pub fn simulate_until(
                 let (y, stats) = integrate(
                     &case.solver,
                     &RideWithQuadrature(ride),
-                    augmented::<15>(&equilibrium.state()),
-                    duration,
-                    &breakpoints,
+                    &Problem::new(augmented::<15>(&equilibrium.state()), duration)
+                        .with_breakpoints(&breakpoints),
                     stop,
                     |t, y, dy| on_point(t, &head(y), &head(dy)),
                 )?;

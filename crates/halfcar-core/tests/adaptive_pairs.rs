@@ -6,9 +6,10 @@ use halfcar_core::ode::dopri5::Dopri5;
 use halfcar_core::ode::embedded::{self, AdaptiveOptions};
 use halfcar_core::ode::tsit5::Tsit5;
 use halfcar_core::ode::vern6::Vern6;
-use halfcar_core::ode::EmbeddedPair;
+use halfcar_core::ode::{EmbeddedPair, Problem};
 use halfcar_core::road::{Road, SineRoad};
-use halfcar_core::{simulate, Case, Method, OdeSystem, Stats};
+use halfcar_core::stepping::{traits, with_pair, WithPair};
+use halfcar_core::{simulate, Case, Method, OdeSystem, Stats, Stop};
 use nalgebra::SVector;
 
 /// A forced, damped Duffing oscillator, `x'' + 0.2 x' + x + x³ = 2 cos 2t` — the half-car's kind of
@@ -46,21 +47,42 @@ fn observed_order<const S: usize, P: EmbeddedPair<S>>(n: usize) -> f64 {
     (error(n) / error(2 * n)).log2()
 }
 
+/// The order each pair is observed to converge at, from `n` fixed steps.
+struct ObservedOrder(usize);
+
+impl WithPair for ObservedOrder {
+    type Output = f64;
+    fn with<const S: usize, P: EmbeddedPair<S>>(self) -> f64 {
+        observed_order::<S, P>(self.0)
+    }
+}
+
 #[test]
-fn each_pair_converges_at_its_order() {
+fn each_pair_converges_at_the_order_its_method_declares() {
     // Each pair where its error lies between 1e-7 and 1e-10: past the larger steps' higher-order
     // terms, short of the rounding that accumulates over thousands of steps.
-    let dopri5 = observed_order::<7, Dopri5>(640);
-    let tsit5 = observed_order::<7, Tsit5>(320);
-    let vern6 = observed_order::<9, Vern6>(160);
-    assert!(
-        (dopri5 - 5.0).abs() < 0.3,
-        "dopri5: observed order {dopri5}"
-    );
-    assert!((tsit5 - 5.0).abs() < 0.3, "tsit5: observed order {tsit5}");
-    // Verner chose the pair for sixth-order error constants so small that the seventh-order
-    // terms still lead at these steps: at least six, short of eight.
-    assert!((5.7..7.5).contains(&vern6), "vern6: observed order {vern6}");
+    for (method, n) in [
+        (Method::Dopri5, 640),
+        (Method::Tsit5, 320),
+        (Method::Vern6, 160),
+    ] {
+        let declared = f64::from(traits(method).unwrap().order);
+        let observed = with_pair(method, ObservedOrder(n)).unwrap();
+        let name = method.as_str();
+        if method == Method::Vern6 {
+            // Verner chose the pair for sixth-order error constants so small that the
+            // seventh-order terms still lead at these steps: at least six, short of eight.
+            assert!(
+                (declared - 0.3..declared + 1.5).contains(&observed),
+                "{name}: observed order {observed}, declared {declared}"
+            );
+        } else {
+            assert!(
+                (observed - declared).abs() < 0.3,
+                "{name}: observed order {observed}, declared {declared}"
+            );
+        }
+    }
 }
 
 /// The Arenstorf orbit (Hairer, Nørsett & Wanner, *Solving ODEs I*, §II.0): periodic, so after one
@@ -93,9 +115,15 @@ fn orbit<const S: usize, P: EmbeddedPair<S>>(tol: f64) -> (f64, Stats) {
         max_steps: 1_000_000,
         initial_step: None,
     };
-    let (y, stats) =
-        embedded::integrate::<4, S, P, _>(&Arenstorf, 0.0, y0, PERIOD, &[], &options, |_, _, _| {})
-            .unwrap();
+    let problem = Problem::new(y0, PERIOD);
+    let (y, stats) = embedded::integrate::<4, S, P, _>(
+        &Arenstorf,
+        &problem,
+        &options,
+        Stop::NEVER,
+        |_, _, _| {},
+    )
+    .unwrap();
     ((y - y0).amax(), stats)
 }
 

@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 
-use halfcar_core::profile_road::Stations;
+use halfcar_core::road::profile::Stations;
 use halfcar_core::sweep::run_all;
 use halfcar_core::{simulate, Case, Method, ProfileRoad, Road, SineSquaredRoad};
 

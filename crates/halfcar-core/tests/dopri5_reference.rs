@@ -5,8 +5,10 @@
 // The orbit's constants are quoted to the digits the literature gives them.
 #![allow(clippy::excessive_precision)]
 
-use halfcar_core::dopri5::{integrate, Dopri5Options};
-use halfcar_core::OdeSystem;
+use halfcar_core::ode::dopri5::Dopri5;
+use halfcar_core::ode::embedded::{integrate, AdaptiveOptions};
+use halfcar_core::ode::Problem;
+use halfcar_core::{OdeSystem, Stop};
 use nalgebra::SVector;
 
 struct Arenstorf;
@@ -31,13 +33,16 @@ impl OdeSystem<4> for Arenstorf {
 fn dopri5_reproduces_the_published_arenstorf_run_with_its_step_counts() {
     let y0 = SVector::<f64, 4>::from([0.994, 0.0, 0.0, -2.00158510637908252240537862224]);
     let t_end = 17.0652165601579625588917206249;
-    let options = Dopri5Options {
+    let options = AdaptiveOptions {
         rtol: 1e-7,
         atol: 1e-7,
         max_steps: 100_000,
         initial_step: Some(1e-4),
     };
-    let (y, stats) = integrate(&Arenstorf, 0.0, y0, t_end, &[], &options, |_, _, _| {}).unwrap();
+    let problem = Problem::new(y0, t_end);
+    let (y, stats) =
+        integrate::<4, 7, Dopri5, _>(&Arenstorf, &problem, &options, Stop::NEVER, |_, _, _| {})
+            .unwrap();
     let reference = [
         0.9940021704037415,
         9.040893396741956e-06,

@@ -2,10 +2,10 @@
 
 use halfcar_core::equilibrium;
 use halfcar_core::model::dof;
-use halfcar_core::rk4;
+use halfcar_core::ode::{rk4, Problem};
 use halfcar_core::simulate::Ride;
 use halfcar_core::{
-    simulate, Case, Damper, Error, HalfCar, Method, Road, RoadSignal, SineRoad, State,
+    simulate, Case, Damper, Error, HalfCar, Method, Road, RoadSignal, SineRoad, State, Stop,
 };
 
 /// The default vehicle with every damper removed, on a flat road, without unbalance.
@@ -53,9 +53,13 @@ fn energy_history(case: &Case, x0: State, t_end: f64, h: f64) -> Vec<f64> {
         road: &road,
     };
     let mut energies = Vec::new();
-    rk4::integrate(&ride, x0, t_end, h, &[], |_, x, _| {
-        energies.push(car.energy(x))
-    })
+    rk4::integrate(
+        &ride,
+        &Problem::new(x0, t_end),
+        h,
+        Stop::NEVER,
+        |_, x, _| energies.push(car.energy(x)),
+    )
     .unwrap();
     energies
 }
@@ -117,7 +121,7 @@ fn rk4_converges_at_fourth_order() {
     };
     let x0 = equilibrium::solve(&car).unwrap().state();
     let end = |h: f64| {
-        rk4::integrate(&ride, x0, 1.0, h, &[], |_, _, _| {})
+        rk4::integrate(&ride, &Problem::new(x0, 1.0), h, Stop::NEVER, |_, _, _| {})
             .unwrap()
             .0
     };

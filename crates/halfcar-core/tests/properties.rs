@@ -1,9 +1,10 @@
 //! Invariants over randomly drawn, valid vehicles (proptest).
 
 use halfcar_core::model::dof;
+use halfcar_core::ode::{rk4, Problem};
 use halfcar_core::simulate::Ride;
 use halfcar_core::{
-    equilibrium, rk4, sweep, Case, Damper, Road, RoadInput, SeatOffset, SineRoad, Spring, State,
+    equilibrium, sweep, Case, Damper, Road, RoadInput, SeatOffset, SineRoad, Spring, State, Stop,
 };
 use proptest::prelude::*;
 
@@ -85,7 +86,7 @@ proptest! {
         let ride = Ride { car: &car, road: &road };
         let mut worst = 0.0_f64;
         let t_end = 0.5;
-        rk4::integrate(&ride, eq, t_end, 1e-4, &[], |_, x, _| worst = worst.max((x - eq).amax())).unwrap();
+        rk4::integrate(&ride, &Problem::new(eq, t_end), 1e-4, Stop::NEVER, |_, x, _| worst = worst.max((x - eq).amax())).unwrap();
         // What Newton's tolerance leaves of the static forces accelerates the car by at most
         // `a_eq`; over `t_end` no state may move by more than `a_eq t_end` (velocities; positions
         // move less), twice that for margin, above the rounding of the states themselves.
@@ -105,7 +106,7 @@ proptest! {
         x[dof::VELOCITY + dof::PITCH] -= 0.5 * kick;
         x[dof::VELOCITY + dof::SEAT] += 0.3;
         let mut energies = Vec::new();
-        rk4::integrate(&ride, x, 0.5, 1e-4, &[], |_, x, _| energies.push(car.energy(x))).unwrap();
+        rk4::integrate(&ride, &Problem::new(x, 0.5), 1e-4, Stop::NEVER, |_, x, _| energies.push(car.energy(x))).unwrap();
         for w in energies.windows(2) {
             prop_assert!(w[1] <= w[0] + 1e-12 * w[0].abs(), "{} -> {}", w[0], w[1]);
         }

@@ -1,7 +1,7 @@
 //! The spectral method against the time domain on long ISO 8608 roads, and the realisations'
 //! variance: every seed carries its class exactly.
 
-use halfcar_core::random_road::N0;
+use halfcar_core::road::random::N0;
 use halfcar_core::sweep::run_all;
 use halfcar_core::{simulate, Case, Iso8608Road, Method, Outcome, Road};
 

@@ -20,4 +20,4 @@ pub mod table;
 pub use evaluate::{evaluate, Evaluated};
 pub use memo::Memo;
 pub use search::{optimize, optimize_with, ExternalEvaluator, Optimized};
-pub use settings::{Aggregate, Bound, Constraint, DesignSettings, Variable};
+pub use settings::{checked, Aggregate, Bound, Constraint, DesignSettings, SearchMethod, Variable};

@@ -20,7 +20,7 @@ use ndarray::{Array2, Ix2};
 use crate::evaluate::{evaluate, Evaluated};
 use crate::memo::Memo;
 use crate::pareto::front;
-use crate::settings::DesignSettings;
+use crate::settings::{DesignSettings, SearchMethod};
 
 /// What the search minimises for a design that did not ride (a case failed): worse than any ride.
 const FAILED_FITNESS: f64 = 1e9;
@@ -41,21 +41,21 @@ pub struct Optimized {
     /// objective the single best feasible design (empty where none is feasible).
     pub best: Vec<usize>,
     /// Which search ran: `brent`, `nelder-mead` or `nsga2`.
-    pub method: &'static str,
+    pub method: SearchMethod,
     /// Whether `control` was cancelled before the search ended (its result is then partial).
     pub stopped: bool,
 }
 
 /// The method a study's design runs: `design.method`, or by default Brent's method for one
 /// objective of one variable, Nelder–Mead for one of several, NSGA-II for several objectives.
-pub fn method(settings: &DesignSettings) -> &'static str {
+pub fn method(settings: &DesignSettings) -> SearchMethod {
     if let Some(method) = settings.method {
         return method;
     }
     match (settings.objectives.len(), settings.variables.len()) {
-        (1, 1) => "brent",
-        (1, _) => "nelder-mead",
-        _ => "nsga2",
+        (1, 1) => SearchMethod::Brent,
+        (1, _) => SearchMethod::NelderMead,
+        _ => SearchMethod::Nsga2,
     }
 }
 
@@ -102,9 +102,9 @@ pub fn optimize_with(
     };
     let method = method(settings);
     match method {
-        "brent" => brent(&batches),
-        "nelder-mead" => nelder_mead(&batches),
-        _ => nsga2(&batches),
+        SearchMethod::Brent => brent(&batches),
+        SearchMethod::NelderMead => nelder_mead(&batches),
+        SearchMethod::Nsga2 => nsga2(&batches),
     }
     let stopped = control.is_cancelled() || batches.stopped.load(Ordering::Relaxed);
     let memo = batches.memo.into_inner().unwrap_or_else(|p| p.into_inner());

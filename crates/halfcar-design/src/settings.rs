@@ -13,10 +13,14 @@ pub const DEFAULT_GENERATIONS: usize = 25;
 pub const DEFAULT_SCAN_POINTS: usize = 17;
 /// Iterations of Nelder–Mead (one objective, several variables) when not given.
 pub const DEFAULT_ITERATIONS: usize = 150;
-/// The most designs a search may evaluate.
+/// The most designs a search may evaluate (and so the most scan points or iterations).
 pub const MAX_DESIGNS: usize = 100_000;
+/// The largest NSGA-II population: its non-dominated sorting compares every pair of designs, so
+/// its memory grows with the population's square (2000: a few tens of megabytes).
+pub const MAX_POPULATION: usize = 2_000;
 
-const DESIGN_KEYS: [&str; 10] = [
+/// The keys of `design:`.
+pub const DESIGN_KEYS: [&str; 10] = [
     "variables",
     "method",
     "objectives",
@@ -121,7 +125,16 @@ pub struct DesignSettings {
     pub iterations: usize,
     /// The search asked for (`design.method`); `None` chooses by the numbers of objectives and
     /// variables.
-    pub method: Option<&'static str>,
+    pub method: Option<SearchMethod>,
+}
+
+/// `study`, once its `design:` group (if it has one) is found valid: every command and every
+/// Python call checks it, so that a mistake there is not found only by `halfcar optimize`.
+pub fn checked(study: Study) -> Result<Study, ConfigError> {
+    if study.design().is_some() {
+        DesignSettings::of(&study)?;
+    }
+    Ok(study)
 }
 
 impl DesignSettings {
@@ -187,8 +200,8 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
         },
     };
     let constraints = constraints(node.get("constraints"), study)?;
-    let seed = count(node, "seed", 1, 0)? as u64;
-    let population = count(node, "population", DEFAULT_POPULATION, 4)?;
+    let seed = count(node, "seed", 1, (0, u32::MAX as usize))? as u64;
+    let population = count(node, "population", DEFAULT_POPULATION, (4, MAX_POPULATION))?;
     if population % 2 == 1 {
         return Err(ConfigError::new(
             "design.population",
@@ -200,9 +213,9 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
             ),
         ));
     }
-    let generations = count(node, "generations", DEFAULT_GENERATIONS, 1)?;
-    let scan_points = count(node, "scan_points", DEFAULT_SCAN_POINTS, 3)?;
-    let iterations = count(node, "iterations", DEFAULT_ITERATIONS, 1)?;
+    let generations = count(node, "generations", DEFAULT_GENERATIONS, (1, MAX_DESIGNS))?;
+    let scan_points = count(node, "scan_points", DEFAULT_SCAN_POINTS, (3, MAX_DESIGNS))?;
+    let iterations = count(node, "iterations", DEFAULT_ITERATIONS, (1, MAX_DESIGNS))?;
     let method = match node.get("method") {
         None => None,
         Some(n) => {
@@ -210,14 +223,10 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
                 Value::Str(s) => s.as_str(),
                 _ => "",
             };
-            let chosen = METHODS.iter().find(|m| **m == name).copied();
-            let fits = match chosen {
-                Some("auto") => true,
-                Some("nsga2") => true,
-                Some("brent") => objectives.len() == 1 && variables.len() == 1,
-                Some("nelder-mead") => objectives.len() == 1,
-                _ => false,
-            };
+            // `auto` chooses by the numbers of objectives and variables, as no `method` does.
+            let chosen = SearchMethod::ALL.into_iter().find(|m| m.as_str() == name);
+            let fits =
+                name == "auto" || chosen.is_some_and(|m| m.fits(objectives.len(), variables.len()));
             if !fits {
                 return Err(ConfigError::new(
                     "design.method",
@@ -228,7 +237,7 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
                     ),
                 ));
             }
-            chosen.filter(|m| *m != "auto")
+            chosen
         }
     };
     if population.saturating_mul(generations + 1) > MAX_DESIGNS {
@@ -255,8 +264,43 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
     })
 }
 
-/// The values of `design.method`.
-const METHODS: [&str; 4] = ["auto", "brent", "nelder-mead", "nsga2"];
+/// A design search (`design.method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SearchMethod {
+    /// Brent's method: one objective of one variable.
+    Brent,
+    /// Nelder–Mead (argmin): one objective of any variables.
+    NelderMead,
+    /// NSGA-II (moors): any objectives, a Pareto front.
+    Nsga2,
+}
+
+impl SearchMethod {
+    /// Every search, as `design.method` names them.
+    pub const ALL: [SearchMethod; 3] = [
+        SearchMethod::Brent,
+        SearchMethod::NelderMead,
+        SearchMethod::Nsga2,
+    ];
+
+    /// Its name in a configuration and in the outputs.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            SearchMethod::Brent => "brent",
+            SearchMethod::NelderMead => "nelder-mead",
+            SearchMethod::Nsga2 => "nsga2",
+        }
+    }
+
+    /// Whether it can search `objectives` objectives of `variables` variables.
+    pub fn fits(self, objectives: usize, variables: usize) -> bool {
+        match self {
+            SearchMethod::Brent => objectives == 1 && variables == 1,
+            SearchMethod::NelderMead => objectives == 1,
+            SearchMethod::Nsga2 => true,
+        }
+    }
+}
 
 fn describe(node: &Node) -> String {
     match &node.value {
@@ -273,18 +317,23 @@ fn number(node: &Node) -> Option<f64> {
     }
 }
 
-/// A whole number at `design.<key>` of at least `least`, `default` when absent.
-fn count(design: &Node, key: &str, default: usize, least: usize) -> Result<usize, ConfigError> {
+/// The whole number `design.<key>`, `default` when absent, within `least ..= most`.
+fn count(
+    design: &Node,
+    key: &str,
+    default: usize,
+    (least, most): (usize, usize),
+) -> Result<usize, ConfigError> {
     let Some(node) = design.get(key) else {
         return Ok(default);
     };
     match node.value {
-        Value::Int(i) if i >= least as i64 && i <= u32::MAX as i64 => Ok(i as usize),
+        Value::Int(i) if i >= least as i64 && i as u64 <= most as u64 => Ok(i as usize),
         _ => Err(ConfigError::new(
             format!("design.{key}"),
             node.location,
             format!(
-                "`{key}` is a whole number of {least} or more, not {}",
+                "`{key}` is a whole number from {least} to {most}, not {}",
                 node.label_or_kind()
             ),
         )),
@@ -384,9 +433,22 @@ fn variables(
         // beyond what the model accepts is said here, keyed by the variable.
         for (which, value) in [("min", min), ("max", max)] {
             study.case_with(0, &[(&path, value)]).map_err(|e| {
+                let at = bounds.get(which).and_then(|n| n.location).or(key.location);
+                if e.message.contains("expected a whole number") {
+                    // A search moves its variables continuously; a count is swept instead.
+                    return ConfigError::new(
+                        name.clone(),
+                        key.location,
+                        format!(
+                            "`{}` takes whole numbers, but a design variable varies continuously \
+                             between its bounds; sweep it outside `design` instead",
+                            key.name
+                        ),
+                    );
+                }
                 ConfigError::new(
                     format!("{name}.{which}"),
-                    bounds.get(which).and_then(|n| n.location).or(key.location),
+                    at,
                     format!("at {which} = {value}: {} (`{}`)", e.message, e.path),
                 )
             })?;

@@ -156,7 +156,7 @@ pub fn design_optimize<'py>(
     Ok((
         columns(py, &designs)?,
         columns(py, &best)?,
-        found.method.to_owned(),
+        found.method.as_str().to_owned(),
     ))
 }
 

@@ -40,7 +40,9 @@ pub struct Study {
 /// Loads and validates the YAML file at `path`.
 #[pyfunction]
 pub fn load_path(py: Python<'_>, path: &str) -> Result<Study, Error> {
-    let inner = py.detach(|| halfcar_study::Study::from_file(std::path::Path::new(path)))?;
+    let inner = py.detach(|| {
+        halfcar_design::checked(halfcar_study::Study::from_file(std::path::Path::new(path))?)
+    })?;
     Ok(Study { inner })
 }
 
@@ -48,7 +50,8 @@ pub fn load_path(py: Python<'_>, path: &str) -> Result<Study, Error> {
 #[pyfunction]
 #[pyo3(signature = (text, source_name = "<string>"))]
 pub fn load_yaml(py: Python<'_>, text: &str, source_name: &str) -> Result<Study, Error> {
-    let inner = py.detach(|| halfcar_study::Study::from_yaml(text, source_name))?;
+    let inner =
+        py.detach(|| halfcar_design::checked(halfcar_study::Study::from_yaml(text, source_name)?))?;
     Ok(Study { inner })
 }
 
@@ -56,7 +59,8 @@ pub fn load_yaml(py: Python<'_>, text: &str, source_name: &str) -> Result<Study,
 #[pyfunction]
 pub fn load_dict(py: Python<'_>, config: &Bound<'_, PyDict>) -> Result<Study, Error> {
     let node = to_node(config.as_any(), "").map_err(|e| e.in_source("<dict>"))?;
-    let inner = py.detach(|| halfcar_study::Study::from_node(node, "<dict>"))?;
+    let inner =
+        py.detach(|| halfcar_design::checked(halfcar_study::Study::from_node(node, "<dict>")?))?;
     Ok(Study { inner })
 }
 

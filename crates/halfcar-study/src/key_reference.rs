@@ -29,10 +29,13 @@ pub struct KeyReference {
 }
 
 /// A key's unit, allowed values and meaning.
-struct Words {
-    unit: &'static str,
-    allowed: &'static str,
-    description: &'static str,
+pub struct Words {
+    /// Its unit; empty for none.
+    pub unit: &'static str,
+    /// The values it may take, in words.
+    pub allowed: &'static str,
+    /// What it sets.
+    pub description: &'static str,
 }
 
 const fn words(unit: &'static str, allowed: &'static str, description: &'static str) -> Words {
@@ -48,17 +51,17 @@ const fn words(unit: &'static str, allowed: &'static str, description: &'static 
 const TABLE: &[(&str, Words)] = &[
     ("vehicle.wheelbase_m", words("m", "> 0", "wheelbase `l`; every position is measured from the rear axle, forward positive")),
     ("vehicle.gravity_m_s2", words("m/s²", "≥ 0", "gravitational acceleration")),
-    ("vehicle.chassis.mass_kg", words("kg", "> 0", "chassis mass (the body without the battery)")),
+    ("vehicle.chassis.mass_kg", words("kg", "0.001 … 1000000", "chassis mass (the body without the battery)")),
     ("vehicle.chassis.cg_m", words("m", "finite", "chassis centre of gravity, from the rear axle")),
     ("vehicle.chassis.pitch_inertia_kg_m2", words("kg·m²", "> 0", "chassis pitch inertia about its own centre of gravity")),
-    ("vehicle.battery.mass_kg", words("kg", "> 0", "battery pack mass")),
+    ("vehicle.battery.mass_kg", words("kg", "0.001 … 1000000", "battery pack mass")),
     ("vehicle.battery.position_m", words("m", "within a wheelbase of the axles", "battery centre of gravity from the rear axle: the design variable, usually swept (it may lie outside the wheelbase)")),
     ("vehicle.battery.pitch_inertia_kg_m2", words("kg·m²", "≥ 0", "battery pitch inertia about its own centre of gravity")),
-    ("vehicle.seat.mass_kg", words("kg", "> 0", "driver and seat mass")),
+    ("vehicle.seat.mass_kg", words("kg", "0.001 … 1000000", "driver and seat mass")),
     ("vehicle.seat.position_m", words("m", "within a wheelbase of the axles", "seat position from the rear axle")),
-    ("vehicle.AXLE.unsprung_mass_kg", words("kg", "> 0", "AXLE unsprung mass (axle, wheel)")),
+    ("vehicle.AXLE.unsprung_mass_kg", words("kg", "0.001 … 1000000", "AXLE unsprung mass (axle, wheel)")),
     ("vehicle.AXLE.tire.diameter_m", words("m", "> 0", "AXLE tyre rolling diameter: the wheel's, and the motor's unbalance, rotation speed")),
-    ("vehicle.AXLE.motor.mass_kg", words("kg", "> 0", "AXLE in-wheel motor mass, on its isolator")),
+    ("vehicle.AXLE.motor.mass_kg", words("kg", "0.001 … 1000000", "AXLE in-wheel motor mass, on its isolator")),
     ("vehicle.AXLE.motor.unbalance_mass_kg", words("kg", "≥ 0", "AXLE motor's unbalanced rotating mass")),
     ("vehicle.AXLE.motor.eccentricity_m", words("m", "≥ 0", "AXLE motor's unbalance eccentricity")),
     ("model.seat_offset", words("", "`signed`, `thesis`", "the seat's lever arm about the body CG: `signed` x_seat − l_CG (physical), `thesis` its absolute value (reproduces the published tables)")),
@@ -71,10 +74,10 @@ const TABLE: &[(&str, Words)] = &[
     ("road.sine_squared.height_m", words("m", "finite", "obstacle height h")),
     ("road.sine_squared.count", words("", "whole number ≥ 1", "number N of back-to-back sin² obstacles")),
     ("road.sine_squared.obstacle_length_m", words("m", "> 0", "length of the section with obstacles (each is L_o / N long)")),
-    ("road.sine_squared.length_m", words("m", "> 0", "road length, flat after the obstacles; the case lasts length / speed")),
+    ("road.sine_squared.length_m", words("m", "0.01 … 10000000", "road length, flat after the obstacles; the case lasts length / speed")),
     ("road.sine.amplitude_m", words("m", "finite", "sinusoid amplitude A")),
     ("road.sine.wavelength_m", words("m", "> 0", "sinusoid wavelength λ")),
-    ("road.sine.length_m", words("m", "> 0", "road length; the case lasts length / speed")),
+    ("road.sine.length_m", words("m", "0.01 … 10000000", "road length; the case lasts length / speed")),
     ("road.iso8608.class", words("", "A … H", "ISO 8608 class; the displacement PSD is the class's geometric mean at 0.1 cycles/m, slope −2")),
     ("road.iso8608.seed", words("", "whole number ≥ 0", "seed of the random phases: the same road on every machine")),
     ("road.iso8608.length_m", words("m", "> 0, ≤ 100000", "road length")),
@@ -82,16 +85,16 @@ const TABLE: &[(&str, Words)] = &[
     ("road.iso8608.band_max_cycles_per_m", words("cycles/m", "> band_min, < 50", "highest spatial frequency of the road")),
     ("road.iso8608.fade_in_m", words("m", "≥ 0", "distance over which the profile is faded in from level")),
     ("road.profile.file", words("", "a CSV path", "measured profile, header `x_m,height_m`; relative to the configuration's folder")),
-    ("road.profile.length_m", words("m", "> 0", "how much of the profile to drive (all of it when left out)")),
+    ("road.profile.length_m", words("m", "0.01 … 10000000", "how much of the profile to drive (all of it when left out)")),
     ("road.crg.file", words("", "a .crg path", "ASAM OpenCRG surface (LRFI, LDFI, KRBI or KDBI); relative to the configuration's folder")),
     ("road.crg.v_m", words("m", "within the surface's long sections", "lateral offset of the cut from the reference line, positive to the left")),
-    ("road.crg.length_m", words("m", "> 0", "how much of the cut to drive (all of it when left out)")),
+    ("road.crg.length_m", words("m", "0.01 … 10000000", "how much of the cut to drive (all of it when left out)")),
     ("speed_kmh", words("km/h", "> 0, ≤ 400", "forward speed V")),
     ("solver.method", words("", "`rk4`, `dopri5`, `tsit5`, `vern6`, `spectral`", "`rk4` fixed step (the thesis'), adaptive `dopri5` Dormand–Prince 5(4), `tsit5` Tsitouras 5(4), `vern6` Verner 6(5) (the default when only `rtol` or `atol` is given), `spectral` the RMS from an ISO 8608 road's spectrum on the linearised model")),
     ("solver.step_s", words("s", "> 0", "RK4 step")),
     ("solver.rtol", words("", "> 0", "relative tolerance of the adaptive methods")),
     ("solver.atol", words("", "> 0", "absolute tolerance of the adaptive methods (in each state's unit)")),
-    ("solver.max_steps", words("", "whole number ≥ 1", "step budget of either integrator (RK4's steps over the road are counted before it runs)")),
+    ("solver.max_steps", words("", "whole number ≥ 1", "step budget of the adaptive methods, accepted and rejected steps (RK4's steps are known before it runs: at most ten billion)")),
     ("metrics.iso2631", words("", "`true`, `false`", "add the ISO 2631-1 columns: Wk-weighted RMS, VDV, MTVV, crest factor, comfort label")),
     ("output.dir", words("", "a folder", "where the command line writes (`--out` overrides it); relative to the working directory")),
     ("output.time_history", words("", "`true`, `false`", "also write the time history: history.csv and history.svg for a single case; for a sweep history/case-0001.csv, … (numbered as the rows of results.csv) and history/index.csv")),
@@ -99,8 +102,8 @@ const TABLE: &[(&str, Words)] = &[
     ("output.objective", words("", "a ride column of results.csv (the ISO 2631-1 ones with metrics.iso2631)", "the column optimum.csv, the refinement, position_mean.csv and the figures minimise: `seat_acc_rms_m_s2` (the thesis'), `seat_acc_wk_rms_m_s2`, `body_pitch_acc_rms_rad_s2`, a suspension travel or a tyre load ratio, …")),
     ("output.figures", words("", "`true`, `false`", "draw the SVG figures next to the CSV files")),
     ("output.refine_optimum", words("", "`true`, `false`", "refine each optimum between grid points to a millimetre, trial positions four at a time (`battery_opt_refined_m`)")),
-    ("frf.min_hz", words("Hz", "> 0", "lowest frequency of `halfcar frf`")),
-    ("frf.max_hz", words("Hz", "> min_hz", "highest frequency of `halfcar frf`")),
+    ("frf.min_hz", words("Hz", "0.001 … 10000", "lowest frequency of `halfcar frf`")),
+    ("frf.max_hz", words("Hz", "> min_hz, ≤ 10000", "highest frequency of `halfcar frf`")),
     ("frf.points", words("", "1 … 100000", "number of frequencies, evenly spaced in log")),
     ("frf.input", words("", "`wheelbase`, `front`, `rear`", "`wheelbase`: both axles over one track, the rear l / V later; `front` or `rear`: that axle alone")),
 ];
@@ -148,11 +151,33 @@ fn default_roads() -> [Road; 5] {
     ]
 }
 
+/// The keys of the groups that shape a study rather than a case — `weights`, `zip` and the
+/// `design:` search (read by halfcar-design, whose tests hold this list to its own) — with their
+/// defaults as JSON (empty: no default). `<key>` and `<column>` stand for a configuration key or
+/// a `results.csv` column.
+pub const STUDY_KEYS: &[(&str, &str, Words)] = &[
+    ("weights.<key>", "", words("", "a list of numbers ≥ 0, one per swept value", "weight of each value of the swept `<key>` in the means over the sweep (`position_mean.csv`, a design's aggregate); keys without weights count alike")),
+    ("zip", "", words("", "a list of lists of swept keys", "keys swept together, value by value, instead of every combination")),
+    ("design.variables.<key>.min", "", words("the key's", "a number below `max`, valid for the key", "least value of the design variable `<key>`: any numeric key that is not swept")),
+    ("design.variables.<key>.max", "", words("the key's", "a number above `min`, valid for the key", "greatest value of the design variable `<key>`")),
+    ("design.objectives", "", words("", "a list of ride columns of `results.csv`", "what the search minimises: one gives a constrained optimum, several a Pareto front")),
+    ("design.constraints.<column>.max", "", words("the column's", "a number", "the `results.csv` column `<column>`, aggregated as the objectives are, must stay at most this")),
+    ("design.constraints.<column>.min", "", words("the column's", "a number", "… or at least this")),
+    ("design.aggregate", "\"mean\"", words("", "`mean`, `max`", "how a design's cases are combined: the weighted mean or the worst case")),
+    ("design.method", "\"auto\"", words("", "`auto`, `brent`, `nelder-mead`, `nsga2`", "the search; `auto`: Brent for one objective of one variable, Nelder–Mead for one of several, NSGA-II for several objectives")),
+    ("design.seed", "1", words("", "0 … 4294967295", "seed of NSGA-II's random numbers")),
+    ("design.population", "40", words("", "even, 4 … 2000", "NSGA-II's population")),
+    ("design.generations", "25", words("", "1 … 100000, with population × (generations + 1) ≤ 100000", "NSGA-II's generations")),
+    ("design.scan_points", "17", words("", "3 … 100000", "evenly spaced designs a one-variable search scans before Brent's method refines the best")),
+    ("design.iterations", "150", words("", "1 … 100000", "Nelder–Mead's iterations")),
+];
+
 /// Keys that a road kind reads but leaves out of its defaults (optional, or no longer set).
 const OPTIONAL_ROAD_KEYS: &[(&str, &str)] = &[("profile", "length_m"), ("crg", "length_m")];
 
 /// Every configuration key, in the order of a configuration: vehicle, model, road (each kind's
-/// keys after `road.kind` and `road.name`), speed, solver, metrics, output, frf.
+/// keys after `road.kind` and `road.name`), speed, solver, metrics, output, frf, then the study's
+/// own groups ([`STUDY_KEYS`]).
 pub fn key_reference() -> Vec<KeyReference> {
     let mut keys = Vec::new();
     let case = serde_json::to_value(Case::default()).unwrap_or_default();
@@ -209,6 +234,16 @@ pub fn key_reference() -> Vec<KeyReference> {
             default,
             allowed,
             description,
+        });
+    }
+    for (key, default, words) in STUDY_KEYS {
+        keys.push(KeyReference {
+            key: (*key).to_owned(),
+            road_kind: None,
+            unit: words.unit,
+            default: serde_json::from_str(default).unwrap_or(Value::Null),
+            allowed: words.allowed,
+            description: words.description.to_owned(),
         });
     }
     keys
@@ -268,10 +303,16 @@ fn words_of(key: &str, road_kind: Option<&str>) -> (&'static str, &'static str, 
         .iter()
         .find(|(k, _)| *k == pattern)
         .map(|(_, w)| (w.unit, w.allowed, w.description.replace("AXLE", axle)))
+        .or_else(|| {
+            STUDY_KEYS
+                .iter()
+                .find(|(k, _, _)| *k == pattern)
+                .map(|(_, _, w)| (w.unit, w.allowed, w.description.to_owned()))
+        })
         .unwrap_or(("", "", String::new()))
 }
 
-/// The reference as a Markdown table (what `halfcar keys` prints and the README holds).
+/// The reference as a Markdown table (what `halfcar keys` prints and the guide's docs/configuration.md holds).
 pub fn markdown(keys: &[KeyReference]) -> String {
     let mut text =
         String::from("| key | unit | default | allowed | what it sets |\n|---|---|---|---|---|\n");
@@ -360,7 +401,11 @@ mod tests {
             .join("../../tests/data/crg/sine-LRFI.crg");
         // Each key set on its own (with its road kind, and the file that kind needs), at its
         // default or, for an optional key, at a valid value.
-        for k in key_reference() {
+        // The study's own groups are not a case's keys: halfcar-design's tests load those.
+        let case_keys = key_reference()
+            .into_iter()
+            .filter(|k| !STUDY_KEYS.iter().any(|(key, _, _)| *key == k.key));
+        for k in case_keys {
             let value = match (k.key.as_str(), &k.default) {
                 ("road.name", _) => Value::from("a road"),
                 ("road.length_m", Value::Null) => Value::from(5.0),

@@ -8,7 +8,7 @@
 
 use halfcar_core::batch_minimum::{minimize_in_batches, BatchMinimum};
 use halfcar_core::grid::argmin;
-use halfcar_core::lockstep::{simulate_lockstep_until, LANES};
+use halfcar_core::lanes::lockstep::{simulate_lockstep_until, LANES};
 use halfcar_core::ode::Stop;
 use halfcar_core::Case;
 use rayon::prelude::*;

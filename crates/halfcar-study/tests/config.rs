@@ -31,7 +31,10 @@ fn a_negative_mass_is_named_with_its_position() {
     let err = Study::from_yaml("vehicle:\n  seat: {mass_kg: -85}\n", "c.yaml").unwrap_err();
     assert_eq!(err.path, "vehicle.seat.mass_kg");
     assert_eq!(err.location.map(|l| l.line), Some(2));
-    assert!(err.message.contains("must be a finite number > 0"), "{err}");
+    assert!(
+        err.message.contains("-85 is outside 0.001 … 1000000"),
+        "{err}"
+    );
 }
 
 #[test]

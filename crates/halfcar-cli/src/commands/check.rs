@@ -21,7 +21,7 @@ pub fn check(config: &Path) -> Result<u8, CommandError> {
                 "s"
             },
             settings.objectives.join(", "),
-            halfcar_design::search::method(&settings)
+            halfcar_design::search::method(&settings).as_str()
         )
     } else {
         String::new()

@@ -13,7 +13,7 @@ use crate::output::write;
 /// Prints the equilibrium of the single case of `config` (as JSON or a table), or writes
 /// `equilibrium.csv` of a sweep into `out` (or the configuration's `output.dir`).
 pub fn equilibrium(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result<u8, CommandError> {
-    let study = Study::from_file(config)?;
+    let study = halfcar_design::checked(Study::from_file(config)?)?;
     if study.case_count() == 1 {
         let case = study.first_case();
         let report = EquilibriumReport::of(case)?;

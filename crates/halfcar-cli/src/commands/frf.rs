@@ -22,7 +22,7 @@ const CHUNK_ROWS: usize = 65_536;
 /// Writes the frequency response of every case of `config` into `out` (or `output.dir`).
 pub fn frf(config: &Path, out: Option<PathBuf>, quiet: bool) -> Result<u8, CommandError> {
     let start = Instant::now();
-    let study = Study::from_file(config)?;
+    let study = halfcar_design::checked(Study::from_file(config)?)?;
     let taken = output_dir(&study, out.as_deref(), &[])?;
     let dir = taken.path.clone();
     let control = Arc::new(Control::new());

@@ -1,5 +1,5 @@
 //! `halfcar keys`: every configuration key with its unit, default, allowed values and meaning —
-//! the README's table, printed from the definitions the loader uses.
+//! the guide's table (docs/configuration.md), printed from the definitions the loader uses.
 
 use halfcar_study::key_reference::{key_reference, markdown};
 

@@ -13,7 +13,7 @@ use crate::output::write;
 /// Prints the modes of a single case (as JSON or a table), or writes `modes.csv` of a sweep into
 /// `out` (or the configuration's `output.dir`).
 pub fn modes(config: &Path, as_json: bool, out: Option<PathBuf>) -> Result<u8, CommandError> {
-    let study = Study::from_file(config)?;
+    let study = halfcar_design::checked(Study::from_file(config)?)?;
     if study.case_count() == 1 {
         let modes = halfcar_core::modes::modes(&study.first_case().model())?;
         if as_json {

@@ -10,7 +10,9 @@ use std::time::Instant;
 use anyhow::Context;
 use halfcar_core::sweep::Control;
 use halfcar_design::table::{design_table, read_designs};
-use halfcar_design::{evaluate, optimize as search, DesignSettings, Evaluated, Memo, Optimized};
+use halfcar_design::{
+    evaluate, optimize as search, DesignSettings, Evaluated, Memo, Optimized, SearchMethod,
+};
 use halfcar_study::sweep::pool;
 use halfcar_study::Study;
 
@@ -167,9 +169,9 @@ fn previous_designs(
 /// About how many cases the search rides, for the progress bar.
 fn expected_cases(study: &Study, settings: &DesignSettings) -> usize {
     let designs = match halfcar_design::search::method(settings) {
-        "brent" => settings.scan_points + 20,
-        "nelder-mead" => 2 * settings.iterations + settings.variables.len() + 1,
-        _ => settings.population * (settings.generations + 1),
+        SearchMethod::Brent => settings.scan_points + 20,
+        SearchMethod::NelderMead => 2 * settings.iterations + settings.variables.len() + 1,
+        SearchMethod::Nsga2 => settings.population * (settings.generations + 1),
     };
     designs * study.case_count()
 }
@@ -250,7 +252,7 @@ fn print_summary(settings: &DesignSettings, found: &Optimized, dir: &Path) {
     println!(
         "{} designs evaluated by {} ({feasible} feasible); {} written to {}",
         found.memo.len(),
-        found.method,
+        found.method.as_str(),
         if settings.objectives.len() == 1 {
             "the optimum".to_string()
         } else {

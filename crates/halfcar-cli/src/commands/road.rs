@@ -19,7 +19,7 @@ const FIELDS: [&str; 5] = [
 
 /// Describes the roads of `config`: JSON (an object, or a list where roads are swept), or a table.
 pub fn road(config: &Path, json: bool) -> Result<u8, CommandError> {
-    let study = Study::from_file(config)?;
+    let study = halfcar_design::checked(Study::from_file(config)?)?;
     let described = roads_json(&study);
     if json {
         println!("{}", serde_json::to_string_pretty(&described)?);

@@ -23,12 +23,8 @@ const CHECKPOINT_EVERY: Duration = Duration::from_secs(10);
 
 /// Runs the study of `options.config`; returns the exit status.
 pub fn run(options: SweepOptions) -> Result<u8, CommandError> {
-    let study = Study::from_file(&options.config)?;
-    // `run` sweeps the configuration as written; a `design:` in it is still checked, so that a
-    // mistake there is not found only by `halfcar optimize`.
-    if study.design().is_some() {
-        halfcar_design::DesignSettings::of(&study)?;
-    }
+    // `run` sweeps the configuration as written; a `design:` in it is still checked.
+    let study = halfcar_design::checked(Study::from_file(&options.config)?)?;
     // Held until the run ends: a second run into the same directory is refused at once.
     let keep: &[&str] = if options.resume {
         &[partial::RESULTS, partial::META]

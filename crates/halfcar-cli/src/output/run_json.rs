@@ -129,7 +129,7 @@ pub fn describe_optimize(
         "command": "optimize",
         "version": env!("CARGO_PKG_VERSION"),
         "config": study.source_name,
-        "method": found.method,
+        "method": found.method.as_str(),
         "design": {
             "variables": variables,
             "objectives": settings.objectives,

@@ -17,15 +17,13 @@ use crate::equilibrium::{self, Equilibrium};
 use crate::lanes::{Lanes, Real};
 use crate::metrics::rms_from_integral;
 use crate::model::{dof, Arms, HalfCar, State};
-use crate::ode::dopri5::Dopri5;
 use crate::ode::embedded_lanes::{self, Block, LaneSystem};
 use crate::ode::rk4;
 use crate::ode::tableau::EmbeddedPair;
-use crate::ode::tsit5::Tsit5;
-use crate::ode::vern6::Vern6;
-use crate::ode::{OdeSystem, Stop};
+use crate::ode::{OdeSystem, Problem, Stop};
 use crate::road::{RecentRoad, RoadAt, RoadSignal};
 use crate::simulate::{simulate_until, Case, CaseRecorder, Method, Outcome, SEAT_ACCELERATION};
+use crate::stepping::{with_pair, WithPair};
 use crate::Error;
 
 /// Cases per group: groups of eight where a run of neighbours allows, then of four.
@@ -114,7 +112,10 @@ pub fn simulate_lockstep(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
 /// As [`simulate_lockstep`], every lane ending with [`Error::Stopped`] soon after `stop` is
 /// requested.
 pub fn simulate_lockstep_until(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcome, Error>> {
-    let together = cases.iter().all(|c| can_run_together(&cases[0], c));
+    // A case beyond the step budget fails alone, with its own error.
+    let together = cases
+        .iter()
+        .all(|c| can_run_together(&cases[0], c) && c.check_step_budget().is_ok());
     if !together {
         return one_by_one(cases, stop);
     }
@@ -123,15 +124,27 @@ pub fn simulate_lockstep_until(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Out
         (WIDE_LANES, Method::Rk4) => {
             dispatch::<Rk4Group<WIDE_LANES, { 14 * WIDE_LANES }>>(cases, stop)
         }
-        (LANES, Method::Dopri5) => dispatch::<ClockedGroup<LANES, 7, Dopri5>>(cases, stop),
-        (WIDE_LANES, Method::Dopri5) => {
-            dispatch::<ClockedGroup<WIDE_LANES, 7, Dopri5>>(cases, stop)
+        (LANES | WIDE_LANES, method) => {
+            with_pair(method, Clocked { cases, stop }).unwrap_or_else(|| one_by_one(cases, stop))
         }
-        (LANES, Method::Tsit5) => dispatch::<ClockedGroup<LANES, 7, Tsit5>>(cases, stop),
-        (WIDE_LANES, Method::Tsit5) => dispatch::<ClockedGroup<WIDE_LANES, 7, Tsit5>>(cases, stop),
-        (LANES, Method::Vern6) => dispatch::<ClockedGroup<LANES, 9, Vern6>>(cases, stop),
-        (WIDE_LANES, Method::Vern6) => dispatch::<ClockedGroup<WIDE_LANES, 9, Vern6>>(cases, stop),
         _ => one_by_one(cases, stop),
+    }
+}
+
+/// A group of [`LANES`] or [`WIDE_LANES`] adaptive cases, run by the pair their method names.
+struct Clocked<'a, 'b> {
+    cases: &'a [Case],
+    stop: Stop<'b>,
+}
+
+impl WithPair for Clocked<'_, '_> {
+    type Output = Vec<Result<Outcome, Error>>;
+    fn with<const S: usize, P: EmbeddedPair<S>>(self) -> Self::Output {
+        if self.cases.len() == WIDE_LANES {
+            dispatch::<ClockedGroup<WIDE_LANES, S, P>>(self.cases, self.stop)
+        } else {
+            dispatch::<ClockedGroup<LANES, S, P>>(self.cases, self.stop)
+        }
     }
 }
 
@@ -233,12 +246,12 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
             std::array::from_fn(|l| CaseRecorder::new(&cars[l], &rests[l]));
         let seat = dof::VELOCITY + dof::SEAT;
         let pitch = dof::VELOCITY + dof::PITCH;
-        let integrated = rk4::integrate_until(
+        let breakpoints = signal.breakpoints();
+        let problem = Problem::new(y0, signal.duration_s()).with_breakpoints(&breakpoints);
+        let integrated = rk4::integrate(
             &system,
-            y0,
-            signal.duration_s(),
+            &problem,
             cases[0].solver.step_s,
-            &signal.breakpoints(),
             stop,
             |t, y, dy| {
                 let (travel, tires) =
@@ -297,12 +310,11 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
         let options = solver.adaptive_options();
         let duration = signal.duration_s();
         let pitch = dof::VELOCITY + dof::PITCH;
+        let breakpoints = signal.breakpoints();
+        let problem = Problem::new(y0, duration).with_breakpoints(&breakpoints);
         let integrated = embedded_lanes::integrate::<L, 15, S, P, _>(
             &system,
-            0.0,
-            y0,
-            duration,
-            &signal.breakpoints(),
+            &problem,
             &options,
             stop,
             |seen, t, y, dy| {
@@ -438,13 +450,18 @@ mod tests {
         cases
     }
 
-    /// The portable build of an adaptive group.
-    fn portable<const L: usize>(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
-        match cases[0].solver.method {
-            Method::Tsit5 => ClockedGroup::<L, 7, Tsit5>::run(cases, Stop::NEVER),
-            Method::Vern6 => ClockedGroup::<L, 9, Vern6>::run(cases, Stop::NEVER),
-            _ => ClockedGroup::<L, 7, Dopri5>::run(cases, Stop::NEVER),
+    /// The portable build of an adaptive group of `L` lanes.
+    struct Portable<'a, const L: usize>(&'a [Case]);
+
+    impl<const L: usize> WithPair for Portable<'_, L> {
+        type Output = Vec<Result<Outcome, Error>>;
+        fn with<const S: usize, P: EmbeddedPair<S>>(self) -> Self::Output {
+            ClockedGroup::<L, S, P>::run(self.0, Stop::NEVER)
         }
+    }
+
+    fn portable<const L: usize>(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
+        with_pair(cases[0].solver.method, Portable::<L>(cases)).expect("an adaptive method")
     }
 
     /// Both builds of an adaptive group against the cases run alone.

@@ -5,15 +5,7 @@
 //! J. Comput. Appl. Math. 6 (1980) 19–26 (Table 2; Hairer, Nørsett & Wanner, *Solving ODEs I*,
 //! Table II.5.2).
 
-use nalgebra::SVector;
-
-use crate::ode::embedded::{self, Trial};
 use crate::ode::tableau::EmbeddedPair;
-use crate::ode::{OdeSystem, Stats, Stop};
-use crate::Error;
-
-/// The tolerances and limits of an adaptive integration (the name this module has always used).
-pub use crate::ode::embedded::AdaptiveOptions as Dopri5Options;
 
 /// Nodes `c_i`.
 pub const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
@@ -107,58 +99,6 @@ impl EmbeddedPair<7> for Dopri5 {
     const E: [f64; 7] = E;
     const ORDER: u32 = 5;
     const ERROR_ORDER: u32 = 4;
-}
-
-/// One Dormand–Prince 5(4) step of size `h` from `(t, y)` given `k1 = f(t, y)`: six new stages.
-/// `t_end` is `t + h`, passed so that a step landing on a breakpoint evaluates exactly there.
-#[inline(always)]
-pub fn step<const N: usize, S: OdeSystem<N>>(
-    system: &S,
-    t: f64,
-    y: &SVector<f64, N>,
-    k1: &SVector<f64, N>,
-    h: f64,
-    t_end: f64,
-) -> Trial<N> {
-    embedded::step::<N, 7, Dopri5, S>(system, t, y, k1, h, t_end)
-}
-
-/// Integrates with Dormand–Prince from `(t0, y0)` to `t_end`, landing exactly on every breakpoint
-/// in between ([`embedded::integrate`]).
-pub fn integrate<const N: usize, S: OdeSystem<N>>(
-    system: &S,
-    t0: f64,
-    y0: SVector<f64, N>,
-    t_end: f64,
-    breakpoints: &[f64],
-    opts: &Dopri5Options,
-    observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
-) -> Result<(SVector<f64, N>, Stats), Error> {
-    embedded::integrate::<N, 7, Dopri5, S>(system, t0, y0, t_end, breakpoints, opts, observe)
-}
-
-/// As [`integrate`], ending with [`Error::Stopped`] at the first trial after `stop` is requested.
-#[allow(clippy::too_many_arguments)]
-pub fn integrate_until<const N: usize, S: OdeSystem<N>>(
-    system: &S,
-    t0: f64,
-    y0: SVector<f64, N>,
-    t_end: f64,
-    breakpoints: &[f64],
-    opts: &Dopri5Options,
-    stop: Stop<'_>,
-    observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
-) -> Result<(SVector<f64, N>, Stats), Error> {
-    embedded::integrate_until::<N, 7, Dopri5, S>(
-        system,
-        t0,
-        y0,
-        t_end,
-        breakpoints,
-        opts,
-        stop,
-        observe,
-    )
 }
 
 #[cfg(test)]

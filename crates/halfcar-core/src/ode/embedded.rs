@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use crate::lanes::powers;
 use crate::lanes::Lanes;
 use crate::ode::tableau::EmbeddedPair;
-use crate::ode::{all_finite, OdeSystem, Stats, Stop};
+use crate::ode::{all_finite, OdeSystem, Problem, Stats, Stop};
 use crate::Error;
 
 /// Controller constants of DOPRI5: safety factor, step-ratio bounds and the PI exponent β.
@@ -439,44 +439,25 @@ pub(crate) fn segment_ends(
         .chain(std::iter::once(t_end))
 }
 
-/// Integrates from `(t0, y0)` to `t_end` with pair `P`, landing exactly on every breakpoint in
-/// between (each one restarts the method there with a fresh `f`, since the input may have a kink).
+/// Integrates `problem` with pair `P`, landing exactly on every breakpoint (each one restarts the
+/// method there with a fresh `f`, since the input may have a kink); ends with [`Error::Stopped`] at
+/// the first trial after `stop` is requested.
 ///
 /// `observe(t, y, f(t, y))` is called at `t0` and after every accepted step; the derivative is the
 /// FSAL stage, so observing costs nothing.
 pub fn integrate<const N: usize, const S: usize, P: EmbeddedPair<S>, Sys: OdeSystem<N>>(
     system: &Sys,
-    t0: f64,
-    y0: SVector<f64, N>,
-    t_end: f64,
-    breakpoints: &[f64],
-    opts: &AdaptiveOptions,
-    observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
-) -> Result<(SVector<f64, N>, Stats), Error> {
-    integrate_until::<N, S, P, Sys>(
-        system,
-        t0,
-        y0,
-        t_end,
-        breakpoints,
-        opts,
-        Stop::NEVER,
-        observe,
-    )
-}
-
-/// As [`integrate`], ending with [`Error::Stopped`] at the first trial after `stop` is requested.
-#[allow(clippy::too_many_arguments)]
-pub fn integrate_until<const N: usize, const S: usize, P: EmbeddedPair<S>, Sys: OdeSystem<N>>(
-    system: &Sys,
-    t0: f64,
-    y0: SVector<f64, N>,
-    t_end: f64,
-    breakpoints: &[f64],
+    problem: &Problem<'_, SVector<f64, N>>,
     opts: &AdaptiveOptions,
     stop: Stop<'_>,
     mut observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
 ) -> Result<(SVector<f64, N>, Stats), Error> {
+    let Problem {
+        t0,
+        y0,
+        t_end,
+        breakpoints,
+    } = *problem;
     let mut stats = Stats::default();
     let mut y = y0;
     let mut k1 = system.rhs(t0, &y);

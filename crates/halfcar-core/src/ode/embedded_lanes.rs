@@ -9,7 +9,7 @@
 use crate::lanes::{Lanes, Real};
 use crate::ode::embedded::{self, AdaptiveOptions, Clock, ControllerPowers, Plan, Verdict};
 use crate::ode::tableau::EmbeddedPair;
-use crate::ode::{Stats, Stop};
+use crate::ode::{Problem, Stats, Stop};
 use crate::Error;
 
 /// `N` states of `L` lanes: `block[s]` holds state `s` of every lane.
@@ -198,14 +198,14 @@ enum Progress {
     Finished(Result<Stats, Error>),
 }
 
-/// [`embedded::integrate`] of `L` cases at once, each from its lane of `y0` at `t0` to `t_end` over
-/// the same breakpoints and options. `observe(seen, t, y, f)` is called at `t0` with every lane
+/// [`embedded::integrate`] of `L` cases at once, each from its lane of the problem's `y0` at `t0` to
+/// `t_end` over the same breakpoints and options. `observe(seen, t, y, f)` is called at `t0` with every lane
 /// seen, and after each trial with the lanes `seen` that have just accepted a step: for those
 /// lanes, `t`, `y` and `f` hold their new time, state and derivative (the other lanes hold values
 /// to be ignored). A lane is seen exactly where [`embedded::integrate`] observes its case alone. Returns each lane's
 /// final state and work, or its error — exactly what [`embedded::integrate`] returns for that case
 /// alone.
-#[allow(clippy::type_complexity, clippy::too_many_arguments)]
+#[allow(clippy::type_complexity)]
 #[inline(always)]
 pub fn integrate<
     const L: usize,
@@ -215,14 +215,17 @@ pub fn integrate<
     Sys: LaneSystem<L, N>,
 >(
     system: &Sys,
-    t0: f64,
-    y0: Block<L, N>,
-    t_end: f64,
-    breakpoints: &[f64],
+    problem: &Problem<'_, Block<L, N>>,
     opts: &AdaptiveOptions,
     stop: Stop<'_>,
     mut observe: impl FnMut(&[bool; L], Lanes<L>, &Block<L, N>, &Block<L, N>),
 ) -> [Result<([f64; N], Stats), Error>; L] {
+    let Problem {
+        t0,
+        y0,
+        t_end,
+        breakpoints,
+    } = *problem;
     let ends: Vec<f64> = embedded::segment_ends(t0, t_end, breakpoints).collect();
     let span = t_end - t0;
     let mut y = y0;

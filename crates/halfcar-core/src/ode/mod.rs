@@ -5,6 +5,7 @@ pub mod embedded;
 pub(crate) mod embedded_lanes;
 #[cfg(test)]
 mod order_conditions;
+pub mod problem;
 pub mod rk4;
 mod stop;
 pub mod tableau;
@@ -12,6 +13,7 @@ pub mod tsit5;
 pub mod vern6;
 
 pub use embedded::AdaptiveOptions;
+pub use problem::Problem;
 pub use stop::Stop;
 pub use tableau::EmbeddedPair;
 

@@ -2,7 +2,7 @@
 
 use nalgebra::SVector;
 
-use crate::ode::{all_finite, interior, OdeSystem, Stats, Stop};
+use crate::ode::{all_finite, interior, OdeSystem, Problem, Stats, Stop};
 use crate::Error;
 
 /// One classic RK4 step of size `h` from `(t, y)`, given `k1 = f(t, y)` (Kutta 1901; Hairer,
@@ -22,40 +22,32 @@ pub fn step<const N: usize, S: OdeSystem<N>>(
     y + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0)
 }
 
-/// Integrates from `(0, y0)` to `t_end` on the uniform grid `t_k = k h`, ending with a shorter step
-/// when `t_end` is not on the grid. A step that straddles a breakpoint is split there, so that no stage
-/// samples across a kink of the input, while the grid itself stays uniform.
-///
-/// `observe(t, y, f(t, y))` is called at every grid point, `t = 0` and `t_end` included; the derivative
-/// it receives is the first stage of the next step, so observing costs nothing.
-#[inline(always)]
-pub fn integrate<const N: usize, S: OdeSystem<N>>(
-    system: &S,
-    y0: SVector<f64, N>,
-    t_end: f64,
-    h: f64,
-    breakpoints: &[f64],
-    observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
-) -> Result<(SVector<f64, N>, Stats), Error> {
-    integrate_until(system, y0, t_end, h, breakpoints, Stop::NEVER, observe)
-}
-
 /// Steps between two looks at the stop request: a few milliseconds of work.
 const STOP_EVERY: u64 = 1024;
 
-/// As [`integrate`], ending with [`Error::Stopped`] soon after `stop` is requested.
+/// Integrates `problem` at step `h` on the uniform grid `t_k = t0 + k h`, ending with a shorter
+/// step when `t_end` is not on the grid. A step that straddles a breakpoint is split there, so that
+/// no stage samples across a kink of the input, while the grid itself stays uniform. Ends with
+/// [`Error::Stopped`] soon after `stop` is requested.
+///
+/// `observe(t, y, f(t, y))` is called at every grid point, `t0` and `t_end` included; the
+/// derivative it receives is the first stage of the next step, so observing costs nothing.
 #[inline(always)]
-pub fn integrate_until<const N: usize, S: OdeSystem<N>>(
+pub fn integrate<const N: usize, S: OdeSystem<N>>(
     system: &S,
-    y0: SVector<f64, N>,
-    t_end: f64,
+    problem: &Problem<'_, SVector<f64, N>>,
     h: f64,
-    breakpoints: &[f64],
     stop: Stop<'_>,
     mut observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
 ) -> Result<(SVector<f64, N>, Stats), Error> {
+    let Problem {
+        t0: start,
+        y0,
+        t_end,
+        breakpoints,
+    } = *problem;
     // A grid point within a millionth of a step of t_end is t_end: that absorbs the rounding in L / V.
-    let ratio = t_end / h;
+    let ratio = (t_end - start) / h;
     let n_steps = if (ratio - ratio.round()).abs() < 1e-6 {
         ratio.round() as u64
     } else {
@@ -64,18 +56,19 @@ pub fn integrate_until<const N: usize, S: OdeSystem<N>>(
     let eps = 1e-9 * h;
     let mut stats = Stats::default();
     let mut y = y0;
-    let mut k1 = system.rhs(0.0, &y);
+    let mut k1 = system.rhs(start, &y);
     stats.rhs_evals += 1;
-    observe(0.0, &y, &k1);
+    observe(start, &y, &k1);
     for k in 0..n_steps {
-        let t0 = k as f64 * h;
+        // From t0 = 0 this is k h exactly, the thesis' grid.
+        let t0 = start + k as f64 * h;
         if k % STOP_EVERY == 0 && stop.requested() {
             return Err(Error::Stopped { t: t0 });
         }
         let t1 = if k + 1 == n_steps {
             t_end
         } else {
-            (k + 1) as f64 * h
+            start + (k + 1) as f64 * h
         };
         let mut t = t0;
         for b in interior(breakpoints, t0, t1, eps) {

@@ -1,6 +1,7 @@
 //! From a document to a typed value by serde, with serde's complaint turned into one that names the
 //! key, its position, and what would be valid.
 
+use halfcar_core::frequency::FrfInput;
 use halfcar_core::{Error as CoreError, Method, SeatOffset, TireContact};
 
 use crate::config::error::ConfigError;
@@ -93,6 +94,12 @@ pub(crate) fn deserialize_over<T: Typed>(
                 "{given} is invalid: it must be {}",
                 whole_number_range(field)
             )
+        } else if inner.contains("expected map with a single key") {
+            // A choice given as a mapping of several keys.
+            format!("expected one name of {}, not a mapping", choices(field))
+        } else if inner.ends_with("expected unit") {
+            // Settings given to a choice that takes none (`method: {rk4: 3}`).
+            format!("`{field}` takes no settings: give it as a plain name")
         } else if inner.contains("expected string or map") {
             // A choice given as something other than one of its names.
             let given = inner
@@ -105,7 +112,7 @@ pub(crate) fn deserialize_over<T: Typed>(
                 choices(field)
             )
         } else {
-            friendly_type_message(&inner)
+            friendly_type_message(&inner, field)
         };
         ConfigError::new(path, at.location, message)
     })
@@ -114,8 +121,11 @@ pub(crate) fn deserialize_over<T: Typed>(
 /// The range of a whole-number key, in the words its validation uses.
 fn whole_number_range(field: &str) -> &'static str {
     match field {
-        "count" | "max_steps" => "a whole number >= 1",
-        "seed" => "a whole number from 0 to 18446744073709551615",
+        "count" => "a whole number from 1 to 4294967295",
+        "max_steps" => "a whole number >= 1",
+        "points" => "a whole number from 1 to 100000",
+        // A configuration's whole numbers are read as signed 64-bit ones.
+        "seed" => "a whole number from 0 to 9223372036854775807",
         _ => "a whole number >= 0",
     }
 }
@@ -167,7 +177,7 @@ pub(crate) fn unknown_key(
     )
 }
 
-fn friendly_type_message(message: &str) -> String {
+fn friendly_type_message(message: &str, field: &str) -> String {
     let yaml_11 = ["\"yes\"", "\"no\"", "\"on\"", "\"off\"", "\"y\"", "\"n\""];
     if message.contains("expected a boolean")
         && yaml_11
@@ -176,37 +186,64 @@ fn friendly_type_message(message: &str) -> String {
     {
         return format!(
             "{}; halfcar reads YAML 1.2, where only true and false are booleans (yes, no, on and off are text)",
-            friendly_words(message)
+            friendly_words(message, field)
         );
     }
-    friendly_words(message)
+    friendly_words(message, field)
 }
 
-fn friendly_words(message: &str) -> String {
-    let message = match message
+/// serde's "invalid type: <given>, expected <wanted>" in a user's words: no type of Rust's.
+fn friendly_words(message: &str, field: &str) -> String {
+    let Some((given, expected)) = message
         .strip_prefix("invalid type: ")
-        .and_then(|rest| rest.split_once(", "))
-    {
-        Some((given, expected)) => format!("invalid type: {}, {expected}", kind_in_words(given)),
-        None => message.to_owned(),
+        .and_then(|rest| rest.split_once(", expected "))
+    else {
+        return message.to_owned();
     };
-    message
-        .replace("expected f64", "expected a number")
-        .replace("expected u32", "expected a whole number >= 0")
-        .replace("expected u64", "expected a whole number >= 0")
-        .replace("expected a boolean", "expected true or false")
-        .replace("expected path string", "expected a folder name (text)")
-        .replace("expected a string", "expected text")
-        .replace("invalid type: ", "wrong type: ")
+    format!(
+        "wrong type: {}, expected {}",
+        kind_in_words(given),
+        wanted_in_words(expected, field)
+    )
 }
 
-/// serde's name of a kind of YAML value, as a user calls it.
-fn kind_in_words(kind: &str) -> &str {
+/// What serde expected, as a user would say it.
+fn wanted_in_words(expected: &str, field: &str) -> String {
+    match expected {
+        "usize" | "u8" | "u16" | "u32" | "u64" => whole_number_range(field).to_owned(),
+        "i8" | "i16" | "i32" | "i64" | "isize" => "a whole number".to_owned(),
+        "f32" | "f64" => "a number".to_owned(),
+        "unit" => "nothing".to_owned(),
+        "a boolean" => "true or false".to_owned(),
+        "path string" => "a folder name (text)".to_owned(),
+        "a string" | "a borrowed string" => "text".to_owned(),
+        "map with a single key" => "a mapping with a single key, the choice's name".to_owned(),
+        "a sequence" => "a list".to_owned(),
+        other if other.starts_with("a map") => "a mapping".to_owned(),
+        other => other.to_owned(),
+    }
+}
+
+/// serde's name of a value it was given, as a user calls it.
+fn kind_in_words(kind: &str) -> String {
+    let quoted = |prefix: &str| kind.strip_prefix(prefix).map(|v| v.trim_matches('`'));
+    if let Some(v) = quoted("floating point ") {
+        return format!("the number {v}");
+    }
+    if let Some(v) = quoted("integer ") {
+        return format!("the whole number {v}");
+    }
+    if let Some(v) = quoted("boolean ") {
+        return v.to_owned();
+    }
+    if let Some(v) = kind.strip_prefix("string ") {
+        return format!("the text {v}");
+    }
     match kind {
-        "null" => "nothing (null)",
-        "map" => "a mapping",
-        "sequence" => "a list",
-        other => other,
+        "null" | "unit value" => "nothing (null)".to_owned(),
+        "map" => "a mapping".to_owned(),
+        "sequence" => "a list".to_owned(),
+        other => other.to_owned(),
     }
 }
 
@@ -223,6 +260,7 @@ fn choices(field: &str) -> String {
         "method" => names(&Method::ALL),
         "seat_offset" => names(&SeatOffset::ALL),
         "tire_contact" => names(&TireContact::ALL),
+        "input" => names(&FrfInput::ALL),
         _ => "its names".to_owned(),
     }
 }

@@ -425,6 +425,9 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     for key in SETTINGS_KEYS {
         document.take(key);
     }
+    // Each swept slot keeps only its first value: every case's build copies the document, which
+    // must not carry every value of every axis (50 000 speeds would make loading quadratic).
+    let document = substitute(&document, &axes, &vec![0; axes.len()]);
     let mut study = Study {
         source_name: String::new(),
         axes,

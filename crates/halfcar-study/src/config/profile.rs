@@ -5,7 +5,7 @@ use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
-use halfcar_core::profile_road::Stations;
+use halfcar_core::road::profile::Stations;
 
 use crate::crg::{self, Surface};
 use crate::fingerprint::Fnv1a;

@@ -145,10 +145,16 @@ pub(crate) fn parse(node: Option<&Node>, axes: &[Axis]) -> Result<Weights, Confi
                 "the weights are all zero: at least one value must count",
             ));
         }
-        // The exponent of the largest weight; subnormal ones count from where they stand.
-        let exponent = largest.log2().floor() as i32;
-        for w in &mut list {
-            *w = times_power_of_two(*w, -exponent);
+        if list.iter().all(|&w| w == largest) {
+            // Equal weights weigh nothing: the plain mean, to the last digit.
+            list.fill(1.0);
+        } else {
+            // Scaled by the exponent of the largest weight (subnormal ones count from where
+            // they stand): exact, so that every weighted mean is what the weights as given make.
+            let exponent = largest.log2().floor() as i32;
+            for w in &mut list {
+                *w = times_power_of_two(*w, -exponent);
+            }
         }
         weights.by_axis[a] = Some(list);
     }

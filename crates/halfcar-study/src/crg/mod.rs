@@ -18,14 +18,15 @@ pub mod surface;
 use std::io::Read;
 use std::path::Path;
 
-use halfcar_core::profile_road::Stations;
+use halfcar_core::road::profile::Stations;
 
 use crate::regular_file;
 
 pub use surface::Surface;
 
 /// The largest OpenCRG file read, bytes: 100 km of road every centimetre, 25 long sections wide,
-/// in single precision, with room to spare. Its grid takes at most twice as much memory.
+/// in single precision, with room to spare. Reading one holds the file, its numbers at 8 bytes
+/// each (twice the file for single-precision binary) and the grid of heights.
 pub const MAX_FILE_BYTES: u64 = 512 << 20;
 
 /// The surface in the OpenCRG file at `path` (named `shown` in messages).

@@ -11,6 +11,39 @@ use crate::crg::header::{parse_number, Format};
 /// The width of a line (text) or block (binary) of the data section.
 const BLOCK: usize = 80;
 
+/// The records of a data section, `channels` numbers each, in one run of memory (a vector per
+/// record would cost more than its numbers): `records[i][c]` is record `i`'s channel `c`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Records {
+    channels: usize,
+    values: Vec<f64>,
+}
+
+impl Records {
+    /// How many records there are.
+    pub fn len(&self) -> usize {
+        self.values.len() / self.channels
+    }
+
+    /// Whether there is none.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    /// Each record in turn.
+    pub fn iter(&self) -> std::slice::ChunksExact<'_, f64> {
+        self.values.chunks_exact(self.channels)
+    }
+}
+
+impl std::ops::Index<usize> for Records {
+    type Output = [f64];
+
+    fn index(&self, i: usize) -> &[f64] {
+        &self.values[i * self.channels..(i + 1) * self.channels]
+    }
+}
+
 /// The records of the data section `data` (each `channels` numbers, NaN where missing).
 /// `first_line` is the file's line number of the data's first line, so that text errors name it.
 pub fn decode(
@@ -19,17 +52,18 @@ pub fn decode(
     channels: usize,
     first_line: usize,
     shown: &str,
-) -> Result<Vec<Vec<f64>>, String> {
+) -> Result<Records, String> {
     if channels == 0 {
         return Err(format!(
             "{shown}: $KD_DEFINITION defines no data channel (`D:` lines)"
         ));
     }
-    let records = if format.text {
+    let values = if format.text {
         text_records(data, format, channels, first_line, shown)?
     } else {
         binary_records(data, format, channels, shown)?
     };
+    let records = Records { channels, values };
     if records.is_empty() {
         return Err(format!("{shown}: the data section holds no record"));
     }
@@ -42,12 +76,12 @@ fn text_records(
     channels: usize,
     first_line: usize,
     shown: &str,
-) -> Result<Vec<Vec<f64>>, String> {
+) -> Result<Vec<f64>, String> {
     let width = format.width();
     let per_line = BLOCK / width;
     let mut values: Vec<f64> = Vec::new();
-    let mut records: Vec<Vec<f64>> = Vec::new();
-    let mut current: Vec<f64> = Vec::with_capacity(channels);
+    // In the long format, the numbers of the record being read so far.
+    let mut current = 0;
     for (i, raw) in data.split(|&b| b == b'\n').enumerate() {
         let number = first_line + i;
         let line: String = raw.iter().map(|&b| b as char).collect();
@@ -63,25 +97,20 @@ fn text_records(
             .collect();
         if format.long {
             // A record takes as many lines as its channels need; this line holds the next ones.
-            let wanted = (channels - current.len()).min(per_line);
+            let wanted = (channels - current).min(per_line);
             if fields.len() < wanted || fields[..wanted].iter().any(|f| f.len() < width) {
                 return Err(format!(
                     "{shown}, line {number} (record {}): expected {wanted} numbers of {width} \
                      characters each ({}), found {} characters",
-                    records.len() + 1,
+                    values.len() / channels + 1,
                     format.code(),
                     line.len()
                 ));
             }
             for field in &fields[..wanted] {
-                current.push(field_value(field, number, shown)?);
+                values.push(field_value(field, number, shown)?);
             }
-            if current.len() == channels {
-                records.push(std::mem::replace(
-                    &mut current,
-                    Vec::with_capacity(channels),
-                ));
-            }
+            current = (current + wanted) % channels;
         } else {
             for field in &fields {
                 if field.len() == width || !field.trim().is_empty() {
@@ -91,37 +120,55 @@ fn text_records(
         }
     }
     if format.long {
-        if !current.is_empty() {
+        if current != 0 {
             return Err(format!(
-                "{shown}: the data ends in the middle of record {} ({} of its {channels} numbers)",
-                records.len() + 1,
-                current.len()
+                "{shown}: the data ends in the middle of record {} ({current} of its {channels} \
+                 numbers)",
+                values.len() / channels + 1,
             ));
         }
-        return Ok(records);
+        return Ok(values);
     }
     kernel_records(values, channels, per_line, shown)
 }
 
-/// A text field's number: NaN for a missing-value placeholder, 0 for `**unused**` (as the
-/// reference reader has it).
+/// The largest magnitude of any number in the data section, m: no road's coordinate or height
+/// reaches 100 000 km, and a bound keeps every sum of squares over the surface finite.
+pub const MAX_VALUE_M: f64 = 1e8;
+
+/// A text field's number: NaN for a missing-value placeholder (a field that starts with `*`),
+/// 0 for `**unused**` (as the reference reader has it); any other text is an error.
 fn field_value(field: &str, line: usize, shown: &str) -> Result<f64, String> {
     let trimmed = field.trim();
     if trimmed.is_empty() {
         return Ok(f64::NAN);
     }
-    if !trimmed
-        .chars()
-        .all(|c| c.is_ascii_digit() || "+-.eEdD".contains(c))
-    {
+    if trimmed.starts_with('*') {
         return Ok(if trimmed == "**unused**" {
             0.0
         } else {
             f64::NAN
         });
     }
-    parse_number(trimmed)
-        .ok_or_else(|| format!("{shown}, line {line}: `{trimmed}` is not a number"))
+    let value = parse_number(trimmed).ok_or_else(|| {
+        format!(
+            "{shown}, line {line}: `{trimmed}` is not a finite number; write a missing value as \
+             `*missing*`"
+        )
+    })?;
+    within_bound(value).map_err(|e| format!("{shown}, line {line}: {e}"))
+}
+
+/// `value` if it is missing (NaN) or within ±[`MAX_VALUE_M`]; otherwise why not.
+fn within_bound(value: f64) -> Result<f64, String> {
+    if value.is_nan() || value.abs() <= MAX_VALUE_M {
+        Ok(value)
+    } else {
+        Err(format!(
+            "the number {value:e} is beyond ±{MAX_VALUE_M:e} m, larger than any road's coordinate \
+             or height"
+        ))
+    }
 }
 
 fn binary_records(
@@ -129,13 +176,24 @@ fn binary_records(
     format: Format,
     channels: usize,
     shown: &str,
-) -> Result<Vec<Vec<f64>>, String> {
+) -> Result<Vec<f64>, String> {
     let size = format.width();
     let read = |bytes: &[u8]| -> f64 {
         if format.double {
             f64::from_be_bytes(bytes.try_into().unwrap_or([0xff; 8]))
         } else {
             f64::from(f32::from_be_bytes(bytes.try_into().unwrap_or([0xff; 4])))
+        }
+    };
+    // Binary NaN is a missing value; anything else must be a number within bounds.
+    let beyond = |values: &[f64]| -> Result<(), String> {
+        match values.iter().position(|v| within_bound(*v).is_err()) {
+            Some(k) => Err(format!(
+                "{shown}: number {} of the data section: {}",
+                k + 1,
+                within_bound(values[k]).unwrap_err()
+            )),
+            None => Ok(()),
         }
     };
     if format.long {
@@ -151,10 +209,13 @@ fn binary_records(
                 data.len() / record_bytes + 1
             ));
         }
-        return Ok(data
-            .chunks(record_bytes)
-            .map(|r| r[..channels * size].chunks(size).map(read).collect())
-            .collect());
+        let mut values = Vec::with_capacity(data.len() / record_bytes * channels);
+        for (i, record) in data.chunks(record_bytes).enumerate() {
+            let start = values.len();
+            values.extend(record[..channels * size].chunks(size).map(read));
+            beyond(&values[start..]).map_err(|e| format!("{e} (record {})", i + 1))?;
+        }
+        return Ok(values);
     }
     if !data.len().is_multiple_of(size) {
         return Err(format!(
@@ -164,6 +225,7 @@ fn binary_records(
         ));
     }
     let values: Vec<f64> = data.chunks(size).map(read).collect();
+    beyond(&values)?;
     kernel_records(values, channels, BLOCK / size, shown)
 }
 
@@ -174,7 +236,7 @@ fn kernel_records(
     channels: usize,
     per_block: usize,
     shown: &str,
-) -> Result<Vec<Vec<f64>>, String> {
+) -> Result<Vec<f64>, String> {
     let mut padding = 0;
     while padding < per_block && values.last().is_some_and(|v| v.is_nan()) {
         values.pop();
@@ -190,7 +252,7 @@ fn kernel_records(
             whole / channels
         ));
     }
-    Ok(values.chunks(channels).map(<[f64]>::to_vec).collect())
+    Ok(values)
 }
 
 #[cfg(test)]
@@ -264,7 +326,7 @@ mod tests {
         }
         let r = decode(&bytes, long, 11, 1, "l.crg").unwrap();
         assert_eq!(
-            r,
+            r.iter().map(<[f64]>::to_vec).collect::<Vec<_>>(),
             vec![
                 (0..11).map(f64::from).collect::<Vec<_>>(),
                 (100..111).map(f64::from).collect()
@@ -272,5 +334,39 @@ mod tests {
         );
         let e = decode(&bytes[..200], long, 11, 1, "l.crg").unwrap_err();
         assert!(e.contains("record 2 is cut short"), "{e}");
+    }
+
+    #[test]
+    fn text_that_is_not_a_placeholder_and_numbers_beyond_any_road_are_refused() {
+        let two = |a: &str, b: &str| format!("{a:>10}{b:>10}\n");
+        for bad in ["hello", "inf", "nan", "1.0e309"] {
+            let e = decode(two("1.0", bad).as_bytes(), LRFI, 2, 7, "r.crg").unwrap_err();
+            assert!(
+                e.contains(&format!("line 7: `{bad}` is not a finite number")),
+                "{bad}: {e}"
+            );
+        }
+        let e = decode(two("1.0", "1.0e308").as_bytes(), LRFI, 2, 7, "r.crg").unwrap_err();
+        assert!(
+            e.contains("line 7: the number 1e308 is beyond ±1e8 m"),
+            "{e}"
+        );
+        let r = decode(two("-1.0e8", "*fill*").as_bytes(), LRFI, 2, 7, "r.crg").unwrap();
+        assert_eq!(r[0][0], -1e8);
+        assert!(r[0][1].is_nan());
+        let kernel = Format {
+            long: false,
+            double: true,
+            text: false,
+        };
+        let mut bytes = Vec::new();
+        for x in [0.0, 1.0, f64::INFINITY, 3.0] {
+            bytes.extend(x.to_be_bytes());
+        }
+        let e = decode(&bytes, kernel, 2, 1, "k.crg").unwrap_err();
+        assert!(
+            e.contains("number 3 of the data section: the number inf is beyond"),
+            "{e}"
+        );
     }
 }

@@ -6,7 +6,7 @@
 use std::collections::BTreeMap;
 
 use crate::crg::header::{self, Channel, Format, Header, Valued};
-use crate::crg::records;
+use crate::crg::records::{self, Records};
 
 /// OpenCRG's default station spacing when `REFERENCE_LINE_INCREMENT` is not given, m.
 const DEFAULT_INCREMENT_M: f64 = 0.01;
@@ -283,7 +283,7 @@ fn long_sections(header: &Header, shown: &str) -> Result<(Vec<f64>, Vec<usize>),
 /// increment, where the stations are equally spaced by construction.
 fn stations(
     header: &Header,
-    records: &[Vec<f64>],
+    records: &Records,
     shown: &str,
 ) -> Result<(Vec<f64>, Option<f64>), String> {
     let column = |wanted: Channel| header.channels.iter().position(|(c, _)| *c == wanted);
@@ -370,7 +370,7 @@ fn stations(
 /// interval ending at its station, so the first record's is unused).
 #[allow(clippy::too_many_arguments)]
 fn per_station(
-    records: &[Vec<f64>],
+    records: &Records,
     column: Option<usize>,
     name: &str,
     start: f64,

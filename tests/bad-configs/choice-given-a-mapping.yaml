@@ -1,0 +1,1 @@
+frf: {input: {front: 1, rear: 2}}

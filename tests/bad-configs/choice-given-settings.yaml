@@ -1,0 +1,1 @@
+solver: {method: {rk4: 3}}

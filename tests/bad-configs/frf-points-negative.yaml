@@ -1,0 +1,2 @@
+frf:
+  points: -1

@@ -1,0 +1,2 @@
+speed_kmh: 30
+null: 3

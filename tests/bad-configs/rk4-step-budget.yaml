@@ -1,1 +1,0 @@
-solver: {method: rk4, step_s: 1.0e-300}
