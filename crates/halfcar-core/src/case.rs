@@ -205,7 +205,7 @@ impl Case {
         Ok(())
     }
 
-    /// RK4's steps are known before it runs: a ride of more than [`MAX_RK4_STEPS`] (hours of
+    /// RK4's steps are known before it runs: a ride of more than `MAX_RK4_STEPS` (hours of
     /// work) is a mistaken step, refused where steps are to be taken — not on loading, since a
     /// road described or a model linearised takes none. `max_steps` is the adaptive methods'
     /// budget, which an ordinary long road at the thesis' 0.1 ms (a 20 km road at 60 km/h: 12

@@ -10,7 +10,7 @@ use halfcar_study::Study;
 
 /// The field names of a value's `Debug` form, `name: ` before each value.
 fn debug_fields(text: &str) -> Vec<String> {
-    text.split(|c| c == '{' || c == ',')
+    text.split(['{', ','])
         .filter_map(|part| {
             let (name, _) = part.split_once(':')?;
             let name = name.trim();

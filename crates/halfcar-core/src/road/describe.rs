@@ -2,7 +2,7 @@
 //! Roughness Index and ISO 8608 class (from the displacement PSD fitted at `n0 = 0.1 cycles/m`).
 //!
 //! Every road kind is described the same way: its height `u(x)` sampled every
-//! [`sample_spacing_m`] metres from the start to the end, exactly as the front tyre meets it.
+//! [`FINEST_SPACING_M`] metres from the start to the end, exactly as the front tyre meets it.
 
 use std::f64::consts::PI;
 
