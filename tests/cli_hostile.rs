@@ -286,6 +286,30 @@ fn a_pipe_named_as_a_road_profile_is_refused_at_once() {
 }
 
 #[test]
+fn a_step_too_coarse_for_some_speeds_fails_those_cases_alone() {
+    let tmp = tempfile::tempdir().unwrap();
+    // Ten steps of 0.1 ms per 1 cm wavelength hold up to 36 km/h.
+    let config = write_config(
+        tmp.path(),
+        "coarse.yaml",
+        "road: {kind: sine, wavelength_m: 0.01, length_m: 2}\nspeed_kmh: [30, 120]\n",
+    );
+    halfcar()
+        .args(["road", "--config"])
+        .arg(&config)
+        .assert()
+        .code(0);
+    let out = tmp.path().join("run");
+    run_quiet(&config, &out).code(3);
+    let rows = read_csv(&out.join("results.csv"));
+    let status = rows[0].iter().position(|c| c == "status").unwrap();
+    let statuses: Vec<&str> = rows[1..].iter().map(|r| &r[status]).collect();
+    assert_eq!(statuses, ["ok", "invalid"], "{rows:?}");
+    let run = fs::read_to_string(out.join("run.json")).unwrap();
+    assert!(run.contains("too coarse for this road"), "{run}");
+}
+
+#[test]
 fn a_step_too_fine_to_ride_fails_its_case_when_ridden_and_nothing_that_takes_no_step() {
     let tmp = tempfile::tempdir().unwrap();
     let config = write_config(

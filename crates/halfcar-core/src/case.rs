@@ -183,18 +183,6 @@ impl Case {
                 valid: SPECTRAL_NEEDS_A_SPECTRUM,
             });
         }
-        if self.solver.method == Method::Rk4 {
-            // Ten steps per passing feature: fewer cannot follow the input, let alone its effect.
-            let feature_s = self.road.shortest_feature_m() / self.speed_m_s();
-            let limit_s = feature_s / 10.0;
-            if self.solver.step_s > limit_s {
-                return Err(Error::StepTooCoarse {
-                    step_s: self.solver.step_s,
-                    feature_s,
-                    limit_s,
-                });
-            }
-        }
         if self.solver.max_steps == 0 {
             return Err(Error::InvalidParameter {
                 path: "solver.max_steps".into(),
@@ -205,14 +193,24 @@ impl Case {
         Ok(())
     }
 
-    /// RK4's steps are known before it runs: a ride of more than `MAX_RK4_STEPS` (hours of
-    /// work) is a mistaken step, refused where steps are to be taken — not on loading, since a
-    /// road described or a model linearised takes none. `max_steps` is the adaptive methods'
-    /// budget, which an ordinary long road at the thesis' 0.1 ms (a 20 km road at 60 km/h: 12
-    /// million steps) must not meet.
-    pub fn check_step_budget(&self) -> Result<(), Error> {
+    /// The RK4 step against the ride, checked where steps are to be taken — not on loading,
+    /// since a road described or a model linearised takes none: at least ten steps per passing
+    /// feature of the road (fewer cannot follow the input, let alone its effect), and at most
+    /// `MAX_RK4_STEPS` over the ride (RK4's steps are known before it runs; more is hours of
+    /// work, a mistaken step). `max_steps` is the adaptive methods' budget, which an ordinary
+    /// long road at the thesis' 0.1 ms (a 20 km road at 60 km/h: 12 million steps) must not meet.
+    pub fn check_rk4_step(&self) -> Result<(), Error> {
         if self.solver.method != Method::Rk4 {
             return Ok(());
+        }
+        let feature_s = self.road.shortest_feature_m() / self.speed_m_s();
+        let limit_s = feature_s / 10.0;
+        if self.solver.step_s > limit_s {
+            return Err(Error::StepTooCoarse {
+                step_s: self.solver.step_s,
+                feature_s,
+                limit_s,
+            });
         }
         let duration_s = self.road.length_m() / self.speed_m_s();
         let steps = duration_s / self.solver.step_s;

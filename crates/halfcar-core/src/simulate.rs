@@ -178,7 +178,7 @@ pub fn simulate_until(
         // No time history: nothing to observe.
         return spectral_outcome(case);
     }
-    case.check_step_budget()?;
+    case.check_rk4_step()?;
     let car = case.model();
     let signal = case.road_signal();
     let road = RecentRoad::new(&signal);

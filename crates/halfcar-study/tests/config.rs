@@ -119,19 +119,24 @@ fn a_softening_spring_is_rejected_unless_allowed() {
 }
 
 #[test]
-fn an_rk4_step_too_coarse_for_the_road_is_rejected_with_the_limit() {
-    let err = Study::from_yaml(
+fn an_rk4_step_too_coarse_for_the_road_loads_and_is_refused_with_the_limit_where_it_rides() {
+    // Describing the road or linearising the model takes no step: the configuration loads.
+    let study = Study::from_yaml(
         "road: {kind: sine, wavelength_m: 0.01}\nspeed_kmh: 120\n",
         "c.yaml",
     )
-    .unwrap_err();
-    assert_eq!(err.path, "solver.step_s");
-    assert!(err.message.contains("step_s <= 3.0000e-5"), "{err}");
-    assert!(Study::from_yaml(
+    .unwrap();
+    let err = study.case(0).check_rk4_step().unwrap_err();
+    assert_eq!(err.path(), Some("solver.step_s"));
+    assert!(err.to_string().contains("step_s <= 3.0000e-5"), "{err}");
+    let err = halfcar_core::simulate(&study.case(0)).unwrap_err();
+    assert!(err.to_string().contains("too coarse"), "{err}");
+    let adaptive = Study::from_yaml(
         "road: {kind: sine, wavelength_m: 0.01}\nspeed_kmh: 120\nsolver: {method: dopri5}\n",
-        "c.yaml"
+        "c.yaml",
     )
-    .is_ok());
+    .unwrap();
+    assert!(adaptive.case(0).check_rk4_step().is_ok());
 }
 
 #[test]

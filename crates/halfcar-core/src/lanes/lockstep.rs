@@ -112,10 +112,10 @@ pub fn simulate_lockstep(cases: &[Case]) -> Vec<Result<Outcome, Error>> {
 /// As [`simulate_lockstep`], every lane ending with [`Error::Stopped`] soon after `stop` is
 /// requested.
 pub fn simulate_lockstep_until(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcome, Error>> {
-    // A case beyond the step budget fails alone, with its own error.
+    // A case whose RK4 step does not suit its ride fails alone, with its own error.
     let together = cases
         .iter()
-        .all(|c| can_run_together(&cases[0], c) && c.check_step_budget().is_ok());
+        .all(|c| can_run_together(&cases[0], c) && c.check_rk4_step().is_ok());
     if !together {
         return one_by_one(cases, stop);
     }
