@@ -39,7 +39,7 @@ def test_a_million_threads_is_refused_at_once():
 def test_the_package_exports_only_its_own_names():
     public = {name for name in dir(halfcar) if not name.startswith("_")}
     assert "Any" not in public
-    assert set(halfcar.__all__) <= public
+    assert set(halfcar.__all__) - {"__version__"} <= public
 
 
 ONE_HUMP = {"speed_kmh": 30, "road": {"length_m": 5, "obstacle_length_m": 5, "count": 1}}

@@ -56,11 +56,11 @@ impl From<Error> for PyErr {
                     None => (None, None),
                 };
                 let path = (!e.path.is_empty()).then(|| e.path.clone());
-                raise(py, "ConfigError", (e.to_string(), path, line, column))
+                raise(py, Raised::Config, (e.to_string(), path, line, column))
             }
-            Error::Unsuitable(message) => raise(py, "ConfigError", (message,)),
+            Error::Unsuitable(message) => raise(py, Raised::Config, (message,)),
             Error::Simulation(e) => {
-                raise(py, "SimulationError", (e.to_string(), e.status().as_str()))
+                raise(py, Raised::Simulation, (e.to_string(), e.status().as_str()))
             }
             Error::Argument(message) => pyo3::exceptions::PyValueError::new_err(message),
             // The system refused threads: out of resources, as far as Python can tell.
@@ -73,14 +73,33 @@ impl From<Error> for PyErr {
     }
 }
 
-/// An instance of the package's exception `name`, made with `args`.
-fn raise<'py, A>(py: Python<'py>, name: &str, args: A) -> PyErr
+/// The package's own exceptions that the native module raises (`halfcar/_errors.py`).
+#[derive(Clone, Copy, Debug)]
+enum Raised {
+    /// `ConfigError`: a configuration that cannot run.
+    Config,
+    /// `SimulationError`: a single case that failed numerically.
+    Simulation,
+}
+
+impl Raised {
+    /// The exception's class name in `halfcar._errors`.
+    fn class_name(self) -> &'static str {
+        match self {
+            Raised::Config => "ConfigError",
+            Raised::Simulation => "SimulationError",
+        }
+    }
+}
+
+/// An instance of the package's exception `which`, made with `args`.
+fn raise<'py, A>(py: Python<'py>, which: Raised, args: A) -> PyErr
 where
     A: pyo3::call::PyCallArgs<'py>,
 {
     let made = py
         .import("halfcar._errors")
-        .and_then(|m| m.getattr(name))
+        .and_then(|m| m.getattr(which.class_name()))
         .and_then(|class| class.call1(args));
     match made {
         Ok(instance) => PyErr::from_value(instance),

@@ -4,7 +4,7 @@
 use halfcar_core::model::dof;
 use halfcar_core::simulate::simulate_until;
 use halfcar_core::sweep::Control;
-use halfcar_study::config::{history_rows_bound, MAX_HISTORY_ROWS};
+use halfcar_study::config::{thinned_rows_bound, MAX_HISTORY_ROWS};
 use halfcar_study::equilibrium::EquilibriumReport;
 use halfcar_study::summary::Summary;
 use halfcar_study::sweep::{sweep, watched, Finished, Watch};
@@ -220,10 +220,12 @@ impl Study {
                 self.inner.source_name
             )));
         }
+        // A step that cannot ride fails as the ride would, before its history is sized.
+        case.check_rk4_step()?;
         // Straight into the flat buffers numpy will own: no per-row allocation, no second copy.
-        // The bound holds for every run (RK4's grid, Dormand–Prince's step budget), so a history
-        // that passes it cannot outgrow it.
-        let bound = history_rows_bound(case);
+        // The bound holds for every run (RK4's grid, the adaptive step budget, the thinning of
+        // `output.history_every_s`), so a history that passes it cannot outgrow it.
+        let bound = thinned_rows_bound(case, self.inner.output.history_every_s);
         if bound > MAX_HISTORY_ROWS as f64 {
             return Err(Error::Unsuitable(format!(
                 "{}: `simulate` would keep a history of more than {MAX_HISTORY_ROWS} rows; shorten the road (`road.length_m`), coarsen `solver.step_s` (RK4) or lower `solver.max_steps` (the adaptive methods)",

@@ -45,7 +45,10 @@ pub fn read(path: &Path, shown: &str) -> Result<Surface, String> {
             MAX_FILE_BYTES >> 20
         ));
     }
-    Surface::parse(&bytes, shown)
+    // The bytes go before the grid is built: at the limit they are half a gigabyte.
+    let (header, records) = Surface::decode(&bytes, shown)?;
+    drop(bytes);
+    Surface::build(header, records, shown)
 }
 
 /// The stations of the cut of `surface` at lateral offset `v_m`, relative to the first.

@@ -43,15 +43,26 @@ pub struct Surface {
     format: String,
 }
 
+/// The data format of a file whose `$KD_DEFINITION` declares none (`#:`): kernel, single
+/// precision, binary (KRBI).
+const UNDECLARED_FORMAT: Format = Format {
+    long: false,
+    double: false,
+    text: false,
+};
+
 impl Surface {
     /// The surface in the file `shown`, from its bytes.
     pub fn parse(bytes: &[u8], shown: &str) -> Result<Surface, String> {
+        let (header, records) = Surface::decode(bytes, shown)?;
+        Surface::build(header, records, shown)
+    }
+
+    /// The header and the records of the file `shown`: all that is needed of its bytes, which
+    /// the caller may drop before the surface is built.
+    pub(crate) fn decode(bytes: &[u8], shown: &str) -> Result<(Header, Records), String> {
         let header = header::parse(bytes, shown)?;
-        let format = header.format.unwrap_or(Format {
-            long: false,
-            double: false,
-            text: false,
-        });
+        let format = header.format.unwrap_or(UNDECLARED_FORMAT);
         let records = records::decode(
             &bytes[header.data_start..],
             format,
@@ -59,6 +70,12 @@ impl Surface {
             header.lines + 1,
             shown,
         )?;
+        Ok((header, records))
+    }
+
+    /// The surface of a decoded file.
+    pub(crate) fn build(header: Header, records: Records, shown: &str) -> Result<Surface, String> {
+        let format = header.format.unwrap_or(UNDECLARED_FORMAT);
         let at = |v: &Valued, message: String| format!("{shown}, line {}: {message}", v.line);
         let road = |key: &str| header.road.get(key).copied();
         let modifier = |key: &str| header.mods.as_ref().and_then(|m| m.get(key)).copied();
