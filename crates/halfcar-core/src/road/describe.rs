@@ -66,7 +66,9 @@ pub fn describe(road: &Road) -> RoadDescription {
     let dx = FINEST_SPACING_M;
     let signal = RoadSignal::new(road, 1.0, 0.0);
     let count = sample_count(length_m, dx);
-    let (mut sum_of_squares, mut iri_sum, mut iri_length) = (0.0, 0.0, 0.0);
+    let mut sum_of_squares = 0.0;
+    // Each window's IRI and the intervals it spans.
+    let mut iris: Vec<(f64, f64)> = Vec::new();
     let mut first = None;
     let mut start = 0;
     while start < count {
@@ -75,18 +77,21 @@ pub fn describe(road: &Road) -> RoadDescription {
         sum_of_squares += window.iter().map(|h| h * h).sum::<f64>();
         let intervals = (window.len() - 1) as f64;
         if intervals > 0.0 {
-            iri_sum += iri_m_km(&window, dx) * intervals;
-            iri_length += intervals;
+            iris.push((iri_m_km(&window, dx), intervals));
         }
         first.get_or_insert(window);
         start = end;
     }
     let heights = first.unwrap_or_default();
     let mean_square = sum_of_squares / count as f64;
-    let iri = if iri_length > 0.0 {
-        iri_sum / iri_length
-    } else {
-        iri_m_km(&heights, dx)
+    let iri = match iris.as_slice() {
+        [] => iri_m_km(&heights, dx),
+        // One window's IRI as it is, not weighted by its own length (which would round it).
+        [(iri, _)] => *iri,
+        many => {
+            let length: f64 = many.iter().map(|(_, n)| n).sum();
+            many.iter().map(|(iri, n)| iri * n).sum::<f64>() / length
+        }
     };
     // A generated road is fitted over the band it was generated in (within ISO 8608's).
     let band = match road {

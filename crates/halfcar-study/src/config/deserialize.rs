@@ -170,8 +170,20 @@ pub(crate) fn unknown_key(
     } else {
         format!("valid keys here: {}", valid.join(", "))
     };
+    // A control character in a key (a NUL, a tab) is shown as its escape, not printed raw.
+    let field: String = field
+        .chars()
+        .map(|c| match c {
+            '\0' => "\\0".to_owned(),
+            '\t' => "\\t".to_owned(),
+            '\n' => "\\n".to_owned(),
+            '\r' => "\\r".to_owned(),
+            c if c.is_control() => format!("\\x{:02X}", u32::from(c)),
+            c => c.to_string(),
+        })
+        .collect();
     ConfigError::new(
-        join(parent, field),
+        join(parent, &field),
         location,
         format!("unknown key `{field}`{hint}; {valid}"),
     )
