@@ -4,6 +4,7 @@
 
 use halfcar_core::sweep::{run_controlled, Control};
 use halfcar_core::Case;
+use halfcar_study::config::node::Value;
 use halfcar_study::objective::{column_indices, row_values};
 use halfcar_study::Study;
 
@@ -71,14 +72,21 @@ pub fn evaluate(
     let mut cases: Vec<Case> = Vec::new();
     let mut slots: Vec<Result<usize, String>> = Vec::with_capacity(designs.len() * per_design);
     for design in designs {
-        let values: Vec<(&[String], f64)> = settings
+        let values: Vec<(&[String], Value)> = settings
             .variables
             .iter()
             .zip(design)
-            .map(|(v, &x)| (v.path.as_slice(), x))
+            .map(|(v, &x)| {
+                let value = if v.whole {
+                    Value::Int(x as i64)
+                } else {
+                    Value::Float(x)
+                };
+                (v.path.as_slice(), value)
+            })
             .collect();
         for flat in 0..per_design {
-            match study.case_with(flat, &values) {
+            match study.case_with_values(flat, &values) {
                 Ok(case) => {
                     slots.push(Ok(cases.len()));
                     cases.push(case);

@@ -8,16 +8,21 @@
 //! several (NSGA-II); [`evaluate`](evaluate::evaluate) gives the objectives of designs chosen
 //! elsewhere. Every design's duty cycle runs as one batch of halfcar's parallel sweep, and every
 //! evaluated design is remembered, so that a resumed search replays the evaluations it already
-//! has and continues exactly as an uninterrupted one.
+//! has and continues exactly as an uninterrupted one. [`sensitivity`] estimates which parameters
+//! decide the outputs (Sobol' indices, Morris screening) and how far they spread (Monte Carlo),
+//! each sample ridden by the same machinery.
 
 pub mod evaluate;
 pub mod memo;
 pub mod pareto;
+mod reading;
 pub mod search;
+pub mod sensitivity;
 pub mod settings;
 pub mod table;
 
 pub use evaluate::{evaluate, Evaluated};
 pub use memo::Memo;
 pub use search::{optimize, optimize_with, ExternalEvaluator, Optimized};
+pub use sensitivity::SensitivitySettings;
 pub use settings::{checked, Aggregate, Bound, Constraint, DesignSettings, SearchMethod, Variable};

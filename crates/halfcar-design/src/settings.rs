@@ -5,6 +5,8 @@ use halfcar_study::config::node::{Node, Value};
 use halfcar_study::objective::refusal;
 use halfcar_study::{ConfigError, Study};
 
+use crate::reading::{describe, number, whole};
+
 /// Population of NSGA-II when `design.population` is not given (even, as the algorithm pairs).
 pub const DEFAULT_POPULATION: usize = 40;
 /// Generations of NSGA-II when `design.generations` is not given.
@@ -44,6 +46,9 @@ pub struct Variable {
     pub min: f64,
     /// Its greatest value.
     pub max: f64,
+    /// Whether it takes whole numbers (a road's seed, as a sensitivity factor), set in a case as
+    /// such; a design search's variables vary continuously.
+    pub whole: bool,
 }
 
 impl Variable {
@@ -128,11 +133,14 @@ pub struct DesignSettings {
     pub method: Option<SearchMethod>,
 }
 
-/// `study`, once its `design:` group (if it has one) is found valid: every command and every
+/// `study`, once its `design:` and `sensitivity:` groups (if it has them) are found valid: every command and every
 /// Python call checks it, so that a mistake there is not found only by `halfcar optimize`.
 pub fn checked(study: Study) -> Result<Study, ConfigError> {
     if study.design().is_some() {
         DesignSettings::of(&study)?;
+    }
+    if study.sensitivity().is_some() {
+        crate::sensitivity::SensitivitySettings::of(&study)?;
     }
     Ok(study)
 }
@@ -200,8 +208,14 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
         },
     };
     let constraints = constraints(node.get("constraints"), study)?;
-    let seed = count(node, "seed", 1, (0, u32::MAX as usize))? as u64;
-    let population = count(node, "population", DEFAULT_POPULATION, (4, MAX_POPULATION))?;
+    let seed = whole(node, "design", "seed", 1, (0, u32::MAX as usize))? as u64;
+    let population = whole(
+        node,
+        "design",
+        "population",
+        DEFAULT_POPULATION,
+        (4, MAX_POPULATION),
+    )?;
     if population % 2 == 1 {
         return Err(ConfigError::new(
             "design.population",
@@ -213,9 +227,27 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
             ),
         ));
     }
-    let generations = count(node, "generations", DEFAULT_GENERATIONS, (1, MAX_DESIGNS))?;
-    let scan_points = count(node, "scan_points", DEFAULT_SCAN_POINTS, (3, MAX_DESIGNS))?;
-    let iterations = count(node, "iterations", DEFAULT_ITERATIONS, (1, MAX_DESIGNS))?;
+    let generations = whole(
+        node,
+        "design",
+        "generations",
+        DEFAULT_GENERATIONS,
+        (1, MAX_DESIGNS),
+    )?;
+    let scan_points = whole(
+        node,
+        "design",
+        "scan_points",
+        DEFAULT_SCAN_POINTS,
+        (3, MAX_DESIGNS),
+    )?;
+    let iterations = whole(
+        node,
+        "design",
+        "iterations",
+        DEFAULT_ITERATIONS,
+        (1, MAX_DESIGNS),
+    )?;
     let method = match node.get("method") {
         None => None,
         Some(n) => {
@@ -298,57 +330,6 @@ impl SearchMethod {
             SearchMethod::Brent => objectives == 1 && variables == 1,
             SearchMethod::NelderMead => objectives == 1,
             SearchMethod::Nsga2 => true,
-        }
-    }
-}
-
-fn describe(node: &Node) -> String {
-    match &node.value {
-        Value::Str(s) => format!("`{s}`"),
-        _ => node.kind().to_string(),
-    }
-}
-
-fn number(node: &Node) -> Option<f64> {
-    match node.value {
-        Value::Int(i) => Some(i as f64),
-        Value::Float(f) => Some(f),
-        _ => None,
-    }
-}
-
-/// The whole number `design.<key>`, `default` when absent, within `least ..= most`.
-fn count(
-    design: &Node,
-    key: &str,
-    default: usize,
-    (least, most): (usize, usize),
-) -> Result<usize, ConfigError> {
-    let Some(node) = design.get(key) else {
-        return Ok(default);
-    };
-    match node.value {
-        Value::Int(i) if i >= least as i64 && i as u64 <= most as u64 => Ok(i as usize),
-        _ => Err(ConfigError::new(
-            format!("design.{key}"),
-            node.location,
-            format!(
-                "`{key}` is a whole number from {least} to {most}, not {}",
-                node.label_or_kind()
-            ),
-        )),
-    }
-}
-
-trait LabelOrKind {
-    fn label_or_kind(&self) -> String;
-}
-
-impl LabelOrKind for Node {
-    fn label_or_kind(&self) -> String {
-        match self.value {
-            Value::Int(_) | Value::Float(_) => self.label(),
-            _ => self.kind().to_string(),
         }
     }
 }
@@ -458,6 +439,7 @@ fn variables(
             path,
             min,
             max,
+            whole: false,
         });
     }
     Ok(out)

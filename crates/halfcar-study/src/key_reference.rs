@@ -152,7 +152,7 @@ fn default_roads() -> [Road; 5] {
 }
 
 /// The keys of the groups that shape a study rather than a case — `weights`, `zip` and the
-/// `design:` search (read by halfcar-design, whose tests hold this list to its own) — with their
+/// `design:` search and the `sensitivity:` study (read by halfcar-design, whose tests hold this list to its own) — with their
 /// defaults as JSON (empty: no default). `<key>` and `<column>` stand for a configuration key or
 /// a `results.csv` column.
 pub const STUDY_KEYS: &[(&str, &str, Words)] = &[
@@ -170,6 +170,24 @@ pub const STUDY_KEYS: &[(&str, &str, Words)] = &[
     ("design.generations", "25", words("", "1 … 100000, with population × (generations + 1) ≤ 100000", "NSGA-II's generations")),
     ("design.scan_points", "17", words("", "3 … 100000", "evenly spaced designs a one-variable search scans before Brent's method refines the best")),
     ("design.iterations", "150", words("", "1 … 100000", "Nelder–Mead's iterations")),
+    ("sensitivity.method", "\"sobol\"", words("", "`sobol`, `morris`, `monte_carlo`", "what `halfcar sensitivity` estimates: Sobol indices (Saltelli's sampling), Morris screening, or the outputs' spread")),
+    ("sensitivity.factors.<key>.min", "", words("the key's", "a number below `max`, valid for the key", "least value of the factor `<key>` (uniform between `min` and `max`; Morris needs these bounds)")),
+    ("sensitivity.factors.<key>.max", "", words("the key's", "a number above `min`, valid for the key", "greatest value of the factor `<key>`")),
+    ("sensitivity.factors.<key>.distribution", "\"uniform\"", words("", "`uniform` (`min`, `max`), `normal` (`mean`, `sd`), `lognormal` (`mu`, `sigma`)", "how the factor `<key>` varies (Sobol and Monte Carlo)")),
+    ("sensitivity.factors.<key>.mean", "", words("the key's", "a number", "mean of a `normal` factor")),
+    ("sensitivity.factors.<key>.sd", "", words("the key's", "a number > 0", "standard deviation of a `normal` factor")),
+    ("sensitivity.factors.<key>.mu", "", words("", "a number", "mean of the logarithm of a `lognormal` factor (its median is e^mu)")),
+    ("sensitivity.factors.<key>.sigma", "", words("", "a number > 0", "standard deviation of the logarithm of a `lognormal` factor")),
+    ("sensitivity.factors.road.seed.realisations", "", words("", "2 … 100000", "the ISO 8608 road's seed as a factor: realisations 0 … n−1, equally likely")),
+    ("sensitivity.samples", "1024", words("", "1 … 1000000; a power of 2 for Sobol", "base samples N: Sobol rides N·(D+2) designs (N·(2D+2) with `second_order`), Monte Carlo N")),
+    ("sensitivity.second_order", "false", words("", "true or false", "also estimate the second-order Sobol indices (`sensitivity_s2.csv`)")),
+    ("sensitivity.levels", "4", words("", "even, 2 … 100", "levels of the Morris grid")),
+    ("sensitivity.trajectories", "20", words("", "2 … 100000", "Morris trajectories: (D+1) designs each")),
+    ("sensitivity.seed", "1", words("", "0 … 4294967295", "seed of the scrambled Sobol' points, the Morris trajectories and the bootstrap")),
+    ("sensitivity.bootstrap", "100", words("", "0 … 100000", "bootstrap resamples of the confidence intervals (0: none)")),
+    ("sensitivity.confidence", "0.95", words("", "above 0, below 1", "level of the confidence intervals")),
+    ("sensitivity.outputs", "", words("", "a list of ride columns of `results.csv`", "the outputs whose sensitivity is estimated")),
+    ("sensitivity.aggregate", "\"mean\"", words("", "`mean`, `max`", "how a sample's cases (the sweep's duty cycle) are combined, as `design.aggregate`")),
 ];
 
 /// Keys that a road kind reads but leaves out of its defaults (optional, or no longer set).

@@ -46,7 +46,7 @@ use halfcar_core::road::describe::RoadDescription;
 pub const MAX_CONFIG_BYTES: u64 = 64 << 20;
 
 /// The top-level keys a configuration may have.
-pub const TOP_LEVEL_KEYS: [&str; 11] = [
+pub const TOP_LEVEL_KEYS: [&str; 12] = [
     "vehicle",
     "model",
     "road",
@@ -58,11 +58,12 @@ pub const TOP_LEVEL_KEYS: [&str; 11] = [
     "weights",
     "zip",
     "design",
+    "sensitivity",
 ];
 
 /// The top-level groups that say how to study the cases, not what they are: never swept, and
 /// not part of a case.
-const SETTINGS_KEYS: [&str; 5] = ["output", "frf", "weights", "zip", "design"];
+const SETTINGS_KEYS: [&str; 6] = ["output", "frf", "weights", "zip", "design", "sensitivity"];
 
 /// Where and what to write (`output:`); not sweepable.
 #[derive(Clone, Debug, PartialEq, Deserialize, serde::Serialize)]
@@ -127,6 +128,8 @@ pub struct Study {
     weights: Weights,
     /// The design study's settings (`design:`), read by `halfcar optimize`; `run` ignores them.
     design: Option<Node>,
+    /// The sensitivity study's settings (`sensitivity:`), read by `halfcar sensitivity`.
+    sensitivity: Option<Node>,
     /// Its roads described, on first use (by [`crate::roads::descriptions`]), shared by clones.
     pub(crate) road_descriptions: Arc<OnceLock<Vec<RoadDescription>>>,
 }
@@ -217,9 +220,26 @@ impl Study {
         self.design.as_ref()
     }
 
+    /// The `sensitivity:` group as written, if any (`halfcar sensitivity` reads it).
+    pub fn sensitivity(&self) -> Option<&Node> {
+        self.sensitivity.as_ref()
+    }
+
     /// Case `flat` with each `(path, value)` of `values` set on top of its swept values — a design
     /// study's variant of the case — built and validated; an error names the key.
     pub fn case_with(&self, flat: usize, values: &[(&[String], f64)]) -> Result<Case, ConfigError> {
+        let values: Vec<(&[String], Value)> =
+            values.iter().map(|&(p, x)| (p, Value::Float(x))).collect();
+        self.case_with_values(flat, &values)
+    }
+
+    /// [`Study::case_with`] for values of any kind: a whole number for a key that takes one (a
+    /// road's seed, say), where `case_with` sets numbers that vary continuously.
+    pub fn case_with_values(
+        &self,
+        flat: usize,
+        values: &[(&[String], Value)],
+    ) -> Result<Case, ConfigError> {
         let index = self.grid.unravel(flat);
         let mut document = substitute(&self.document, &self.axes, &index);
         for (path, value) in values {
@@ -227,7 +247,7 @@ impl Study {
                 &mut document,
                 path,
                 Node {
-                    value: Value::Float(*value),
+                    value: value.clone(),
                     location: None,
                 },
             );
@@ -421,6 +441,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     let weights = weights::parse(root.get("weights"), &axes)?;
     let grid = Grid::new(axes.iter().map(|a| a.values.len()).collect());
     let design = root.get("design").cloned();
+    let sensitivity = root.get("sensitivity").cloned();
     let mut document = root;
     for key in SETTINGS_KEYS {
         document.take(key);
@@ -441,6 +462,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         spectral: false,
         weights,
         design,
+        sensitivity,
         road_descriptions: Arc::default(),
     };
     // Every case is built and validated now, so that a bad one is reported before anything runs —
