@@ -30,6 +30,7 @@ from ._api import (
 )
 from ._design import Design, evaluate, optimize
 from ._errors import ConfigError, HalfcarError, SimulationError
+from ._sensitivity import Sensitivity, sensitivity
 from ._halfcar import __version__
 
 __all__ = [
@@ -38,6 +39,7 @@ __all__ = [
     "Failure",
     "HalfcarError",
     "Results",
+    "Sensitivity",
     "Simulation",
     "SimulationError",
     "comfort",
@@ -50,6 +52,7 @@ __all__ = [
     "road",
     "road_profile",
     "run",
+    "sensitivity",
     "simulate",
 ]
 

@@ -90,3 +90,27 @@ def design_rows_on_cluster(client: Any, config: Config) -> Any:
         return [row for chunk in client.gather(futures) for row in chunk]
 
     return evaluate_batch
+
+
+def _sensitivity_chunk(config: Union[str, Mapping[str, Any]], samples: List[List[float]]) -> List[DesignRow]:
+    """On a worker: ride a sensitivity study's ``samples`` over the duty cycle on its threads."""
+    from distributed import get_worker
+
+    try:
+        threads = get_worker().state.nthreads
+    except (ValueError, AttributeError):
+        threads = None
+    return _halfcar.sensitivity_rows(load(config), samples, threads)
+
+
+def sensitivity_rows_on_cluster(client: Any, config: Config, samples: List[List[float]]) -> List[DesignRow]:
+    """Every sample of a sensitivity study ridden on ``client``'s cluster, a few chunks per worker
+    thread, the rows gathered back in the samples' order."""
+    payload = portable(config)
+    slots = max(1, sum(client.nthreads().values()))
+    size = max(1, math.ceil(len(samples) / (4 * slots)))
+    futures = [
+        client.submit(_sensitivity_chunk, payload, samples[start : start + size], pure=False)
+        for start in range(0, len(samples), size)
+    ]
+    return [row for chunk in client.gather(futures) for row in chunk]

@@ -128,3 +128,43 @@ def history(sim: Simulation, channels: Optional[List[str]] = None) -> Any:
             ax.legend(fontsize="small")
     axes[-1].set_xlabel("time (s)")
     return fig
+
+
+def sensitivity_bars(study: Any, output: Optional[str] = None) -> Any:
+    """A :class:`halfcar.Sensitivity`'s bars: per output, each factor's S1 and ST (Morris: μ* and
+    σ) with their confidence intervals, the factors ranked, as ``sensitivity.svg`` draws them."""
+    indices = study.indices
+    outputs = [output] if output is not None else list(dict.fromkeys(indices["output"]))
+    morris = study.method == "morris"
+    first, second = ("mu_star", "sigma") if morris else ("S1", "ST")
+    fig, axes = _figure(len(outputs), height=0.45 * indices["factor"].nunique() + 1.2)
+    for ax, name in zip(axes, outputs):
+        rows = indices[indices["output"] == name].sort_values(first if morris else second)
+        y = np.arange(len(rows))
+        ax.barh(y + 0.2, rows[first], height=0.38, xerr=rows[f"{first}_conf"], label=first)
+        second_err = None if morris else rows[f"{second}_conf"]
+        ax.barh(y - 0.2, rows[second], height=0.38, xerr=second_err, label=second)
+        ax.set_yticks(y, rows["factor"])
+        ax.set_title(name)
+        ax.set_xlabel("effect per unit range" if morris else "share of the output's variance")
+        ax.grid(True, axis="x", alpha=0.3)
+        ax.legend(fontsize="small")
+    return fig
+
+
+def uncertainty_histograms(study: Any, output: Optional[str] = None) -> Any:
+    """A Monte Carlo :class:`halfcar.Sensitivity`'s histograms of each output, with its 5th,
+    50th and 95th percentiles."""
+    table = study.uncertainty
+    outputs = [output] if output is not None else [o for o in table["output"] if o in study.samples]
+    fig, axes = _figure(len(outputs), height=3.0)
+    for ax, name in zip(axes, outputs):
+        values = study.samples[name].dropna()
+        ax.hist(values, bins=int(np.clip(np.sqrt(len(values)), 10, 40)))
+        row = table[table["output"] == name].iloc[0]
+        for p in ("p5", "p50", "p95"):
+            ax.axvline(row[p], color="C3")
+        ax.set_xlabel(name)
+        ax.set_ylabel("samples")
+        ax.grid(True, alpha=0.3)
+    return fig

@@ -15,10 +15,12 @@ pub struct Cli {
     pub command: Command,
 }
 
-/// The flags of the commands that sweep a configuration's cases: `run` and `optimize`.
+/// The flags of the commands that sweep a configuration's cases: `run`, `optimize` and
+/// `sensitivity`.
 #[derive(Debug, Args)]
 pub struct SweepFlags {
-    /// The YAML configuration (for `optimize`, with a `design:` group).
+    /// The YAML configuration (for `optimize`, with a `design:` group; for `sensitivity`, with a
+    /// `sensitivity:` group).
     #[arg(long, short, value_name = "FILE")]
     pub config: PathBuf,
     /// Output directory (overrides the configuration's output.dir).
@@ -31,7 +33,7 @@ pub struct SweepFlags {
     #[arg(long, short)]
     pub quiet: bool,
     /// Continue an interrupted run or search from what its output directory keeps
-    /// (results.partial.csv of a run, design.csv of a search).
+    /// (results.partial.csv of a run, design.csv of a search, samples.csv of a sensitivity study).
     #[arg(long)]
     pub resume: bool,
 }
@@ -57,6 +59,11 @@ pub enum Command {
     /// its sweep as a duty cycle: the constrained optimum of one objective, or the Pareto front of
     /// several; writes design.csv, pareto.csv, pareto.svg and run.json.
     Optimize(SweepFlags),
+    /// Estimate which of the configuration's `sensitivity:` factors decide its outputs (Sobol'
+    /// indices or Morris screening) or how far the outputs spread (Monte Carlo), every sample
+    /// ridden over its sweep as a duty cycle; writes samples.csv, sensitivity.csv (or
+    /// uncertainty.csv), their figures and run.json.
+    Sensitivity(SweepFlags),
     /// The static equilibrium: printed for a single case; a swept configuration writes
     /// equilibrium.csv (one row per distinct vehicle: road and speed change no equilibrium).
     Equilibrium {

@@ -10,7 +10,7 @@ use clap::{CommandFactory, Parser};
 
 use crate::cli::{Cli, Command};
 use crate::commands::{
-    check, equilibrium, exit, frf, keys, modes, optimize, road, run, CommandError,
+    check, equilibrium, exit, frf, keys, modes, optimize, road, run, sensitivity, CommandError,
 };
 
 fn main() -> ExitCode {
@@ -42,6 +42,7 @@ fn dispatch(command: Command) -> Result<u8, CommandError> {
     match command {
         Command::Run(flags) => run::run(flags.options()),
         Command::Optimize(flags) => optimize::optimize(flags.options()),
+        Command::Sensitivity(flags) => sensitivity::sensitivity(flags.options()),
         Command::Equilibrium { config, json, out } => equilibrium::equilibrium(&config, json, out),
         Command::Check { config } => check::check(&config),
         Command::Frf { config, out, quiet } => frf::frf(&config, out, quiet),

@@ -18,7 +18,7 @@ const POLL: std::time::Duration = std::time::Duration::from_millis(20);
 
 /// Runs `work` on `threads` workers in a thread of its own while this one watches for signals: a
 /// Ctrl-C cancels the control (the search stops within a case's time) and is raised.
-fn watched<T: Send>(
+pub fn watched<T: Send>(
     threads: Option<usize>,
     work: impl FnOnce(&Control) -> T + Send,
 ) -> Result<T, Error> {
@@ -77,7 +77,7 @@ pub fn design_settings<'py>(py: Python<'py>, study: &Study) -> Result<Bound<'py,
 
 /// What a design gave, as it crosses to Python and back (to a cluster's workers, say): its
 /// objectives, its constrained columns' worst cases, whether it is feasible, its failed cases.
-type DesignRow = (Vec<Option<f64>>, Vec<Option<f64>>, bool, usize);
+pub type DesignRow = (Vec<Option<f64>>, Vec<Option<f64>>, bool, usize);
 
 /// `halfcar optimize` without files: `(design.csv, pareto.csv, method)`, the tables as
 /// `{column: values}`. With `evaluate_batch`, each batch of new designs (a list of value lists) is

@@ -10,6 +10,7 @@ mod convert;
 mod design;
 mod equilibrium;
 mod errors;
+mod sensitivity;
 mod study;
 
 /// This module is private: use the `halfcar` package.
@@ -28,6 +29,9 @@ mod _halfcar {
     use super::design::{
         design_evaluate, design_optimize, design_rows, design_settings, design_variables,
     };
+
+    #[pymodule_export]
+    use super::sensitivity::{sensitivity_rows, sensitivity_samples, sensitivity_tables};
 
     #[pymodule_export]
     use super::equilibrium::Equilibrium;

@@ -26,6 +26,20 @@ pub fn check(config: &Path) -> Result<u8, CommandError> {
     } else {
         String::new()
     };
+    // And a sensitivity study's, so that `halfcar sensitivity` finds them valid.
+    let sensitivity = match study.sensitivity() {
+        Some(_) => {
+            let settings = halfcar_design::SensitivitySettings::of(&study)?;
+            format!(
+                "; sensitivity: {} of {} factor{} ({} samples)",
+                settings.method.as_str(),
+                settings.factors.len(),
+                if settings.factors.len() == 1 { "" } else { "s" },
+                settings.sample_count()
+            )
+        }
+        None => String::new(),
+    };
     let shape: Vec<String> = study
         .axes()
         .iter()
@@ -35,7 +49,7 @@ pub fn check(config: &Path) -> Result<u8, CommandError> {
         })
         .collect();
     println!(
-        "{}: ok, {} case{}{}{design}",
+        "{}: ok, {} case{}{}{design}{sensitivity}",
         study.source_name,
         study.case_count(),
         if study.case_count() == 1 { "" } else { "s" },

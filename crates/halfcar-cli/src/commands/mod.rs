@@ -8,6 +8,7 @@ pub mod modes;
 pub mod optimize;
 pub mod road;
 pub mod run;
+pub mod sensitivity;
 
 use std::path::{Path, PathBuf};
 

@@ -1,7 +1,7 @@
-//! `design.csv` and what vouches for it: `design.memo.json` holds the fingerprint of the
-//! configuration the designs were evaluated for and a hash of `design.csv` as halfcar wrote it,
-//! so that `optimize --resume` refuses designs of another configuration and a hand-edited file
-//! rather than believe their numbers.
+//! `design.csv` (and a sensitivity study's `samples.csv`) and what vouches for it:
+//! `design.memo.json` (`samples.memo.json`) holds the fingerprint of the configuration the designs
+//! were evaluated for and a hash of the file as halfcar wrote it, so that `--resume` refuses
+//! designs of another configuration and a hand-edited file rather than believe their numbers.
 //!
 //! Each checkpoint writes the memo first, naming the file's hash before and after, then the file:
 //! a search killed between the two leaves a file whose hash the memo still accepts.
@@ -13,7 +13,6 @@ use halfcar_study::fingerprint::Fnv1a;
 use halfcar_study::table::Table;
 use serde_json::json;
 
-use crate::output::directory::DESIGN_MEMO;
 use crate::output::write;
 
 /// The hash of a file's bytes, as the memo records it.
@@ -52,10 +51,10 @@ impl Checkpoint {
             .map(String::as_str)
             .chain([now.as_str()])
             .collect();
-        let memo = json!({
-            "fingerprint": self.fingerprint,
-            "design_csv": accepted,
-        });
+        let mut memo = serde_json::Map::new();
+        memo.insert("fingerprint".into(), json!(self.fingerprint));
+        memo.insert(hashes_key(path), json!(accepted));
+        let memo = serde_json::Value::Object(memo);
         write::json(&memo_path(path), &memo)?;
         write::atomically(path, |out| out.write_all(&bytes))?;
         self.last = Some(now);
@@ -63,8 +62,30 @@ impl Checkpoint {
     }
 }
 
-fn memo_path(designs: &Path) -> PathBuf {
-    designs.with_file_name(DESIGN_MEMO)
+/// The file's stem: `design` for `design.csv`, `samples` for `samples.csv`.
+fn stem(file: &Path) -> String {
+    file.file_stem()
+        .map_or_else(String::new, |s| s.to_string_lossy().into_owned())
+}
+
+/// The memo vouching for `file`: `design.memo.json`
+/// ([`DESIGN_MEMO`](crate::output::directory::DESIGN_MEMO)) for `design.csv`,
+/// `samples.memo.json` for `samples.csv`.
+pub fn memo_path(file: &Path) -> PathBuf {
+    file.with_file_name(format!("{}.memo.json", stem(file)))
+}
+
+/// The memo's key holding the hashes it accepts for `file` (`design_csv`).
+fn hashes_key(file: &Path) -> String {
+    format!("{}_csv", stem(file))
+}
+
+#[test]
+fn the_design_memo_keeps_its_name() {
+    assert_eq!(
+        memo_path(Path::new("out/design.csv")),
+        Path::new("out").join(crate::output::directory::DESIGN_MEMO)
+    );
 }
 
 /// Checks that `designs` (`design.csv`) was written by halfcar for the configuration with
@@ -81,13 +102,16 @@ pub fn vouch(designs: &Path, fingerprint: &str) -> Result<String, String> {
         .map_err(|e| format!("{} is not halfcar's ({e})", memo_path.display()))?;
     if memo["fingerprint"] != json!(fingerprint) {
         return Err(
-            "the configuration changed since the interrupted search (a road, a speed, the vehicle, a weight or a design setting such as a bound, a limit, the seed or the population); its designs' numbers would not be this configuration's"
+            "the configuration changed since the interrupted study (a road, a speed, the vehicle, a weight, or a setting of `design` or `sensitivity` such as a bound, a limit, a factor, the seed or the population); its numbers would not be this configuration's"
                 .into(),
         );
     }
     let bytes = std::fs::read(designs).map_err(|e| e.to_string())?;
     let hash = hash_of(&bytes);
-    let accepted = memo["design_csv"].as_array().into_iter().flatten();
+    let accepted = memo[hashes_key(designs).as_str()]
+        .as_array()
+        .into_iter()
+        .flatten();
     if !accepted.into_iter().any(|h| h == &json!(hash)) {
         return Err(format!(
             "{} was changed since halfcar wrote it; an edited design's numbers are not believed",

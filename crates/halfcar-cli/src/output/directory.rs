@@ -81,6 +81,22 @@ pub const OPTIMIZE_OUTPUTS: [&str; 5] = [
 /// it was searched for and a hash of the file as halfcar wrote it.
 pub const DESIGN_MEMO: &str = "design.memo.json";
 
+/// The files `halfcar sensitivity` writes, `run.json` first.
+pub const SENSITIVITY_OUTPUTS: [&str; 8] = [
+    "run.json",
+    "samples.csv",
+    SAMPLES_MEMO,
+    "sensitivity.csv",
+    "sensitivity_s2.csv",
+    "uncertainty.csv",
+    "sensitivity.svg",
+    "uncertainty.svg",
+];
+
+/// What vouches for an interrupted sensitivity study's `samples.csv`, as [`DESIGN_MEMO`] for a
+/// search's `design.csv`.
+pub const SAMPLES_MEMO: &str = "samples.memo.json";
+
 /// The files of `halfcar frf`, `modes` and `equilibrium`.
 pub const FREQUENCY_OUTPUTS: [&str; 4] = ["frf.csv", "frf.svg", "modes.csv", "equilibrium.csv"];
 
@@ -91,6 +107,7 @@ pub fn clear_earlier(dir: &Path, keep: &[&str]) -> io::Result<()> {
     let every = RUN_OUTPUTS
         .iter()
         .chain(&OPTIMIZE_OUTPUTS)
+        .chain(&SENSITIVITY_OUTPUTS)
         .chain(&FREQUENCY_OUTPUTS);
     for name in every.filter(|name| !keep.contains(name)) {
         let path = dir.join(name);

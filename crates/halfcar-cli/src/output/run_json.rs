@@ -153,3 +153,62 @@ pub fn describe_optimize(
         "resolved": study.resolved(),
     })
 }
+
+/// `run.json` of `halfcar sensitivity`: the settings, the duty cycle and what was ridden.
+pub fn describe_sensitivity(
+    study: &Study,
+    settings: &halfcar_design::SensitivitySettings,
+    samples: usize,
+    failed_samples: usize,
+    threads: usize,
+    resumed: usize,
+    wall_time: Duration,
+) -> Value {
+    use halfcar_design::sensitivity::Law;
+    let factors: Vec<Value> = settings
+        .factors
+        .iter()
+        .map(|f| {
+            let law = match f.law {
+                Law::Uniform { min, max } => {
+                    json!({ "distribution": "uniform", "min": min, "max": max })
+                }
+                Law::Normal { mean, sd } => {
+                    json!({ "distribution": "normal", "mean": mean, "sd": sd })
+                }
+                Law::Lognormal { mu, sigma } => {
+                    json!({ "distribution": "lognormal", "mu": mu, "sigma": sigma })
+                }
+                Law::Realisations(n) => json!({ "realisations": n }),
+            };
+            json!({ "key": f.key, "law": law })
+        })
+        .collect();
+    json!({
+        "program": "halfcar",
+        "command": "sensitivity",
+        "version": env!("CARGO_PKG_VERSION"),
+        "config": study.source_name,
+        "sensitivity": {
+            "method": settings.method.as_str(),
+            "factors": factors,
+            "outputs": settings.outputs,
+            "aggregate": settings.aggregate.as_str(),
+            "samples": settings.samples,
+            "second_order": settings.second_order,
+            "levels": settings.levels,
+            "trajectories": settings.trajectories,
+            "seed": settings.seed,
+            "bootstrap": settings.bootstrap,
+            "confidence": settings.confidence,
+        },
+        "duty_cycle": sweep_json(study),
+        "cases_per_sample": study.case_count(),
+        "samples_ridden": samples,
+        "failed_samples": failed_samples,
+        "resumed_samples": resumed,
+        "threads": threads,
+        "wall_time_s": wall_time.as_secs_f64(),
+        "resolved": study.resolved(),
+    })
+}

@@ -49,9 +49,15 @@ impl Law {
         }
     }
 
-    /// The least and greatest values drawn (at [`LOWEST_UNIT`] and its mirror image).
+    /// The least and greatest values drawn: a uniform factor's bounds (a Morris grid reaches
+    /// them), the first and last realisation, a distribution's quantiles at [`LOWEST_UNIT`] and
+    /// its mirror image.
     pub fn extremes(&self) -> (f64, f64) {
-        (self.at(LOWEST_UNIT), self.at(1.0 - LOWEST_UNIT))
+        match *self {
+            Law::Uniform { min, max } => (min, max),
+            Law::Realisations(n) => (0.0, f64::from(n) - 1.0),
+            _ => (self.at(LOWEST_UNIT), self.at(1.0 - LOWEST_UNIT)),
+        }
     }
 
     /// Whether its values are whole numbers (a seed), set as such in a case.

@@ -4,6 +4,7 @@
 //! resumed one rides only the rest.
 
 use halfcar_core::sweep::Control;
+use halfcar_study::fingerprint::Fnv1a;
 use halfcar_study::Study;
 
 use crate::evaluate::{evaluate, Evaluated};
@@ -105,4 +106,15 @@ pub fn ride(
         evaluated,
         stopped: false,
     }
+}
+
+/// A fingerprint of everything that changes a sample's numbers: the study's own (its cases, roads
+/// and files, zipped keys), the weights of its duty cycle and every sensitivity setting. A resumed
+/// study refuses samples ridden under any other.
+pub fn fingerprint(study: &Study, settings: &SensitivitySettings) -> String {
+    let mut hash = Fnv1a::default();
+    hash.bytes(study.fingerprint().as_bytes());
+    hash.bytes(format!("weights {:?}", study.weights()).as_bytes());
+    hash.bytes(format!("sensitivity {settings:?}").as_bytes());
+    format!("{:016x}", hash.finish())
 }

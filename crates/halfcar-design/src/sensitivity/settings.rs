@@ -6,7 +6,7 @@ use halfcar_study::objective::refusal;
 use halfcar_study::{ConfigError, Study};
 
 use crate::reading::{describe, label_or_kind, number, whole};
-use crate::sensitivity::law::Law;
+use crate::sensitivity::law::{Law, LOWEST_UNIT};
 use crate::settings::{Aggregate, Constraint, DesignSettings, Variable};
 
 /// The keys of `sensitivity:`.
@@ -408,16 +408,24 @@ fn factors(study: &Study, group: &Node, method: Method) -> Result<Vec<Factor>, C
             study
                 .case_with_values(0, &[(&path, set)])
                 .map_err(|e| {
+                    let at = match law {
+                        // A uniform factor's bounds are its own words.
+                        Law::Uniform { .. } => {
+                            format!("at {} = {value}", if which == "least" { "min" } else { "max" })
+                        }
+                        Law::Realisations(_) => format!("at the seed {value}"),
+                        _ => format!(
+                            "its {which} value sampled (at the quantile {}{LOWEST_UNIT:.0e} of its distribution) is invalid",
+                            if which == "least" { "" } else { "1 − " },
+                        ),
+                    };
                     let message = if e.message.contains("expected a whole number") {
                         format!(
                             "`{}` takes whole numbers; a factor varies continuously (only `road.seed` takes `realisations`)",
                             key.name
                         )
                     } else {
-                        format!(
-                            "at its {which} value sampled, {value}: {} (`{}`)",
-                            e.message, e.path
-                        )
+                        format!("{at}: {} (`{}`)", e.message, e.path)
                     };
                     ConfigError::new(name.clone(), key.location, message)
                 })?;

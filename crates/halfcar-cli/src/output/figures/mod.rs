@@ -9,6 +9,7 @@ mod optimum;
 mod panels;
 pub mod pareto;
 mod position;
+pub mod sensitivity;
 mod style;
 mod ticks;
 
