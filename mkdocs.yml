@@ -9,6 +9,7 @@ nav:
   - Install: install.md
   - Using the command line: use.md
   - Design studies: design-studies.md
+  - Sensitivity and uncertainty: sensitivity.md
   - Configuration: configuration.md
   - From Python: python.md
   - As a Rust crate: rust.md

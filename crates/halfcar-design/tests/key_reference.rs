@@ -43,3 +43,44 @@ fn every_design_key_is_in_the_reference_with_its_default() {
         );
     }
 }
+
+#[test]
+fn every_sensitivity_key_is_in_the_reference_with_its_default() {
+    use halfcar_design::sensitivity::settings::{
+        DEFAULT_BOOTSTRAP, DEFAULT_LEVELS, DEFAULT_SAMPLES, DEFAULT_TRAJECTORIES,
+    };
+    use halfcar_design::sensitivity::SENSITIVITY_KEYS;
+    let keys = key_reference();
+    let listed = |key: &str| {
+        keys.iter()
+            .find(|k| {
+                k.key == format!("sensitivity.{key}")
+                    || k.key.starts_with(&format!("sensitivity.{key}."))
+            })
+            .unwrap_or_else(|| panic!("`halfcar keys` does not list `sensitivity.{key}`"))
+    };
+    for key in SENSITIVITY_KEYS {
+        assert!(!listed(key).description.is_empty(), "sensitivity.{key}");
+    }
+    for (key, default) in [
+        ("samples", Value::from(DEFAULT_SAMPLES as u64)),
+        ("trajectories", Value::from(DEFAULT_TRAJECTORIES as u64)),
+        ("levels", Value::from(DEFAULT_LEVELS as u64)),
+        ("bootstrap", Value::from(DEFAULT_BOOTSTRAP as u64)),
+        ("seed", Value::from(1u64)),
+        ("second_order", Value::from(false)),
+        ("confidence", Value::from(0.95)),
+        ("method", Value::from("sobol")),
+        ("aggregate", Value::from("mean")),
+    ] {
+        assert_eq!(listed(key).default, default, "sensitivity.{key}");
+    }
+    for k in keys.iter().filter(|k| k.key.starts_with("sensitivity.")) {
+        let group = k.key.split('.').nth(1).unwrap();
+        assert!(
+            SENSITIVITY_KEYS.contains(&group),
+            "`{}` is listed but not read",
+            k.key
+        );
+    }
+}

@@ -179,7 +179,7 @@ pub const STUDY_KEYS: &[(&str, &str, Words)] = &[
     ("sensitivity.factors.<key>.mu", "", words("", "a number", "mean of the logarithm of a `lognormal` factor (its median is e^mu)")),
     ("sensitivity.factors.<key>.sigma", "", words("", "a number > 0", "standard deviation of the logarithm of a `lognormal` factor")),
     ("sensitivity.factors.road.seed.realisations", "", words("", "2 … 100000", "the ISO 8608 road's seed as a factor: realisations 0 … n−1, equally likely")),
-    ("sensitivity.samples", "1024", words("", "1 … 1000000; a power of 2 for Sobol", "base samples N: Sobol rides N·(D+2) designs (N·(2D+2) with `second_order`), Monte Carlo N")),
+    ("sensitivity.samples", "1024", words("", "1 … 65536; a power of 2 for Sobol", "base samples N: Sobol rides N·(D+2) designs (N·(2D+2) with `second_order`), Monte Carlo N")),
     ("sensitivity.second_order", "false", words("", "true or false", "also estimate the second-order Sobol indices (`sensitivity_s2.csv`)")),
     ("sensitivity.levels", "4", words("", "even, 2 … 100", "levels of the Morris grid")),
     ("sensitivity.trajectories", "20", words("", "2 … 100000", "Morris trajectories: (D+1) designs each")),
