@@ -1,7 +1,7 @@
 //! Sensitivity studies end to end (sampling, every sample ridden over its duty cycle on all
 //! cores, the analysis): the shipped Sobol study of 10 factors, N = 1024 (12 288 samples of a
 //! two-road duty cycle) from the roads' spectra, and the same factors over the thesis' humps in
-//! the time domain (RK4 at 0.1 ms), N = 64 (768 samples), beside it.
+//! the time domain (RK4 at 0.1 ms), N = 16 (192 samples), beside it.
 
 use std::path::Path;
 
@@ -43,7 +43,7 @@ fn bench_sensitivity(c: &mut Criterion) {
     let shipped = std::fs::read_to_string(&path).expect("configs/sensitivity.yaml");
     let spectral = Study::from_file(&path).expect("a valid study");
     let spectral_settings = SensitivitySettings::of(&spectral).expect("valid settings");
-    let humps = humps_study(&shipped, 64);
+    let humps = humps_study(&shipped, 16);
     let humps_settings = SensitivitySettings::of(&humps).expect("valid settings");
 
     let mut group = c.benchmark_group("sensitivity");
@@ -53,7 +53,7 @@ fn bench_sensitivity(c: &mut Criterion) {
         b.iter(|| study_once(&spectral, &spectral_settings))
     });
     group.throughput(Throughput::Elements(humps_settings.sample_count() as u64));
-    group.bench_function("sobol_10_factors_n64_humps_rk4", |b| {
+    group.bench_function("sobol_10_factors_n16_humps_rk4", |b| {
         b.iter(|| study_once(&humps, &humps_settings))
     });
     group.finish();

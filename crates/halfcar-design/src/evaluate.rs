@@ -58,7 +58,8 @@ pub fn case_weights(study: &Study) -> Vec<f64> {
 /// Rides every design of `designs` (one value per variable each) over every case of `study`, in
 /// one sweep on the current rayon pool; `on_case` is called as each case finishes. Entry `d` is
 /// `None` where `control` was cancelled before design `d`'s cases all rode. `generation` is
-/// recorded in each result.
+/// recorded in each result. A robust design (`design.uncertain`) rides each design over its
+/// uncertain samples, its objectives their statistic.
 pub fn evaluate(
     study: &Study,
     settings: &DesignSettings,
@@ -67,6 +68,11 @@ pub fn evaluate(
     control: &Control,
     on_case: &(dyn Fn() + Sync),
 ) -> Vec<Option<Evaluated>> {
+    if let Some(robust) = &settings.robust {
+        return crate::robust::evaluate_robust(
+            study, settings, robust, designs, generation, control, on_case,
+        );
+    }
     let per_design = study.case_count();
     // The cases of every design that make a valid vehicle; a design that does not fails its case.
     let mut cases: Vec<Case> = Vec::new();

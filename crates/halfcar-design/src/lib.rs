@@ -16,6 +16,7 @@ pub mod evaluate;
 pub mod memo;
 pub mod pareto;
 mod reading;
+pub mod robust;
 pub mod search;
 pub mod sensitivity;
 pub mod settings;
@@ -23,6 +24,7 @@ pub mod table;
 
 pub use evaluate::{evaluate, Evaluated};
 pub use memo::Memo;
+pub use robust::{Robust, Statistic};
 pub use search::{optimize, optimize_with, ExternalEvaluator, Optimized};
 pub use sensitivity::SensitivitySettings;
 pub use settings::{checked, Aggregate, Bound, Constraint, DesignSettings, SearchMethod, Variable};

@@ -22,7 +22,7 @@ pub const MAX_DESIGNS: usize = 100_000;
 pub const MAX_POPULATION: usize = 2_000;
 
 /// The keys of `design:`.
-pub const DESIGN_KEYS: [&str; 10] = [
+pub const DESIGN_KEYS: [&str; 12] = [
     "variables",
     "method",
     "objectives",
@@ -33,6 +33,8 @@ pub const DESIGN_KEYS: [&str; 10] = [
     "generations",
     "scan_points",
     "iterations",
+    "uncertain",
+    "robust",
 ];
 
 /// A design variable: a numeric key of the configuration between two bounds.
@@ -131,6 +133,9 @@ pub struct DesignSettings {
     /// The search asked for (`design.method`); `None` chooses by the numbers of objectives and
     /// variables.
     pub method: Option<SearchMethod>,
+    /// A robust design's uncertainty (`design.uncertain`, `design.robust`): each design's
+    /// objectives are then a statistic over the uncertain samples it rides.
+    pub robust: Option<crate::robust::Robust>,
 }
 
 /// `study`, once its `design:` and `sensitivity:` groups (if it has them) are found valid: every command and every
@@ -282,7 +287,21 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
             ),
         ));
     }
+    let robust = crate::robust::parse(study, node, &variables, seed)?;
+    if let Some(r) = &robust {
+        if population.saturating_mul(r.samples) > MAX_DESIGNS {
+            return Err(ConfigError::new(
+                "design.robust.samples",
+                node.get("robust").and_then(|n| n.location),
+                format!(
+                    "{population} designs × {} uncertain samples ride more than {MAX_DESIGNS} designs per step; give fewer",
+                    r.samples
+                ),
+            ));
+        }
+    }
     Ok(DesignSettings {
+        robust,
         variables,
         objectives,
         aggregate,

@@ -140,6 +140,11 @@ pub fn describe_optimize(
             "generations": settings.generations,
             "scan_points": settings.scan_points,
             "iterations": settings.iterations,
+            "robust": settings.robust.as_ref().map(|r| json!({
+                "uncertain": r.factors.iter().map(|f| f.key.clone()).collect::<Vec<_>>(),
+                "samples": r.samples,
+                "statistic": r.statistic.as_str(),
+            })),
         },
         "duty_cycle": sweep_json(study),
         "cases_per_design": study.case_count(),

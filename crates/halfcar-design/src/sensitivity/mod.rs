@@ -5,6 +5,7 @@
 //! are laid out as SALib's analyses read them, and analysed by the same estimators.
 
 pub mod analysis;
+pub mod factor;
 pub mod law;
 pub mod morris;
 pub mod ride;
@@ -15,6 +16,7 @@ pub mod table;
 pub mod uncertainty;
 
 pub use analysis::{analyse, Analysis};
+pub use factor::Factor;
 pub use law::Law;
 pub use ride::{ride, samples, Ridden, Samples};
-pub use settings::{Factor, Method, SensitivitySettings, SENSITIVITY_KEYS};
+pub use settings::{Method, SensitivitySettings, SENSITIVITY_KEYS};

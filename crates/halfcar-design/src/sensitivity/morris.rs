@@ -37,26 +37,22 @@ pub fn measures(
     confidence: f64,
     seed: u32,
 ) -> Option<MorrisMeasures> {
-    if x.len() != y.len() || x.is_empty() || x.len() % (d + 1) != 0 {
+    if x.len() != y.len() || x.is_empty() || !x.len().is_multiple_of(d + 1) {
         return None;
     }
     let delta = morris_step(levels);
     let r = x.len() / (d + 1);
     // effects[j][t]: factor j's effect on trajectory t.
     let mut effects = vec![vec![f64::NAN; r]; d];
-    for t in 0..r {
+    for (t, (rows, outputs)) in x.chunks(d + 1).zip(y.chunks(d + 1)).enumerate() {
         for step in 0..d {
-            let (before, after) = (t * (d + 1) + step, t * (d + 1) + step + 1);
-            let changed: Vec<usize> = (0..d).filter(|&k| x[after][k] != x[before][k]).collect();
+            let (before, after) = (&rows[step], &rows[step + 1]);
+            let changed: Vec<usize> = (0..d).filter(|&k| after[k] != before[k]).collect();
             let [j] = changed[..] else {
                 return None;
             };
-            let sign = if x[after][j] > x[before][j] {
-                1.0
-            } else {
-                -1.0
-            };
-            effects[j][t] = sign * (y[after] - y[before]) / delta;
+            let sign = if after[j] > before[j] { 1.0 } else { -1.0 };
+            effects[j][t] = sign * (outputs[step + 1] - outputs[step]) / delta;
         }
     }
     let z = standard_normal_quantile(0.5 + confidence / 2.0);

@@ -121,7 +121,7 @@ pub fn indices(
     seed: u32,
 ) -> Option<SobolIndices> {
     let step = if second_order { 2 * d + 2 } else { d + 2 };
-    if y.is_empty() || y.len() % step != 0 {
+    if y.is_empty() || !y.len().is_multiple_of(step) {
         return None;
     }
     let n = y.len() / step;
