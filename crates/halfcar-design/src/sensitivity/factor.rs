@@ -24,10 +24,11 @@ pub struct Factor {
     pub law: Law,
 }
 
-/// The document path of factor `key`: `road.seed` is the ISO 8608 road's seed.
+/// The document path of factor `key`: an ISO 8608 road's seed is `road.seed` in a configuration
+/// (the key reference lists it as `road.iso8608.seed`, by its road kind); both name it.
 fn factor_path(key: &str) -> Vec<String> {
-    let key = if key == "road.seed" {
-        "road.iso8608.seed"
+    let key = if key == "road.iso8608.seed" {
+        "road.seed"
     } else {
         key
     };

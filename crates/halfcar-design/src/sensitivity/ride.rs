@@ -1,5 +1,5 @@
 //! A sensitivity study's samples ridden: each sample a design of the factors' values over every
-//! case of the study's sweep (its duty cycle), by [`evaluate`](crate::evaluate::evaluate) — the
+//! case of the study's sweep (its duty cycle), by [`evaluate`] — the
 //! machinery of `halfcar optimize` — in batches, so that an interrupted study keeps what rode and a
 //! resumed one rides only the rest.
 
