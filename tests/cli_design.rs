@@ -215,13 +215,8 @@ fn optimize(
     out: &std::path::Path,
     flags: &[&str],
 ) -> assert_cmd::assert::Assert {
-    common::halfcar()
-        .args(["optimize", "-q", "--config"])
-        .arg(config)
-        .arg("--out")
-        .arg(out)
-        .args(flags)
-        .assert()
+    let flags: Vec<&str> = ["-q"].iter().chain(flags).copied().collect();
+    common::command_with("optimize", &flags, config, out)
 }
 
 /// The thesis' humps (model spec §10) at 30 km/h, signed seat geometry, RK4 at 0.1 ms.
@@ -438,23 +433,13 @@ fn a_search_is_the_same_for_any_thread_count_and_when_resumed() {
     assert_eq!(run["resumed_designs"], 29);
 }
 
-/// FNV-1a of `bytes`, as `design.memo.json` records a file.
-fn fnv1a(bytes: &[u8]) -> String {
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for &byte in bytes {
-        hash ^= u64::from(byte);
-        hash = hash.wrapping_mul(0x0100_0000_01b3);
-    }
-    format!("{hash:016x}")
-}
-
 /// Makes `design.memo.json` in `dir` vouch for `designs` as `design.csv`, as a checkpoint of the
 /// same search would have: what an interrupt at that point leaves.
 fn vouch_for(dir: &std::path::Path, designs: &str) {
     let path = dir.join("design.memo.json");
     let mut memo: serde_json::Value =
         serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
-    memo["design_csv"] = serde_json::json!([fnv1a(designs.as_bytes())]);
+    memo["design_csv"] = serde_json::json!([common::fnv1a(designs.as_bytes())]);
     fs::write(&path, memo.to_string()).unwrap();
 }
 

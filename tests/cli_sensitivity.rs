@@ -7,7 +7,7 @@ mod common;
 use std::fs;
 use std::path::Path;
 
-use common::{halfcar, read_csv, write_config};
+use common::{command_with, fnv1a, halfcar, read_csv, write_config};
 
 /// A duty cycle of two ISO roads from their spectra: fast, so a study of hundreds of samples
 /// takes a second.
@@ -36,29 +36,12 @@ fn study(method: &str, extra: &str) -> String {
 }
 
 fn sensitivity(config: &Path, out: &Path, flags: &[&str]) -> assert_cmd::assert::Assert {
-    halfcar()
-        .arg("sensitivity")
-        .arg("-q")
-        .args(flags)
-        .arg("--config")
-        .arg(config)
-        .arg("--out")
-        .arg(out)
-        .assert()
+    let flags: Vec<&str> = ["-q"].iter().chain(flags).copied().collect();
+    command_with("sensitivity", &flags, config, out)
 }
 
 fn read(dir: &Path, name: &str) -> String {
     fs::read_to_string(dir.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
-}
-
-/// FNV-1a of `bytes`, as a memo records a file.
-fn fnv1a(bytes: &[u8]) -> String {
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for &byte in bytes {
-        hash ^= u64::from(byte);
-        hash = hash.wrapping_mul(0x0100_0000_01b3);
-    }
-    format!("{hash:016x}")
 }
 
 #[test]

@@ -13,14 +13,19 @@ from ._load import Config, load, portable
 Chunk = Tuple[Dict[str, Any], List[Tuple[int, str, str]]]
 
 
-def _run_chunk(config: Union[str, Mapping[str, Any]], start: int, stop: int) -> Chunk:
-    """On a worker: load the configuration and run cases ``start..stop`` on the worker's threads."""
+def _worker_threads() -> Optional[int]:
+    """The threads of the Dask worker this runs on (None outside a worker: all cores)."""
     from distributed import get_worker
 
     try:
-        threads = get_worker().state.nthreads
+        return int(get_worker().state.nthreads)
     except (ValueError, AttributeError):
-        threads = None
+        return None
+
+
+def _run_chunk(config: Union[str, Mapping[str, Any]], start: int, stop: int) -> Chunk:
+    """On a worker: load the configuration and run cases ``start..stop`` on the worker's threads."""
+    threads = _worker_threads()
     return load(config).run(start=start, stop=stop, threads=threads)
 
 
@@ -66,12 +71,7 @@ DesignRow = Tuple[List[Optional[float]], List[Optional[float]], bool, int]
 
 def _design_chunk(config: Union[str, Mapping[str, Any]], designs: List[List[float]]) -> List[DesignRow]:
     """On a worker: ride ``designs`` over the configuration's duty cycle on the worker's threads."""
-    from distributed import get_worker
-
-    try:
-        threads = get_worker().state.nthreads
-    except (ValueError, AttributeError):
-        threads = None
+    threads = _worker_threads()
     return _halfcar.design_rows(load(config), designs, threads)
 
 
@@ -94,12 +94,7 @@ def design_rows_on_cluster(client: Any, config: Config) -> Any:
 
 def _sensitivity_chunk(config: Union[str, Mapping[str, Any]], samples: List[List[float]]) -> List[DesignRow]:
     """On a worker: ride a sensitivity study's ``samples`` over the duty cycle on its threads."""
-    from distributed import get_worker
-
-    try:
-        threads = get_worker().state.nthreads
-    except (ValueError, AttributeError):
-        threads = None
+    threads = _worker_threads()
     return _halfcar.sensitivity_rows(load(config), samples, threads)
 
 

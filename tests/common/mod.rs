@@ -38,14 +38,34 @@ pub fn run_quiet(config: &Path, out: &Path) -> assert_cmd::assert::Assert {
 
 /// `halfcar run FLAGS… --config CONFIG --out OUT`, asserted on.
 pub fn run_with(flags: &[&str], config: &Path, out: &Path) -> assert_cmd::assert::Assert {
+    command_with("run", flags, config, out)
+}
+
+/// `halfcar COMMAND FLAGS… --config CONFIG --out OUT`, asserted on.
+pub fn command_with(
+    command: &str,
+    flags: &[&str],
+    config: &Path,
+    out: &Path,
+) -> assert_cmd::assert::Assert {
     halfcar()
-        .arg("run")
+        .arg(command)
         .args(flags)
         .arg("--config")
         .arg(config)
         .arg("--out")
         .arg(out)
         .assert()
+}
+
+/// FNV-1a of `bytes`, as a memo (`design.memo.json`, `samples.memo.json`) records a file.
+pub fn fnv1a(bytes: &[u8]) -> String {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for &byte in bytes {
+        hash ^= u64::from(byte);
+        hash = hash.wrapping_mul(0x0100_0000_01b3);
+    }
+    format!("{hash:016x}")
 }
 
 pub fn read_csv(path: &Path) -> Vec<csv::StringRecord> {

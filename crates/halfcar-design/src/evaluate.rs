@@ -8,36 +8,10 @@ use halfcar_study::config::node::Value;
 use halfcar_study::objective::{column_indices, row_values};
 use halfcar_study::Study;
 
-use crate::settings::{Aggregate, Bound, DesignSettings};
+use crate::robust::Robust;
+use crate::settings::{Aggregate, Bound, DesignSettings, Variable};
 
-/// What a design gave.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Evaluated {
-    /// The variables' values, in the order of `design.variables`.
-    pub values: Vec<f64>,
-    /// Each objective over the duty cycle (`design.aggregate`); `None` where a case failed.
-    pub objectives: Vec<Option<f64>>,
-    /// Each constrained column's worst case over the duty cycle (its greatest value under a `max`,
-    /// its least under a `min`); `None` where a case failed.
-    pub constraints: Vec<Option<f64>>,
-    /// Whether every case rode and every constraint holds.
-    pub feasible: bool,
-    /// How many cases of its duty cycle failed (diverged, or were no valid vehicle).
-    pub failed_cases: usize,
-    /// The search step that first evaluated it (a generation of NSGA-II, an iteration otherwise;
-    /// 0 the first).
-    pub generation: usize,
-    /// Why its first failed case failed, in words, where one did and it was evaluated in this
-    /// process (`design.csv` keeps only the count).
-    pub first_failure: Option<String>,
-}
-
-impl Evaluated {
-    /// Whether every case rode.
-    pub fn rode(&self) -> bool {
-        self.failed_cases == 0
-    }
-}
+pub use crate::evaluated::Evaluated;
 
 /// Each case's weight in a mean: the product of its swept values' `weights` (1 where a key has
 /// none).
@@ -69,7 +43,7 @@ pub fn evaluate(
     on_case: &(dyn Fn() + Sync),
 ) -> Vec<Option<Evaluated>> {
     if let Some(robust) = &settings.robust {
-        return crate::robust::evaluate_robust(
+        return evaluate_robust(
             study, settings, robust, designs, generation, control, on_case,
         );
     }
@@ -177,6 +151,86 @@ pub fn evaluate(
                 failed_cases: failed,
                 generation,
                 first_failure,
+            })
+        })
+        .collect()
+}
+
+/// [`evaluate`] of a robust design: every design of `designs` ridden over every uncertain sample
+/// (one sweep), its objectives and constrained columns the statistic over them.
+fn evaluate_robust(
+    study: &Study,
+    settings: &DesignSettings,
+    robust: &Robust,
+    designs: &[Vec<f64>],
+    generation: usize,
+    control: &Control,
+    on_case: &(dyn Fn() + Sync),
+) -> Vec<Option<Evaluated>> {
+    let uncertain = robust.sample_values();
+    let mut inner = settings.clone();
+    inner.robust = None;
+    inner.variables.extend(robust.factors.iter().map(|f| {
+        let (min, max) = f.law.extremes();
+        Variable {
+            key: f.key.clone(),
+            path: f.path.clone(),
+            min,
+            max,
+            whole: f.law.is_whole(),
+        }
+    }));
+    let expanded: Vec<Vec<f64>> = designs
+        .iter()
+        .flat_map(|d| {
+            uncertain
+                .iter()
+                .map(move |u| d.iter().chain(u).copied().collect())
+        })
+        .collect();
+    let ridden = evaluate(study, &inner, &expanded, generation, control, on_case);
+    let s = robust.samples;
+    designs
+        .iter()
+        .enumerate()
+        .map(|(d, design)| {
+            let group: Option<Vec<&Evaluated>> = ridden[d * s..(d + 1) * s]
+                .iter()
+                .map(Option::as_ref)
+                .collect();
+            let group = group?;
+            // An objective is minimised: its statistic is taken as under a `max`.
+            let statistic = |values: Option<Vec<f64>>, upper: bool| {
+                values.map(|v| robust.statistic.of(&v, upper))
+            };
+            let objectives = (0..settings.objectives.len())
+                .map(|j| statistic(group.iter().map(|e| e.objectives[j]).collect(), true))
+                .collect();
+            let constraints: Vec<Option<f64>> = settings
+                .constraints
+                .iter()
+                .enumerate()
+                .map(|(k, c)| {
+                    statistic(
+                        group.iter().map(|e| e.constraints[k]).collect(),
+                        matches!(c.bound, Bound::Max(_)),
+                    )
+                })
+                .collect();
+            let failed_cases = group.iter().map(|e| e.failed_cases).sum::<usize>();
+            let holds = settings
+                .constraints
+                .iter()
+                .zip(&constraints)
+                .all(|(c, v)| v.is_some_and(|v| c.violation(v) <= 0.0));
+            Some(Evaluated {
+                values: design.clone(),
+                objectives,
+                constraints,
+                feasible: failed_cases == 0 && holds,
+                failed_cases,
+                generation,
+                first_failure: group.iter().find_map(|e| e.first_failure.clone()),
             })
         })
         .collect()

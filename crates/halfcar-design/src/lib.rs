@@ -12,7 +12,9 @@
 //! decide the outputs (Sobol' indices, Morris screening) and how far they spread (Monte Carlo),
 //! each sample ridden by the same machinery.
 
+mod check;
 pub mod evaluate;
+pub mod evaluated;
 pub mod memo;
 pub mod pareto;
 mod reading;
@@ -22,9 +24,10 @@ pub mod sensitivity;
 pub mod settings;
 pub mod table;
 
+pub use check::checked;
 pub use evaluate::{evaluate, Evaluated};
 pub use memo::Memo;
 pub use robust::{Robust, Statistic};
 pub use search::{optimize, optimize_with, ExternalEvaluator, Optimized};
 pub use sensitivity::SensitivitySettings;
-pub use settings::{checked, Aggregate, Bound, Constraint, DesignSettings, SearchMethod, Variable};
+pub use settings::{Aggregate, Bound, Constraint, DesignSettings, SearchMethod, Variable};

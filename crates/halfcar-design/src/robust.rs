@@ -5,17 +5,14 @@
 //! Sobol' sequence seeded by `design.seed`), so that two designs differ by their own values only,
 //! and a search compares them without the samples' noise.
 
-use halfcar_core::sweep::Control;
-use halfcar_study::config::node::{Node, Value};
+use halfcar_study::config::node::Node;
 use halfcar_study::{ConfigError, Study};
 
-use crate::evaluate::{evaluate, Evaluated};
-use crate::reading::{describe, whole};
+use crate::reading::{choice, only_keys, whole};
 use crate::sensitivity::factor::read_factors;
 use crate::sensitivity::sample::monte_carlo;
 use crate::sensitivity::uncertainty::percentile;
 use crate::sensitivity::Factor;
-use crate::settings::{Bound, DesignSettings, Variable};
 
 /// Uncertain samples per design when `design.robust.samples` is not given.
 pub const DEFAULT_ROBUST_SAMPLES: usize = 32;
@@ -45,20 +42,17 @@ impl Statistic {
         }
     }
 
-    /// The statistic of `values` on the side `bound` guards: the upper tail under a `max` (and for
-    /// an objective, minimised), the lower tail (p10, p5) under a `min`.
-    pub fn of(self, values: &[f64], bound: Bound) -> f64 {
+    /// The statistic of `values` on the side it guards: the upper tail where `upper` (an
+    /// objective, minimised, and a constraint's `max`), the lower tail (p10, p5) under a `min`.
+    pub fn of(self, values: &[f64], upper: bool) -> f64 {
         let mut sorted = values.to_vec();
         sorted.sort_by(f64::total_cmp);
-        let upper = match self {
+        let tail = match self {
             Statistic::Mean => return values.iter().sum::<f64>() / values.len() as f64,
             Statistic::P90 => 90.0,
             Statistic::P95 => 95.0,
         };
-        match bound {
-            Bound::Max(_) => percentile(&sorted, upper),
-            Bound::Min(_) => percentile(&sorted, 100.0 - upper),
-        }
+        percentile(&sorted, if upper { tail } else { 100.0 - tail })
     }
 }
 
@@ -92,11 +86,12 @@ impl Robust {
 }
 
 /// Reads `design.uncertain` and `design.robust` of the `design:` group `node`; `None` without
-/// `uncertain`. `variables` are the design's own keys, which cannot also be uncertain.
+/// `uncertain`. `variables` are the paths of the design's own keys, which cannot also be
+/// uncertain.
 pub fn parse(
     study: &Study,
     node: &Node,
-    variables: &[Variable],
+    variables: &[&[String]],
     seed: u64,
 ) -> Result<Option<Robust>, ConfigError> {
     let robust = node.get("robust");
@@ -113,7 +108,7 @@ pub fn parse(
     let factors = read_factors(study, uncertain, "design.uncertain", false)?;
     if let Some(f) = factors
         .iter()
-        .find(|f| variables.iter().any(|v| v.path == f.path))
+        .find(|f| variables.contains(&f.path.as_slice()))
     {
         return Err(ConfigError::new(
             format!("design.uncertain.{}", f.key),
@@ -127,30 +122,7 @@ pub fn parse(
     let (samples, statistic) = match robust {
         None => (DEFAULT_ROBUST_SAMPLES, Statistic::Mean),
         Some(r) => {
-            let Value::Map(entries) = &r.value else {
-                return Err(ConfigError::new(
-                    "design.robust",
-                    r.location,
-                    format!(
-                        "design.robust is a mapping (samples, statistic), not {}",
-                        r.kind()
-                    ),
-                ));
-            };
-            if let Some((k, _)) = entries
-                .iter()
-                .find(|(k, _)| !ROBUST_KEYS.contains(&k.name.as_str()))
-            {
-                return Err(ConfigError::new(
-                    format!("design.robust.{}", k.name),
-                    k.location,
-                    format!(
-                        "unknown key `{}`; valid keys here: {}",
-                        k.name,
-                        ROBUST_KEYS.join(", ")
-                    ),
-                ));
-            }
+            only_keys(r, "design.robust", &ROBUST_KEYS, "samples, statistic")?;
             let samples = whole(
                 r,
                 "design.robust",
@@ -158,24 +130,18 @@ pub fn parse(
                 DEFAULT_ROBUST_SAMPLES,
                 (2, MAX_ROBUST_SAMPLES),
             )?;
-            let statistic = match r.get("statistic") {
-                None => Statistic::Mean,
-                Some(n) => match &n.value {
-                    Value::Str(s) if s == "mean" => Statistic::Mean,
-                    Value::Str(s) if s == "p90" => Statistic::P90,
-                    Value::Str(s) if s == "p95" => Statistic::P95,
-                    _ => {
-                        return Err(ConfigError::new(
-                            "design.robust.statistic",
-                            n.location,
-                            format!(
-                                "the statistic is `mean`, `p90` or `p95`, not {}",
-                                describe(n)
-                            ),
-                        ))
-                    }
-                },
-            };
+            let statistic = choice(
+                r,
+                "design.robust",
+                "statistic",
+                "statistic",
+                &[
+                    ("mean", Statistic::Mean),
+                    ("p90", Statistic::P90),
+                    ("p95", Statistic::P95),
+                ],
+                Statistic::Mean,
+            )?;
             (samples, statistic)
         }
     };
@@ -185,84 +151,4 @@ pub fn parse(
         statistic,
         seed: seed as u32,
     }))
-}
-
-/// [`evaluate`] of a robust design: every design of `designs` ridden over every uncertain sample
-/// (one sweep), its objectives and constrained columns the statistic over them.
-pub fn evaluate_robust(
-    study: &Study,
-    settings: &DesignSettings,
-    robust: &Robust,
-    designs: &[Vec<f64>],
-    generation: usize,
-    control: &Control,
-    on_case: &(dyn Fn() + Sync),
-) -> Vec<Option<Evaluated>> {
-    let uncertain = robust.sample_values();
-    let mut inner = settings.clone();
-    inner.robust = None;
-    inner.variables.extend(robust.factors.iter().map(|f| {
-        let (min, max) = f.law.extremes();
-        Variable {
-            key: f.key.clone(),
-            path: f.path.clone(),
-            min,
-            max,
-            whole: f.law.is_whole(),
-        }
-    }));
-    let expanded: Vec<Vec<f64>> = designs
-        .iter()
-        .flat_map(|d| {
-            uncertain
-                .iter()
-                .map(move |u| d.iter().chain(u).copied().collect())
-        })
-        .collect();
-    let ridden = evaluate(study, &inner, &expanded, generation, control, on_case);
-    let s = robust.samples;
-    designs
-        .iter()
-        .enumerate()
-        .map(|(d, design)| {
-            let group: Option<Vec<&Evaluated>> = ridden[d * s..(d + 1) * s]
-                .iter()
-                .map(Option::as_ref)
-                .collect();
-            let group = group?;
-            // An objective is minimised: its statistic is taken as under a `max`.
-            let statistic = |values: Option<Vec<f64>>, bound: Bound| {
-                values.map(|v| robust.statistic.of(&v, bound))
-            };
-            let objectives = (0..settings.objectives.len())
-                .map(|j| {
-                    statistic(
-                        group.iter().map(|e| e.objectives[j]).collect(),
-                        Bound::Max(f64::INFINITY),
-                    )
-                })
-                .collect();
-            let constraints: Vec<Option<f64>> = settings
-                .constraints
-                .iter()
-                .enumerate()
-                .map(|(k, c)| statistic(group.iter().map(|e| e.constraints[k]).collect(), c.bound))
-                .collect();
-            let failed_cases = group.iter().map(|e| e.failed_cases).sum::<usize>();
-            let holds = settings
-                .constraints
-                .iter()
-                .zip(&constraints)
-                .all(|(c, v)| v.is_some_and(|v| c.violation(v) <= 0.0));
-            Some(Evaluated {
-                values: design.clone(),
-                objectives,
-                constraints,
-                feasible: failed_cases == 0 && holds,
-                failed_cases,
-                generation,
-                first_failure: group.iter().find_map(|e| e.first_failure.clone()),
-            })
-        })
-        .collect()
 }

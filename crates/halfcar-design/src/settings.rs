@@ -5,7 +5,7 @@ use halfcar_study::config::node::{Node, Value};
 use halfcar_study::objective::refusal;
 use halfcar_study::{ConfigError, Study};
 
-use crate::reading::{describe, number, whole};
+use crate::reading::{choice, describe, number, only_keys, result_columns, whole};
 
 /// Population of NSGA-II when `design.population` is not given (even, as the algorithm pairs).
 pub const DEFAULT_POPULATION: usize = 40;
@@ -138,18 +138,6 @@ pub struct DesignSettings {
     pub robust: Option<crate::robust::Robust>,
 }
 
-/// `study`, once its `design:` and `sensitivity:` groups (if it has them) are found valid: every command and every
-/// Python call checks it, so that a mistake there is not found only by `halfcar optimize`.
-pub fn checked(study: Study) -> Result<Study, ConfigError> {
-    if study.design().is_some() {
-        DesignSettings::of(&study)?;
-    }
-    if study.sensitivity().is_some() {
-        crate::sensitivity::SensitivitySettings::of(&study)?;
-    }
-    Ok(study)
-}
-
 impl DesignSettings {
     /// Reads and checks `design:` of `study`.
     pub fn of(study: &Study) -> Result<DesignSettings, ConfigError> {
@@ -173,45 +161,17 @@ impl DesignSettings {
 }
 
 fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
-    let Value::Map(entries) = &node.value else {
-        return Err(ConfigError::new(
-            "design",
-            node.location,
-            format!(
-                "design is a mapping (variables, objectives, …), not {}",
-                node.kind()
-            ),
-        ));
-    };
-    for (key, _) in entries {
-        if !DESIGN_KEYS.contains(&key.name.as_str()) {
-            return Err(ConfigError::new(
-                format!("design.{}", key.name),
-                key.location,
-                format!(
-                    "unknown key `{}`; valid keys here: {}",
-                    key.name,
-                    DESIGN_KEYS.join(", ")
-                ),
-            ));
-        }
-    }
+    only_keys(node, "design", &DESIGN_KEYS, "variables, objectives, …")?;
     let variables = variables(study, node.get("variables"), node)?;
     let objectives = objectives(node.get("objectives"), node, study)?;
-    let aggregate = match node.get("aggregate") {
-        None => Aggregate::Mean,
-        Some(n) => match &n.value {
-            Value::Str(s) if s == "mean" => Aggregate::Mean,
-            Value::Str(s) if s == "max" => Aggregate::Max,
-            _ => {
-                return Err(ConfigError::new(
-                    "design.aggregate",
-                    n.location,
-                    format!("the aggregate is `mean` or `max`, not {}", describe(n)),
-                ))
-            }
-        },
-    };
+    let aggregate = choice(
+        node,
+        "design",
+        "aggregate",
+        "aggregate",
+        &[("mean", Aggregate::Mean), ("max", Aggregate::Max)],
+        Aggregate::Mean,
+    )?;
     let constraints = constraints(node.get("constraints"), study)?;
     let seed = whole(node, "design", "seed", 1, (0, u32::MAX as usize))? as u64;
     let population = whole(
@@ -287,7 +247,8 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
             ),
         ));
     }
-    let robust = crate::robust::parse(study, node, &variables, seed)?;
+    let paths: Vec<&[String]> = variables.iter().map(|v| v.path.as_slice()).collect();
+    let robust = crate::robust::parse(study, node, &paths, seed)?;
     if let Some(r) = &robust {
         if population.saturating_mul(r.samples) > MAX_DESIGNS {
             return Err(ConfigError::new(
@@ -476,53 +437,7 @@ fn objectives(
             "a design needs `objectives`: the results.csv columns to minimise, `objectives: [seat_acc_rms_m_s2]`",
         ));
     };
-    let items: Vec<&Node> = match &node.value {
-        Value::Seq(items) => items.iter().collect(),
-        Value::Str(_) => vec![node],
-        _ => {
-            return Err(ConfigError::new(
-                "design.objectives",
-                node.location,
-                format!(
-                    "objectives are a list of results.csv columns, not {}",
-                    node.kind()
-                ),
-            ))
-        }
-    };
-    if items.is_empty() {
-        return Err(ConfigError::new(
-            "design.objectives",
-            node.location,
-            "name at least one objective",
-        ));
-    }
-    let mut out: Vec<String> = Vec::new();
-    for item in items {
-        let Value::Str(column) = &item.value else {
-            return Err(ConfigError::new(
-                "design.objectives",
-                item.location,
-                format!("an objective is a column name, not {}", item.kind()),
-            ));
-        };
-        if let Some(message) = refusal(study, column, "minimise") {
-            return Err(ConfigError::new(
-                "design.objectives",
-                item.location,
-                message,
-            ));
-        }
-        if out.contains(column) {
-            return Err(ConfigError::new(
-                "design.objectives",
-                item.location,
-                format!("`{column}` is named twice"),
-            ));
-        }
-        out.push(column.clone());
-    }
-    Ok(out)
+    result_columns(study, node, "design.objectives", "objective", "minimise")
 }
 
 fn constraints(node: Option<&Node>, study: &Study) -> Result<Vec<Constraint>, ConfigError> {

@@ -4,7 +4,7 @@
 
 use halfcar_core::sweep::Control;
 use halfcar_design::sensitivity::uncertainty::percentile;
-use halfcar_design::{evaluate, Bound, DesignSettings, Statistic};
+use halfcar_design::{evaluate, DesignSettings, Statistic};
 use halfcar_study::Study;
 
 const BASE: &str = "\
@@ -95,8 +95,8 @@ fn a_robust_objective_is_the_statistic_of_the_same_samples_ridden_one_by_one() {
     }
     // The statistics of one set of values order as they should.
     let v = [3.0, 1.0, 2.0, 5.0, 4.0];
-    assert!(Statistic::P95.of(&v, Bound::Max(0.0)) > Statistic::P90.of(&v, Bound::Max(0.0)));
-    assert!(Statistic::P95.of(&v, Bound::Min(0.0)) < Statistic::P90.of(&v, Bound::Min(0.0)));
+    assert!(Statistic::P95.of(&v, true) > Statistic::P90.of(&v, true));
+    assert!(Statistic::P95.of(&v, false) < Statistic::P90.of(&v, false));
 }
 
 #[test]

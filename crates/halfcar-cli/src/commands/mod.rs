@@ -45,6 +45,20 @@ pub struct SweepOptions {
     pub resume: bool,
 }
 
+/// The control of a command that stops on Ctrl-C (or SIGTERM): the first starts no further case
+/// (what rode is kept for `--resume`), a second exits at once with [`exit::INTERRUPTED`].
+pub fn stop_on_signal() -> std::sync::Arc<halfcar_core::sweep::Control> {
+    let control = std::sync::Arc::new(halfcar_core::sweep::Control::new());
+    let handler = std::sync::Arc::clone(&control);
+    let _ = ctrlc::set_handler(move || {
+        if handler.is_cancelled() {
+            std::process::exit(i32::from(exit::INTERRUPTED));
+        }
+        handler.cancel();
+    });
+    control
+}
+
 /// Why a command did not finish.
 #[derive(Debug)]
 pub enum CommandError {

@@ -3,7 +3,6 @@
 
 use std::io;
 use std::path::Path;
-use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use anyhow::Context;
@@ -13,7 +12,7 @@ use halfcar_study::sweep::{self, Watch};
 use halfcar_study::table::Table;
 use halfcar_study::Study;
 
-use crate::commands::{exit, output_dir, CommandError, SweepOptions};
+use crate::commands::{exit, output_dir, stop_on_signal, CommandError, SweepOptions};
 use crate::output::partial::{self, Partial, Stream};
 use crate::output::report::Report;
 use crate::output::{figures, history, progress, run_json, summary, write};
@@ -40,14 +39,7 @@ pub fn run(options: SweepOptions) -> Result<u8, CommandError> {
     };
 
     // Ctrl-C (or SIGTERM) starts no further case; a second one stops at once.
-    let control = Arc::new(Control::new());
-    let handler = Arc::clone(&control);
-    let _ = ctrlc::set_handler(move || {
-        if handler.is_cancelled() {
-            std::process::exit(i32::from(exit::INTERRUPTED));
-        }
-        handler.cancel();
-    });
+    let control = stop_on_signal();
     let report = sweep_to_disk(
         &study,
         &dir,

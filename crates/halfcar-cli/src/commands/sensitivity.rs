@@ -5,11 +5,10 @@
 
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::{Arc, Mutex};
+use std::sync::Mutex;
 use std::time::Instant;
 
 use anyhow::Context;
-use halfcar_core::sweep::Control;
 use halfcar_design::sensitivity::analysis::failed_samples;
 use halfcar_design::sensitivity::ride::resumable;
 use halfcar_design::sensitivity::table::{
@@ -21,7 +20,7 @@ use halfcar_design::{Evaluated, SensitivitySettings};
 use halfcar_study::sweep::pool;
 use halfcar_study::Study;
 
-use crate::commands::{exit, output_dir, CommandError, SweepOptions};
+use crate::commands::{exit, output_dir, stop_on_signal, CommandError, SweepOptions};
 use crate::output::design_memo::{self, Checkpoint};
 use crate::output::directory::SAMPLES_MEMO;
 use crate::output::{figures, progress, run_json, write};
@@ -50,14 +49,7 @@ pub fn sensitivity(options: SweepOptions) -> Result<u8, CommandError> {
     let resumed = previous.len();
     let checkpoint = Mutex::new(Checkpoint::new(fingerprint, resumed_hash));
 
-    let control = Arc::new(Control::new());
-    let handler = Arc::clone(&control);
-    let _ = ctrlc::set_handler(move || {
-        if handler.is_cancelled() {
-            std::process::exit(i32::from(exit::INTERRUPTED));
-        }
-        handler.cancel();
-    });
+    let control = stop_on_signal();
     let start = Instant::now();
     let workers = pool(options.threads).map_err(|e| CommandError::Other(e.into()))?;
     let threads = workers.current_num_threads();
@@ -166,19 +158,7 @@ fn previous_samples(
             path.display()
         ))
     };
-    let hash = design_memo::vouch(&path, fingerprint).map_err(refuse)?;
-    let mut reader = csv::Reader::from_path(&path).map_err(|e| refuse(e.to_string()))?;
-    let columns: Vec<String> = reader
-        .headers()
-        .map_err(|e| refuse(e.to_string()))?
-        .iter()
-        .map(str::to_owned)
-        .collect();
-    let mut rows = Vec::new();
-    for record in reader.records() {
-        let record = record.map_err(|e| refuse(e.to_string()))?;
-        rows.push(record.iter().map(str::to_owned).collect::<Vec<_>>());
-    }
+    let (columns, rows, hash) = design_memo::read_vouched(&path, fingerprint).map_err(refuse)?;
     let read = read_designs(&settings.as_design(), &columns, &rows)
         .ok_or_else(|| refuse("it was written for other factors or outputs".into()))?;
     let kept = resumable(drawn, &read);

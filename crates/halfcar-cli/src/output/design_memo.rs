@@ -120,3 +120,25 @@ pub fn vouch(designs: &Path, fingerprint: &str) -> Result<String, String> {
     }
     Ok(hash)
 }
+
+/// A checkpoint read back: its header and rows as text, and the hash of its bytes.
+pub type Vouched = (Vec<String>, Vec<Vec<String>>, String);
+
+/// The header and rows of `path` (`design.csv`, `samples.csv`) as text, once its memo vouches for
+/// it for `fingerprint`, with the hash of its bytes; or why it cannot be resumed, in words.
+pub fn read_vouched(path: &Path, fingerprint: &str) -> Result<Vouched, String> {
+    let hash = vouch(path, fingerprint)?;
+    let mut reader = csv::Reader::from_path(path).map_err(|e| e.to_string())?;
+    let columns: Vec<String> = reader
+        .headers()
+        .map_err(|e| e.to_string())?
+        .iter()
+        .map(str::to_owned)
+        .collect();
+    let mut rows = Vec::new();
+    for record in reader.records() {
+        let record = record.map_err(|e| e.to_string())?;
+        rows.push(record.iter().map(str::to_owned).collect());
+    }
+    Ok((columns, rows, hash))
+}

@@ -8,7 +8,9 @@ use halfcar_study::{ConfigError, Study};
 
 use crate::reading::{describe, label_or_kind, number, whole};
 use crate::sensitivity::law::{Law, LOWEST_UNIT};
-use crate::sensitivity::settings::MAX_FACTORS;
+
+/// The most factors: a Sobol' study draws two coordinates per factor from 256 dimensions.
+pub const MAX_FACTORS: usize = 128;
 
 /// How a group of factors is written, for the errors that say so.
 pub const SHAPE: &str = "give each factor its bounds or its distribution, `{vehicle.chassis.mass_kg: {distribution: normal, mean: 725, sd: 25}, vehicle.battery.position_m: {min: 0.5, max: 2.5}}`";

@@ -2,10 +2,10 @@
 //! outputs, and the sampling's size, seed and bootstrap — checked on loading against the study.
 
 use halfcar_study::config::node::{Node, Value};
-use halfcar_study::objective::refusal;
 use halfcar_study::{ConfigError, Study};
 
-use crate::reading::{describe, label_or_kind, number, whole};
+use crate::reading::{choice, label_or_kind, number, only_keys, result_columns, whole};
+pub use crate::sensitivity::factor::MAX_FACTORS;
 use crate::sensitivity::factor::{read_factors, Factor, SHAPE};
 use crate::settings::{Aggregate, Constraint, DesignSettings, Variable};
 
@@ -34,8 +34,6 @@ pub const DEFAULT_LEVELS: usize = 4;
 pub const DEFAULT_BOOTSTRAP: usize = 100;
 /// The most base samples: the scrambled Sobol' sequence gives 2¹⁶ points.
 pub const MAX_SAMPLES: usize = 1 << 16;
-/// The most factors: a Sobol' study draws two coordinates per factor from 256 dimensions.
-pub const MAX_FACTORS: usize = 128;
 /// The most samples a study rides (each one design over the whole duty cycle).
 pub const MAX_RIDES: usize = 2_000_000;
 
@@ -162,69 +160,31 @@ fn parse(
     node: &Node,
     constraints: Vec<Constraint>,
 ) -> Result<SensitivitySettings, ConfigError> {
-    let Value::Map(entries) = &node.value else {
-        return Err(ConfigError::new(
-            "sensitivity",
-            node.location,
-            format!(
-                "sensitivity is a mapping (method, factors, outputs, …), not {}",
-                node.kind()
-            ),
-        ));
-    };
-    if let Some((key, _)) = entries
-        .iter()
-        .find(|(k, _)| !SENSITIVITY_KEYS.contains(&k.name.as_str()))
-    {
-        return Err(ConfigError::new(
-            format!("sensitivity.{}", key.name),
-            key.location,
-            format!(
-                "unknown key `{}`; valid keys here: {}",
-                key.name,
-                SENSITIVITY_KEYS.join(", ")
-            ),
-        ));
-    }
-    let method = match node.get("method") {
-        None => Method::Sobol,
-        Some(n) => {
-            let name = if let Value::Str(s) = &n.value {
-                s.as_str()
-            } else {
-                ""
-            };
-            Method::ALL
-                .into_iter()
-                .find(|m| m.as_str() == name)
-                .ok_or_else(|| {
-                    ConfigError::new(
-                        "sensitivity.method",
-                        n.location,
-                        format!(
-                            "the method is `sobol`, `morris` or `monte_carlo`, not {}",
-                            describe(n)
-                        ),
-                    )
-                })?
-        }
-    };
+    only_keys(
+        node,
+        "sensitivity",
+        &SENSITIVITY_KEYS,
+        "method, factors, outputs, …",
+    )?;
+    let methods: Vec<(&str, Method)> = Method::ALL.iter().map(|&m| (m.as_str(), m)).collect();
+    let method = choice(
+        node,
+        "sensitivity",
+        "method",
+        "method",
+        &methods,
+        Method::Sobol,
+    )?;
     let factors = factors(study, node, method)?;
     let outputs = outputs(study, node)?;
-    let aggregate = match node.get("aggregate") {
-        None => Aggregate::Mean,
-        Some(n) => match &n.value {
-            Value::Str(s) if s == "mean" => Aggregate::Mean,
-            Value::Str(s) if s == "max" => Aggregate::Max,
-            _ => {
-                return Err(ConfigError::new(
-                    "sensitivity.aggregate",
-                    n.location,
-                    format!("the aggregate is `mean` or `max`, not {}", describe(n)),
-                ))
-            }
-        },
-    };
+    let aggregate = choice(
+        node,
+        "sensitivity",
+        "aggregate",
+        "aggregate",
+        &[("mean", Aggregate::Mean), ("max", Aggregate::Max)],
+        Aggregate::Mean,
+    )?;
     let group = "sensitivity";
     let samples = whole(node, group, "samples", DEFAULT_SAMPLES, (1, MAX_SAMPLES))?;
     if method == Method::Sobol && !samples.is_power_of_two() {
@@ -341,51 +301,5 @@ fn outputs(study: &Study, group: &Node) -> Result<Vec<String>, ConfigError> {
             "a sensitivity study needs `outputs`: the results.csv columns to study, `outputs: [seat_acc_wk_rms_m_s2]`",
         ));
     };
-    let items: Vec<&Node> = match &node.value {
-        Value::Seq(items) => items.iter().collect(),
-        Value::Str(_) => vec![node],
-        _ => {
-            return Err(ConfigError::new(
-                "sensitivity.outputs",
-                node.location,
-                format!(
-                    "outputs are a list of results.csv columns, not {}",
-                    node.kind()
-                ),
-            ))
-        }
-    };
-    if items.is_empty() {
-        return Err(ConfigError::new(
-            "sensitivity.outputs",
-            node.location,
-            "name at least one output",
-        ));
-    }
-    let mut out: Vec<String> = Vec::new();
-    for item in items {
-        let Value::Str(column) = &item.value else {
-            return Err(ConfigError::new(
-                "sensitivity.outputs",
-                item.location,
-                format!("an output is a column name, not {}", item.kind()),
-            ));
-        };
-        if let Some(message) = refusal(study, column, "study") {
-            return Err(ConfigError::new(
-                "sensitivity.outputs",
-                item.location,
-                message,
-            ));
-        }
-        if out.contains(column) {
-            return Err(ConfigError::new(
-                "sensitivity.outputs",
-                item.location,
-                format!("`{column}` is named twice"),
-            ));
-        }
-        out.push(column.clone());
-    }
-    Ok(out)
+    result_columns(study, node, "sensitivity.outputs", "output", "study")
 }

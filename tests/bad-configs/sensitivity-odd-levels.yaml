@@ -1,0 +1,5 @@
+sensitivity:
+  method: morris
+  levels: 5
+  factors: {vehicle.seat.mass_kg: {min: 80, max: 90}}
+  outputs: [seat_acc_rms_m_s2]

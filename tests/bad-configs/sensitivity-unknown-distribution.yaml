@@ -1,0 +1,3 @@
+sensitivity:
+  factors: {vehicle.seat.mass_kg: {distribution: weibull, min: 80, max: 90}}
+  outputs: [seat_acc_rms_m_s2]
