@@ -9,7 +9,7 @@ use halfcar_study::objective::{column_indices, row_values};
 use halfcar_study::Study;
 
 use crate::robust::Robust;
-use crate::settings::{Aggregate, Bound, DesignSettings, Variable};
+use crate::settings::{Aggregate, Bound, DesignSettings};
 
 pub use crate::evaluated::Evaluated;
 
@@ -170,16 +170,9 @@ fn evaluate_robust(
     let uncertain = robust.sample_values();
     let mut inner = settings.clone();
     inner.robust = None;
-    inner.variables.extend(robust.factors.iter().map(|f| {
-        let (min, max) = f.law.extremes();
-        Variable {
-            key: f.key.clone(),
-            path: f.path.clone(),
-            min,
-            max,
-            whole: f.law.is_whole(),
-        }
-    }));
+    inner
+        .variables
+        .extend(robust.factors.iter().map(|f| f.as_variable()));
     let expanded: Vec<Vec<f64>> = designs
         .iter()
         .flat_map(|d| {

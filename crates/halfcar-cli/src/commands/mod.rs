@@ -59,6 +59,36 @@ pub fn stop_on_signal() -> std::sync::Arc<halfcar_core::sweep::Control> {
     control
 }
 
+/// The designs an interrupted search or study left in `dir` as `file` (`design.csv`,
+/// `samples.csv`), read back under `settings` once its memo vouches for them for `fingerprint`,
+/// with the hash of their file; refused, in words, when written for another configuration, for
+/// other columns (`written_for` says which settings they would belong to) or edited since.
+pub fn resumed_designs(
+    dir: &Path,
+    file: &str,
+    study: &Study,
+    settings: &halfcar_design::DesignSettings,
+    fingerprint: &str,
+    written_for: &str,
+) -> Result<(Vec<halfcar_design::Evaluated>, String), CommandError> {
+    let path = dir.join(file);
+    let refuse = |why: String| cannot_resume(study, &path, &why);
+    let (columns, rows, hash) =
+        crate::output::design_memo::read_vouched(&path, fingerprint).map_err(refuse)?;
+    let designs = halfcar_design::table::read_designs(settings, &columns, &rows)
+        .ok_or_else(|| refuse(format!("it was written for {written_for}")))?;
+    Ok((designs, hash))
+}
+
+/// Why `--resume` cannot continue from `path`.
+pub fn cannot_resume(study: &Study, path: &Path, why: &str) -> CommandError {
+    CommandError::BadInput(format!(
+        "{}: cannot resume from {}: {why}; run without --resume to start afresh",
+        study.source_name,
+        path.display()
+    ))
+}
+
 /// Why a command did not finish.
 #[derive(Debug)]
 pub enum CommandError {

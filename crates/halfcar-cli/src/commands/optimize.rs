@@ -4,19 +4,20 @@
 
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 use std::time::Instant;
 
 use anyhow::Context;
-use halfcar_design::table::{design_table, read_designs};
+use halfcar_design::table::design_table;
 use halfcar_design::{
     evaluate, optimize as search, DesignSettings, Evaluated, Memo, Optimized, SearchMethod,
 };
 use halfcar_study::sweep::pool;
 use halfcar_study::Study;
 
-use crate::commands::{exit, output_dir, stop_on_signal, CommandError, SweepOptions};
-use crate::output::design_memo::{self, Checkpoint};
+use crate::commands::{
+    exit, output_dir, resumed_designs, stop_on_signal, CommandError, SweepOptions,
+};
+use crate::output::design_memo::{Checkpoint, Checkpointing};
 use crate::output::directory::DESIGN_MEMO;
 use crate::output::{figures, progress, run_json, write};
 
@@ -42,7 +43,10 @@ pub fn optimize(options: SweepOptions) -> Result<u8, CommandError> {
     } else {
         (Memo::new(), None)
     };
-    let checkpoint = Mutex::new(Checkpoint::new(fingerprint, resumed_hash));
+    let saving = Checkpointing::new(
+        Checkpoint::new(fingerprint, resumed_hash),
+        dir.join(DESIGNS),
+    );
     let resumed = memo.len();
 
     let control = stop_on_signal();
@@ -57,19 +61,7 @@ pub fn optimize(options: SweepOptions) -> Result<u8, CommandError> {
             bar.set_position(n as u64);
         }
     };
-    let checkpoint_error: Mutex<Option<std::io::Error>> = Mutex::new(None);
-    let designs_path = dir.join(DESIGNS);
-    let write_designs = |memo: &Memo| {
-        checkpoint
-            .lock()
-            .unwrap_or_else(|p| p.into_inner())
-            .write(&designs_path, &design_table(&settings, memo.designs()))
-    };
-    let on_step = |memo: &Memo| {
-        if let Err(e) = write_designs(memo) {
-            *checkpoint_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
-        }
-    };
+    let on_step = |memo: &Memo| saving.keep(&design_table(&settings, memo.designs()));
     let (found, baseline) = workers.install(|| {
         let found = search(&study, &settings, memo, &control, &on_case, &on_step);
         let baseline = baseline_values(&study, &settings).and_then(|values| {
@@ -82,16 +74,8 @@ pub fn optimize(options: SweepOptions) -> Result<u8, CommandError> {
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
-    if let Some(e) = checkpoint_error
-        .into_inner()
-        .unwrap_or_else(|p| p.into_inner())
-    {
-        return Err(CommandError::Other(
-            anyhow::Error::new(e).context(format!("cannot write {}", designs_path.display())),
-        ));
-    }
-    write_designs(&found.memo)
-        .with_context(|| format!("cannot write {}", designs_path.display()))?;
+    let designs_path = saving.path().to_path_buf();
+    saving.finish(&design_table(&settings, found.memo.designs()))?;
     if found.stopped {
         eprintln!(
             "halfcar: interrupted after {} designs; they are kept in {}. Continue with: halfcar optimize --config {}{} --resume",
@@ -123,26 +107,21 @@ pub fn optimize(options: SweepOptions) -> Result<u8, CommandError> {
     Ok(exit::OK)
 }
 
-/// The designs of an interrupted search in `dir`, to replay, with the hash of their file; refused
-/// when they were written for another configuration or edited since.
+/// The designs of an interrupted search in `dir`, to replay, with the hash of their file.
 fn previous_designs(
     dir: &Path,
     study: &Study,
     settings: &DesignSettings,
     fingerprint: &str,
 ) -> Result<(Memo, Option<String>), CommandError> {
-    let path = dir.join(DESIGNS);
-    let refuse = |why: String| {
-        CommandError::BadInput(format!(
-            "{}: cannot resume from {}: {why}; run without --resume to start afresh",
-            study.source_name,
-            path.display()
-        ))
-    };
-    let (columns, rows, hash) = design_memo::read_vouched(&path, fingerprint).map_err(refuse)?;
-    let designs = read_designs(settings, &columns, &rows).ok_or_else(|| {
-        refuse("it was written for other variables, objectives or constraints".into())
-    })?;
+    let (designs, hash) = resumed_designs(
+        dir,
+        DESIGNS,
+        study,
+        settings,
+        fingerprint,
+        "other variables, objectives or constraints",
+    )?;
     Ok((Memo::from_designs(designs), Some(hash)))
 }
 

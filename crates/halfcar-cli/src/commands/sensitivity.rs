@@ -5,7 +5,6 @@
 
 use std::path::Path;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 use std::time::Instant;
 
 use anyhow::Context;
@@ -15,13 +14,14 @@ use halfcar_design::sensitivity::table::{
     samples_table, second_order_table, sensitivity_table, uncertainty_table,
 };
 use halfcar_design::sensitivity::{analyse, ride, samples, Analysis, Samples};
-use halfcar_design::table::read_designs;
 use halfcar_design::{Evaluated, SensitivitySettings};
 use halfcar_study::sweep::pool;
 use halfcar_study::Study;
 
-use crate::commands::{exit, output_dir, stop_on_signal, CommandError, SweepOptions};
-use crate::output::design_memo::{self, Checkpoint};
+use crate::commands::{
+    cannot_resume, exit, output_dir, resumed_designs, stop_on_signal, CommandError, SweepOptions,
+};
+use crate::output::design_memo::{Checkpoint, Checkpointing};
 use crate::output::directory::SAMPLES_MEMO;
 use crate::output::{figures, progress, run_json, write};
 
@@ -47,7 +47,10 @@ pub fn sensitivity(options: SweepOptions) -> Result<u8, CommandError> {
         (Vec::new(), None)
     };
     let resumed = previous.len();
-    let checkpoint = Mutex::new(Checkpoint::new(fingerprint, resumed_hash));
+    let saving = Checkpointing::new(
+        Checkpoint::new(fingerprint, resumed_hash),
+        dir.join(SAMPLES),
+    );
 
     let control = stop_on_signal();
     let start = Instant::now();
@@ -62,19 +65,7 @@ pub fn sensitivity(options: SweepOptions) -> Result<u8, CommandError> {
             bar.set_position(n as u64);
         }
     };
-    let samples_path = dir.join(SAMPLES);
-    let checkpoint_error: Mutex<Option<std::io::Error>> = Mutex::new(None);
-    let write_samples = |evaluated: &[Evaluated]| {
-        checkpoint
-            .lock()
-            .unwrap_or_else(|p| p.into_inner())
-            .write(&samples_path, &samples_table(&settings, evaluated))
-    };
-    let on_batch = |evaluated: &[Evaluated]| {
-        if let Err(e) = write_samples(evaluated) {
-            *checkpoint_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
-        }
-    };
+    let on_batch = |evaluated: &[Evaluated]| saving.keep(&samples_table(&settings, evaluated));
     let done = workers.install(|| {
         ride(
             &study, &settings, &drawn, previous, &control, &on_case, &on_batch,
@@ -83,16 +74,8 @@ pub fn sensitivity(options: SweepOptions) -> Result<u8, CommandError> {
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
-    if let Some(e) = checkpoint_error
-        .into_inner()
-        .unwrap_or_else(|p| p.into_inner())
-    {
-        return Err(CommandError::Other(
-            anyhow::Error::new(e).context(format!("cannot write {}", samples_path.display())),
-        ));
-    }
-    write_samples(&done.evaluated)
-        .with_context(|| format!("cannot write {}", samples_path.display()))?;
+    let samples_path = saving.path().to_path_buf();
+    saving.finish(&samples_table(&settings, &done.evaluated))?;
     if done.stopped {
         eprintln!(
             "halfcar: interrupted after {} of {} samples; they are kept in {}. Continue with: halfcar sensitivity --config {}{} --resume",
@@ -150,23 +133,21 @@ fn previous_samples(
     drawn: &Samples,
     fingerprint: &str,
 ) -> Result<(Vec<Evaluated>, Option<String>), CommandError> {
-    let path = dir.join(SAMPLES);
-    let refuse = |why: String| {
-        CommandError::BadInput(format!(
-            "{}: cannot resume from {}: {why}; run without --resume to start afresh",
-            study.source_name,
-            path.display()
-        ))
-    };
-    let (columns, rows, hash) = design_memo::read_vouched(&path, fingerprint).map_err(refuse)?;
-    let read = read_designs(&settings.as_design(), &columns, &rows)
-        .ok_or_else(|| refuse("it was written for other factors or outputs".into()))?;
+    let (read, hash) = resumed_designs(
+        dir,
+        SAMPLES,
+        study,
+        &settings.as_design(),
+        fingerprint,
+        "other factors or outputs",
+    )?;
     let kept = resumable(drawn, &read);
     if kept < read.len() {
-        return Err(refuse(format!(
-            "its sample {} is not the study's own",
-            kept + 1
-        )));
+        return Err(cannot_resume(
+            study,
+            &dir.join(SAMPLES),
+            &format!("its sample {} is not the study's own", kept + 1),
+        ));
     }
     Ok((read, Some(hash)))
 }

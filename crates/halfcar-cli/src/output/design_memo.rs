@@ -8,6 +8,7 @@
 
 use std::io;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 use halfcar_study::fingerprint::Fnv1a;
 use halfcar_study::table::Table;
@@ -141,4 +142,58 @@ pub fn read_vouched(path: &Path, fingerprint: &str) -> Result<Vouched, String> {
         rows.push(record.iter().map(str::to_owned).collect());
     }
     Ok((columns, rows, hash))
+}
+
+/// A [`Checkpoint`] written from a search's or a study's callbacks: the first write that fails
+/// is kept, and raised when the work returns, so that a full disk stops the command with its
+/// reason rather than a search losing its progress silently.
+#[derive(Debug)]
+pub struct Checkpointing {
+    checkpoint: Mutex<Checkpoint>,
+    path: PathBuf,
+    failed: Mutex<Option<io::Error>>,
+}
+
+impl Checkpointing {
+    /// Checkpoints to `path` (`design.csv`, `samples.csv`).
+    pub fn new(checkpoint: Checkpoint, path: PathBuf) -> Self {
+        Self {
+            checkpoint: Mutex::new(checkpoint),
+            path,
+            failed: Mutex::new(None),
+        }
+    }
+
+    /// Writes `table` now; a failure is kept for [`Checkpointing::finish`].
+    pub fn keep(&self, table: &Table) {
+        let written = self
+            .checkpoint
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .write(&self.path, table);
+        if let Err(e) = written {
+            self.failed
+                .lock()
+                .unwrap_or_else(|p| p.into_inner())
+                .get_or_insert(e);
+        }
+    }
+
+    /// Raises the first failed write, if any, else writes the final `table`.
+    pub fn finish(self, table: &Table) -> anyhow::Result<()> {
+        let cannot = || format!("cannot write {}", self.path.display());
+        if let Some(e) = self.failed.into_inner().unwrap_or_else(|p| p.into_inner()) {
+            return Err(anyhow::Error::new(e).context(cannot()));
+        }
+        self.checkpoint
+            .into_inner()
+            .unwrap_or_else(|p| p.into_inner())
+            .write(&self.path, table)
+            .map_err(|e| anyhow::Error::new(e).context(cannot()))
+    }
+
+    /// The file it writes.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
 }

@@ -91,6 +91,21 @@ pub struct SensitivitySettings {
     pub constraints: Vec<Constraint>,
 }
 
+impl Factor {
+    /// The factor as a design variable, so that a sample (or a robust design's uncertain
+    /// vehicle) rides as a design does: its key and path, its extreme values as bounds.
+    pub fn as_variable(&self) -> Variable {
+        let (min, max) = self.law.extremes();
+        Variable {
+            key: self.key.clone(),
+            path: self.path.clone(),
+            min,
+            max,
+            whole: self.law.is_whole(),
+        }
+    }
+}
+
 impl SensitivitySettings {
     /// Reads and checks `sensitivity:` of `study`.
     pub fn of(study: &Study) -> Result<SensitivitySettings, ConfigError> {
@@ -127,20 +142,7 @@ impl SensitivitySettings {
     /// (every case of the duty cycle, aggregated): the machinery of `halfcar optimize`.
     pub fn as_design(&self) -> DesignSettings {
         DesignSettings {
-            variables: self
-                .factors
-                .iter()
-                .map(|f| {
-                    let (min, max) = f.law.extremes();
-                    Variable {
-                        key: f.key.clone(),
-                        path: f.path.clone(),
-                        min,
-                        max,
-                        whole: f.law.is_whole(),
-                    }
-                })
-                .collect(),
+            variables: self.factors.iter().map(Factor::as_variable).collect(),
             objectives: self.outputs.clone(),
             aggregate: self.aggregate,
             constraints: self.constraints.clone(),
