@@ -21,6 +21,9 @@ __all__ = [
     "load_dict",
     "load_path",
     "load_yaml",
+    "sensitivity_rows",
+    "sensitivity_samples",
+    "sensitivity_tables",
     "weighting_wk",
 ]
 __version__: str
