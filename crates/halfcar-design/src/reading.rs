@@ -2,6 +2,7 @@
 //! the user's words, and whole numbers within their range.
 
 use halfcar_study::config::node::{Node, Value};
+use halfcar_study::config::suggest::nearest;
 use halfcar_study::objective::refusal;
 use halfcar_study::{ConfigError, Study};
 
@@ -69,15 +70,19 @@ pub fn only_keys(node: &Node, group: &str, keys: &[&str], what: &str) -> Result<
         .find(|(k, _)| !keys.contains(&k.name.as_str()))
     {
         None => Ok(()),
-        Some((key, _)) => Err(ConfigError::new(
-            format!("{group}.{}", key.name),
-            key.location,
-            format!(
-                "unknown key `{}`; valid keys here: {}",
-                key.name,
-                keys.join(", ")
-            ),
-        )),
+        Some((key, _)) => {
+            let hint = nearest(&key.name, keys.iter().copied())
+                .map_or_else(String::new, |k| format!(" (did you mean `{k}`?)"));
+            Err(ConfigError::new(
+                format!("{group}.{}", key.name),
+                key.location,
+                format!(
+                    "unknown key `{}`{hint}; valid keys here: {}",
+                    key.name,
+                    keys.join(", ")
+                ),
+            ))
+        }
     }
 }
 

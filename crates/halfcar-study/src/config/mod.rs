@@ -10,7 +10,7 @@ pub mod node;
 pub(crate) mod objective;
 mod profile;
 pub(crate) mod road;
-mod suggest;
+pub mod suggest;
 pub mod weights;
 pub mod yaml;
 mod zip;
