@@ -14,7 +14,7 @@ use crate::sensitivity::settings::{Method, SensitivitySettings};
 
 /// The cases a batch rides, about: enough to keep every thread busy, few enough that an
 /// interrupted study loses little.
-const CASES_PER_BATCH: usize = 4096;
+const CASES_PER_BATCH: usize = 1024;
 
 /// The samples of a study: the unit points and the factors' values there.
 #[derive(Clone, Debug, PartialEq)]
@@ -92,15 +92,20 @@ pub fn ride(
             control,
             on_case,
         );
-        let rode: Option<Vec<Evaluated>> = batch.into_iter().collect();
-        let Some(rode) = rode else {
+        // A stopped batch keeps the samples that rode before its first unfinished one: the
+        // checkpoint stays a prefix of the study's samples, and an interrupt loses less than a
+        // batch.
+        let complete = batch.len();
+        let rode: Vec<Evaluated> = batch.into_iter().map_while(|e| e).collect();
+        let stopped = rode.len() < complete;
+        evaluated.extend(rode);
+        on_batch(&evaluated);
+        if stopped {
             return Ridden {
                 evaluated,
                 stopped: true,
             };
-        };
-        evaluated.extend(rode);
-        on_batch(&evaluated);
+        }
     }
     Ridden {
         evaluated,
