@@ -126,7 +126,9 @@ class Simulation:
     RK4 step, or each accepted Dormand–Prince step).
 
     ``states`` columns are the 7 coordinates (m, rad) then their 7 velocities, in the order
-    ``state_names`` gives; ``accelerations`` the 7 accelerations (m/s², rad/s²).
+    ``state_names`` gives; ``accelerations`` the 7 accelerations (m/s², rad/s²);
+    ``battery_acceleration`` the body's vertical acceleration at the battery's centre of gravity
+    (m/s²).
     """
 
     t: np.ndarray
@@ -136,6 +138,7 @@ class Simulation:
     road_rear: np.ndarray
     road_front_rate: np.ndarray
     road_rear_rate: np.ndarray
+    battery_acceleration: np.ndarray
     state_names: List[str]
     acceleration_names: List[str]
     metrics: Dict[str, float]
@@ -160,6 +163,7 @@ class Simulation:
         road = (self.road_front, self.road_rear, self.road_front_rate, self.road_rear_rate)
         for name, values in zip(COLUMNS["history_road"], road):
             data[name] = values
+        data[COLUMNS["history_battery"]] = self.battery_acceleration
         return pd.DataFrame(data)
 
 
@@ -178,6 +182,7 @@ def simulate(config: Config) -> Simulation:
         road_rear=road[:, 1],
         road_front_rate=road[:, 2],
         road_rear_rate=road[:, 3],
+        battery_acceleration=raw["battery_acceleration"],
         state_names=list(raw["state_names"]),
         acceleration_names=list(raw["acceleration_names"]),
         metrics=dict(raw["metrics"]),
@@ -236,4 +241,60 @@ def frf(config: Config) -> pd.DataFrame:
 
         names = ", ".join(f"case {f.case} ({f.status})" for f in failures)
         warnings.warn(f"no frequency response for {names}", RuntimeWarning, stacklevel=2)
+    return frame
+
+
+def battery_fds(config: Config, threads: Optional[int] = None) -> pd.DataFrame:
+    """The battery's fatigue damage spectrum and extreme response spectrum of every case of
+    ``config`` (which asks for ``metrics.battery_fds``): exactly the columns of
+    ``battery_fds.csv`` (the swept keys, ``f0_hz``, ``fds``, ``ers_m_s2``), one row per case and
+    natural frequency. ``DataFrame.attrs["position_mean"]`` holds ``position_mean.csv`` with the
+    duty cycle's damage against the test (``None`` where the sweep has no such table) and
+    ``attrs["failures"]`` the failed cases. Writes no file; Ctrl-C raises KeyboardInterrupt."""
+    columns, mean, failed = load(config).battery_fds(threads)
+    frame = _frame(columns)
+    frame.attrs["position_mean"] = None if mean is None else _frame(mean)
+    frame.attrs["failures"] = [Failure(case, status, reason) for case, status, reason in failed]
+    return frame
+
+
+def fatigue_spectrum(
+    *,
+    t: Optional[Any] = None,
+    acceleration: Optional[Any] = None,
+    frequency_hz: Optional[Any] = None,
+    psd_m2_s4_hz: Optional[Any] = None,
+    duration_s: Optional[float] = None,
+    f_min_hz: float = 1.0,
+    f_max_hz: float = 100.0,
+    points: int = 100,
+    q: float = 10.0,
+    b: float = 8.0,
+    k: float = 1.0,
+    c: float = 1.0,
+) -> pd.DataFrame:
+    """The fatigue damage spectrum and extreme response spectrum (Lalanne) of any vertical
+    acceleration, by the engine ``metrics.battery_fds`` uses: of a history (``t`` in s and
+    ``acceleration`` in m/s², linear between samples: rainflow and Miner), or of a Gaussian
+    acceleration given by its one-sided PSD (``frequency_hz`` and ``psd_m2_s4_hz`` in
+    (m/s²)²/Hz, straight in log-log between the points, lasting ``duration_s``: the narrow-band
+    formula). Returns ``f0_hz``, ``fds``, ``ers_m_s2``; ``attrs["duration_s"]`` the duration."""
+    settings = (float(f_min_hz), float(f_max_hz), int(points), float(q), float(b), float(k), float(c))
+    as_array = lambda x: np.ascontiguousarray(np.asarray(x, dtype=np.float64).ravel())  # noqa: E731
+    if t is not None and acceleration is not None and frequency_hz is None and psd_m2_s4_hz is None:
+        f0, fds, ers, duration = _halfcar.fatigue_of_history(
+            as_array(t), as_array(acceleration), *settings
+        )
+    elif frequency_hz is not None and psd_m2_s4_hz is not None and t is None and acceleration is None:
+        if duration_s is None:
+            raise ValueError("a PSD needs its duration: duration_s")
+        f0, fds, ers, duration = _halfcar.fatigue_of_psd(
+            as_array(frequency_hz), as_array(psd_m2_s4_hz), float(duration_s), *settings
+        )
+    else:
+        raise ValueError(
+            "give either t and acceleration (a history) or frequency_hz, psd_m2_s4_hz and duration_s (a PSD)"
+        )
+    frame = pd.DataFrame({"f0_hz": f0, "fds": fds, "ers_m_s2": ers})
+    frame.attrs["duration_s"] = duration
     return frame

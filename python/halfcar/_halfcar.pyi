@@ -18,6 +18,8 @@ __all__ = [
     "design_rows",
     "design_settings",
     "design_variables",
+    "fatigue_of_history",
+    "fatigue_of_psd",
     "load_dict",
     "load_path",
     "load_yaml",
@@ -63,6 +65,9 @@ class Study:
     def equilibrium(self) -> Equilibrium: ...
     def modes(self) -> Dict[str, Any]: ...
     def frf(self) -> Tuple[Dict[str, Any], List[Tuple[int, str, str]]]: ...
+    def battery_fds(
+        self, threads: Optional[int] = None
+    ) -> Tuple[Dict[str, Any], Optional[Dict[str, Any]], List[Tuple[int, str, str]]]: ...
     def road_profile(self) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
     def road_json(self) -> str: ...
     def equilibria(self) -> Dict[str, Any]: ...
@@ -97,3 +102,27 @@ def sensitivity_tables(
     rows: Optional[List[Tuple[List[Optional[float]], List[Optional[float]], bool, int]]] = None,
     threads: Optional[int] = None,
 ) -> Dict[str, Any]: ...
+
+def fatigue_of_history(
+    t: npt.NDArray[np.float64],
+    a: npt.NDArray[np.float64],
+    f_min_hz: float,
+    f_max_hz: float,
+    points: int,
+    q: float,
+    b: float,
+    k: float,
+    c: float,
+) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], float]: ...
+def fatigue_of_psd(
+    frequency: npt.NDArray[np.float64],
+    psd: npt.NDArray[np.float64],
+    duration_s: float,
+    f_min_hz: float,
+    f_max_hz: float,
+    points: int,
+    q: float,
+    b: float,
+    k: float,
+    c: float,
+) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], float]: ...

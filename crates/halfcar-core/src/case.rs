@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::fatigue::FatigueOptions;
 use crate::model::{HalfCar, ModelOptions};
 use crate::ode::AdaptiveOptions;
 use crate::params::Vehicle;
@@ -141,6 +142,9 @@ pub struct MetricOptions {
     /// ISO 2631-1 comfort of the seat: Wk-weighted RMS, VDV, MTVV, crest factor and the Annex C
     /// label, from the Wk filter integrated alongside the vehicle.
     pub iso2631: bool,
+    /// The battery's fatigue damage and extreme response spectra (`metrics.battery_fds`), from
+    /// the pack's acceleration at every output point or, for a spectral ride, from its PSD.
+    pub battery_fds: Option<FatigueOptions>,
 }
 
 impl Default for Case {
@@ -182,6 +186,9 @@ impl Case {
                 value: "spectral".into(),
                 valid: SPECTRAL_NEEDS_A_SPECTRUM,
             });
+        }
+        if let Some(fds) = &self.metrics.battery_fds {
+            fds.validate("metrics.battery_fds")?;
         }
         if self.solver.max_steps == 0 {
             return Err(Error::InvalidParameter {

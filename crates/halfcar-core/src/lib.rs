@@ -34,6 +34,7 @@ pub mod comfort;
 pub mod element;
 pub mod equilibrium;
 mod error;
+pub mod fatigue;
 pub mod frequency;
 pub mod grid;
 pub mod lanes;

@@ -20,6 +20,10 @@ pub struct Metrics {
 pub struct ChassisMetrics {
     /// RMS of the body's pitch acceleration `θ̈`, rad/s².
     pub body_pitch_acc_rms_rad_s2: f64,
+    /// RMS of the vertical acceleration at the battery's centre of gravity, m/s².
+    pub battery_acc_rms_m_s2: f64,
+    /// Largest `|a|` at the battery's centre of gravity, m/s².
+    pub battery_acc_peak_m_s2: f64,
     /// Largest front suspension travel from its static deflection, m.
     pub front_suspension_travel_max_m: f64,
     /// Largest rear suspension travel from its static deflection, m.
@@ -43,9 +47,10 @@ pub struct ChassisMetrics {
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ChassisRecorder {
     /// The last output point: its time and its squares (pitch acceleration, rear and front
-    /// dynamic tyre load, rear and front suspension travel).
-    last: Option<(f64, [f64; 5])>,
-    integrals: [f64; 5],
+    /// dynamic tyre load, rear and front suspension travel, battery acceleration).
+    last: Option<(f64, [f64; 6])>,
+    integrals: [f64; 6],
+    battery_peak: f64,
     duration: f64,
     travel: [f64; 2],
     lift_off: [f64; 2],
@@ -64,9 +69,16 @@ impl ChassisRecorder {
         }
     }
 
-    /// Records one output point: time, pitch acceleration, suspension deflections and tyre forces
-    /// (rear, front).
-    pub fn add(&mut self, t: f64, pitch_acc: f64, suspension: [f64; 2], tire: [f64; 2]) {
+    /// Records one output point: time, pitch acceleration, the battery's acceleration,
+    /// suspension deflections and tyre forces (rear, front).
+    pub fn add(
+        &mut self,
+        t: f64,
+        pitch_acc: f64,
+        battery_acc: f64,
+        suspension: [f64; 2],
+        tire: [f64; 2],
+    ) {
         let dynamic = [tire[0] - self.static_load[0], tire[1] - self.static_load[1]];
         let travel = [
             suspension[0] - self.static_travel[0],
@@ -78,7 +90,9 @@ impl ChassisRecorder {
             dynamic[1] * dynamic[1],
             travel[0] * travel[0],
             travel[1] * travel[1],
+            battery_acc * battery_acc,
         ];
+        self.battery_peak = self.battery_peak.max(battery_acc.abs());
         for ((travel, &now), &rest) in self
             .travel
             .iter_mut()
@@ -89,7 +103,7 @@ impl ChassisRecorder {
         }
         if let Some((t0, previous)) = self.last {
             let dt = t - t0;
-            for k in 0..5 {
+            for k in 0..6 {
                 self.integrals[k] += 0.5 * dt * (previous[k] + squares[k]);
             }
             for (airborne, &force) in self.lift_off.iter_mut().zip(&tire) {
@@ -115,6 +129,8 @@ impl ChassisRecorder {
             |k: usize, axle: usize| rms(k) / self.static_load[axle].abs().max(f64::MIN_POSITIVE);
         ChassisMetrics {
             body_pitch_acc_rms_rad_s2: rms(0),
+            battery_acc_rms_m_s2: rms(5),
+            battery_acc_peak_m_s2: self.battery_peak,
             front_suspension_travel_max_m: self.travel[1],
             rear_suspension_travel_max_m: self.travel[0],
             front_suspension_travel_rms_m: rms(4),

@@ -1,11 +1,14 @@
 //! One case from parameters to metrics: equilibrium, integration, and the seat-acceleration RMS.
 
+use std::sync::Arc;
+
 use nalgebra::SVector;
 
 use crate::body::BodyProperties;
 use crate::comfort::{self, ComfortMetrics, RunningRms, WkFilter};
 use crate::equilibrium::{self, Equilibrium};
-use crate::frequency::spectral::{spectral_metrics, spectral_rms};
+use crate::fatigue::{FatigueSpectrum, TimeDomainFatigue};
+use crate::frequency::spectral::{spectral_fatigue, spectral_metrics, spectral_rms};
 use crate::frequency::Linearised;
 use crate::metrics::{rms_from_integral, ChassisRecorder, Metrics, SampledRms};
 use crate::model::{dof, HalfCar, State};
@@ -122,7 +125,7 @@ impl<R: RoadAt> OdeSystem<25> for RideWithComfort<'_, R> {
 }
 
 /// What one simulated case produced.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Outcome {
     /// Ride-comfort metrics.
     pub metrics: Metrics,
@@ -134,6 +137,9 @@ pub struct Outcome {
     pub equilibrium: Equilibrium,
     /// Integrator statistics.
     pub stats: Stats,
+    /// The battery's fatigue damage and extreme response spectra, when asked for
+    /// (`metrics.battery_fds`).
+    pub fatigue: Option<Arc<FatigueSpectrum>>,
 }
 
 /// One output point of a simulation: what a history records.
@@ -145,6 +151,8 @@ pub struct Sample<'a> {
     pub state: &'a State,
     /// Their derivative; the accelerations are its last seven entries.
     pub derivative: &'a State,
+    /// The vertical acceleration at the battery's centre of gravity, m/s².
+    pub battery_acceleration: f64,
     /// The road signal, for [`Sample::road`].
     pub signal: &'a RoadSignal,
 }
@@ -191,12 +199,22 @@ pub fn simulate_until(
     let breakpoints = signal.breakpoints();
     let eq_state = equilibrium.state();
     let mut recorder = CaseRecorder::new(&car, &eq_state);
+    let mut fatigue = case
+        .metrics
+        .battery_fds
+        .as_ref()
+        .map(TimeDomainFatigue::new);
     let mut on_point = |t: f64, x: &State, dx: &State| {
         recorder.add(&car, t, x, dx, &road.at(t));
+        let battery_acceleration = car.battery_acceleration(x, dx);
+        if let Some(fatigue) = fatigue.as_mut() {
+            fatigue.add(t, battery_acceleration);
+        }
         observe(&Sample {
             t,
             state: x,
             derivative: dx,
+            battery_acceleration,
             signal: &signal,
         });
     };
@@ -263,7 +281,9 @@ pub fn simulate_until(
             }
         }
     };
-    Ok(recorder.outcome(&car, equilibrium, seat_rms, comfort_metrics, stats))
+    let mut outcome = recorder.outcome(&car, equilibrium, seat_rms, comfort_metrics, stats);
+    outcome.fatigue = fatigue.map(|f| Arc::new(f.finish()));
+    Ok(outcome)
 }
 
 /// `case` by the spectral method ([`crate::frequency::spectral`]): its RMS metrics from the road's
@@ -273,7 +293,12 @@ fn spectral_outcome(case: &Case) -> Result<Outcome, Error> {
     let car = case.model();
     let model = Linearised::of(&car)?;
     let spectral = spectral_rms(case, &model)?;
+    let fatigue = match &case.metrics.battery_fds {
+        Some(options) => Some(Arc::new(spectral_fatigue(case, &model, options)?)),
+        None => None,
+    };
     Ok(Outcome {
+        fatigue,
         metrics: spectral_metrics(case, &model, &spectral),
         body: *car.body(),
         seat_arm_m: car.seat_arm_m(),
@@ -314,24 +339,27 @@ impl CaseRecorder {
             t,
             dx[SEAT_ACCELERATION],
             dx[dof::VELOCITY + dof::PITCH],
+            car.battery_acceleration(x, dx),
             travel,
             tires,
         );
     }
 
-    /// Records an output point from its seat and pitch accelerations, suspension deflections and
-    /// tyre forces ([`HalfCar::suspension_and_tires`]).
+    /// Records an output point from its seat, pitch and battery accelerations, suspension
+    /// deflections and tyre forces ([`HalfCar::suspension_and_tires`]).
     #[inline(always)]
     pub(crate) fn add_point(
         &mut self,
         t: f64,
         seat_acceleration: f64,
         pitch_acceleration: f64,
+        battery_acceleration: f64,
         travel: [f64; 2],
         tires: [f64; 2],
     ) {
         self.seat.add(seat_acceleration);
-        self.chassis.add(t, pitch_acceleration, travel, tires);
+        self.chassis
+            .add(t, pitch_acceleration, battery_acceleration, travel, tires);
     }
 
     /// The case's outcome: its seat RMS is `seat_rms` when the integration carried it as a
@@ -355,6 +383,7 @@ impl CaseRecorder {
             seat_arm_m: car.seat_arm_m(),
             equilibrium,
             stats,
+            fatigue: None,
         }
     }
 }

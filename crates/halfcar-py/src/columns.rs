@@ -4,7 +4,7 @@
 use halfcar_core::model::dof;
 use halfcar_study::keys::{POSITION_KEY, SPEED_KEY};
 use halfcar_study::table::columns::{always_present_names, iso2631_names};
-use halfcar_study::table::{HISTORY_ROAD_COLUMNS, MODE_COLUMNS};
+use halfcar_study::table::{HISTORY_BATTERY_COLUMN, HISTORY_ROAD_COLUMNS, MODE_COLUMNS};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -24,6 +24,7 @@ pub fn column_names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     out.set_item("states", states)?;
     out.set_item("accelerations", dof::ACCELERATION_NAMES.to_vec())?;
     out.set_item("history_road", HISTORY_ROAD_COLUMNS.to_vec())?;
+    out.set_item("history_battery", HISTORY_BATTERY_COLUMN)?;
     out.set_item("modes", MODE_COLUMNS.to_vec())?;
     let keys = PyDict::new(py);
     keys.set_item("position", POSITION_KEY)?;

@@ -10,6 +10,7 @@ mod convert;
 mod design;
 mod equilibrium;
 mod errors;
+mod fatigue;
 mod sensitivity;
 mod study;
 
@@ -32,6 +33,9 @@ mod _halfcar {
 
     #[pymodule_export]
     use super::sensitivity::{sensitivity_rows, sensitivity_samples, sensitivity_tables};
+
+    #[pymodule_export]
+    use super::fatigue::{fatigue_of_history, fatigue_of_psd};
 
     #[pymodule_export]
     use super::equilibrium::Equilibrium;

@@ -177,6 +177,19 @@ impl Study {
         Ok((columns(py, &table)?, failures))
     }
 
+    /// GIL released: every case ridden with the battery's fatigue spectra (`metrics.battery_fds`).
+    /// Returns `battery_fds.csv` and `position_mean.csv` with the duty cycle's damage (None
+    /// where the sweep has no such table) as `{column: values}`, and `(case, status, reason)`
+    /// for each failed case. Ctrl-C raises KeyboardInterrupt.
+    #[pyo3(signature = (threads = None))]
+    fn battery_fds<'py>(
+        &self,
+        py: Python<'py>,
+        threads: Option<usize>,
+    ) -> Result<crate::fatigue::BatteryTables<'py>, Error> {
+        crate::fatigue::battery_tables(py, self, threads)
+    }
+
     /// `optimum.csv` and `position_mean.csv` as `{column: values}` (or None where the sweep does
     /// not make them), from each case's seat-acceleration RMS (NaN for a failed case).
     #[pyo3(signature = (rms, threads = None))]
@@ -241,14 +254,16 @@ impl Study {
         let mut states = Vec::with_capacity(reserved * 14);
         let mut accelerations = Vec::with_capacity(reserved * 7);
         let mut road = Vec::with_capacity(reserved * 4);
+        let mut battery = Vec::with_capacity(reserved);
         let outcome = py.detach(|| {
             watched(
                 |stop| {
-                    let mut keep = |row: &[f64; 26]| {
+                    let mut keep = |row: &[f64; 27]| {
                         t.push(row[0]);
                         states.extend_from_slice(&row[1..15]);
                         accelerations.extend_from_slice(&row[15..22]);
-                        road.extend_from_slice(&row[22..]);
+                        road.extend_from_slice(&row[22..26]);
+                        battery.push(row[26]);
                     };
                     // `output.history_every_s` thins the rows as in the command line's files,
                     // the ride's last point kept.
@@ -276,6 +291,7 @@ impl Study {
         out.set_item("states", matrix(py, states, 14)?)?;
         out.set_item("accelerations", matrix(py, accelerations, 7)?)?;
         out.set_item("road", matrix(py, road, 4)?)?;
+        out.set_item("battery_acceleration", PyArray1::from_vec(py, battery))?;
         let names: Vec<&str> = dof::NAMES
             .iter()
             .chain(dof::VELOCITY_NAMES.iter())

@@ -3,6 +3,7 @@
 //! fills (each serialised at its default), so the list cannot drift from what is read; the
 //! units and words come from the table below, and a test holds the two together.
 
+use halfcar_core::fatigue::FatigueOptions;
 use halfcar_core::frequency::FrfSettings;
 use halfcar_core::{Case, CrgRoad, Iso8608Road, ProfileRoad, Road, SineRoad, SineSquaredRoad};
 use serde::Serialize;
@@ -96,6 +97,13 @@ const TABLE: &[(&str, Words)] = &[
     ("solver.atol", words("", "> 0", "absolute tolerance of the adaptive methods (in each state's unit)")),
     ("solver.max_steps", words("", "whole number ≥ 1", "step budget of the adaptive methods, accepted and rejected steps (RK4's steps are known before it runs: at most ten billion)")),
     ("metrics.iso2631", words("", "`true`, `false`", "add the ISO 2631-1 columns: Wk-weighted RMS, VDV, MTVV, crest factor, comfort label")),
+    ("metrics.battery_fds.f_min_hz", words("Hz", "> 0", "lowest natural frequency of the battery's fatigue damage spectrum (`battery_fds.csv`; `metrics.battery_fds: {}` asks for it with every default)")),
+    ("metrics.battery_fds.f_max_hz", words("Hz", "≥ f_min_hz, ≤ 100000", "highest natural frequency of the spectrum")),
+    ("metrics.battery_fds.points", words("", "1 … 2000", "oscillators, evenly spaced in log")),
+    ("metrics.battery_fds.q", words("", "> 0.5, ≤ 10000", "the oscillators' quality factor Q = 1/(2ξ)")),
+    ("metrics.battery_fds.b", words("", "> 0, ≤ 100", "Basquin exponent b of the pack's material (N σ^b = C)")),
+    ("metrics.battery_fds.k", words("stress per m", "> 0", "K: the stress per metre of the oscillator's relative displacement (σ = K z); 1 for a relative spectrum")),
+    ("metrics.battery_fds.c", words("", "> 0", "Basquin constant C; 1 for a relative spectrum")),
     ("output.dir", words("", "a folder", "where the command line writes (`--out` overrides it); relative to the working directory")),
     ("output.time_history", words("", "`true`, `false`", "also write the time history: history.csv and history.svg for a single case; for a sweep history/case-0001.csv, … (numbered as the rows of results.csv) and history/index.csv")),
     ("output.history_every_s", words("s", "≥ 0", "least time between two rows of a history, thinning it (0: every output point)")),
@@ -157,6 +165,10 @@ fn default_roads() -> [Road; 5] {
 /// a `results.csv` column.
 pub const STUDY_KEYS: &[(&str, &str, Words)] = &[
     ("weights.<key>", "", words("", "a list of numbers ≥ 0, one per swept value", "weight of each value of the swept `<key>` in the means over the sweep (`position_mean.csv`, a design's aggregate); keys without weights count alike")),
+    ("metrics.battery_fds.duration_h", "1", words("h", "> 0", "hours of driving the battery's life holds, each road (or speed) its share by `weights`; scales each case's fatigue spectrum from its ride to its share (or give `distance_km`)")),
+    ("metrics.battery_fds.distance_km", "", words("km", "> 0", "… or the life as kilometres, each road its share of the distance at its speed")),
+    ("metrics.battery_fds.test.file", "", words("", "a CSV of `frequency_hz,psd_g2_hz` rows, log-log between them", "the vibration test the pack is qualified by; adds `battery_damage_ratio`, `battery_test_equivalent_h`, `battery_damage_worst_f0_hz` and `battery_test_covers` to position_mean.csv")),
+    ("metrics.battery_fds.test.duration_h", "", words("h", "> 0", "how long the test runs (per axis; the vertical one is compared)")),
     ("zip", "", words("", "a list of lists of swept keys", "keys swept together, value by value, instead of every combination")),
     ("design.variables.<key>.min", "", words("the key's", "a number below `max`, valid for the key", "least value of the design variable `<key>`: any numeric key that is not swept")),
     ("design.variables.<key>.max", "", words("the key's", "a number above `min`, valid for the key", "greatest value of the design variable `<key>`")),
@@ -237,7 +249,20 @@ pub fn key_reference() -> Vec<KeyReference> {
             } else {
                 let mut flat = Vec::new();
                 flatten(key, value, &mut flat);
-                leaves.extend(flat.into_iter().map(|(k, v)| (k, None, v)));
+                for (k, v) in flat {
+                    if k == "metrics.battery_fds" {
+                        // Off by default; its keys at the defaults `metrics.battery_fds: {}` takes.
+                        let mut fds = Vec::new();
+                        flatten(
+                            &k,
+                            &serde_json::to_value(FatigueOptions::default()).unwrap_or_default(),
+                            &mut fds,
+                        );
+                        leaves.extend(fds.into_iter().map(|(k, v)| (k, None, v)));
+                    } else {
+                        leaves.push((k, None, v));
+                    }
+                }
             }
         }
     }

@@ -5,9 +5,10 @@
 
 use std::collections::BTreeMap;
 use std::ops::Range;
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
+use halfcar_core::fatigue::FatigueSpectrum;
 use halfcar_core::ode::Stop;
 use halfcar_core::simulate::{simulate_until, Sample};
 use halfcar_core::sweep::{for_each_controlled, Control};
@@ -29,6 +30,8 @@ pub struct Finished {
     pub row: Vec<Cell>,
     /// Why it failed, if it did.
     pub failure: Option<CaseFailure>,
+    /// The battery's fatigue spectra, when the study asks for them (`metrics.battery_fds`).
+    pub fatigue: Option<Arc<FatigueSpectrum>>,
 }
 
 /// The worker threads could not be started.
@@ -127,6 +130,7 @@ where
                         case,
                         row: result_row(study, case, &result),
                         failure: result.as_ref().err().map(|e| CaseFailure::new(case, e)),
+                        fatigue: result.ok().and_then(|o| o.fatigue),
                     };
                     if let Ok(mut list) = finished.lock() {
                         list.push(done);
@@ -192,6 +196,7 @@ pub fn observed(
         case: flat,
         row: result_row(study, flat, &result),
         failure: result.as_ref().err().map(|e| CaseFailure::new(flat, e)),
+        fatigue: result.ok().and_then(|o| o.fatigue),
     })
 }
 

@@ -9,7 +9,7 @@ use anyhow::Context;
 use halfcar_core::sweep::Control;
 use halfcar_study::summary::Summary;
 use halfcar_study::sweep::{self, Watch};
-use halfcar_study::table::Table;
+use halfcar_study::table::{battery_fds, Table};
 use halfcar_study::Study;
 
 use crate::commands::{exit, output_dir, stop_on_signal, CommandError, SweepOptions};
@@ -139,12 +139,25 @@ fn sweep_to_disk(
     // The fingerprint is on disk before the first case starts, so that a run killed at any moment
     // can be resumed.
     stream.checkpoint(&failures)?;
+    let mut fatigue = if study.battery_duty.is_some() {
+        vec![None; total]
+    } else {
+        Vec::new()
+    };
+    if !fatigue.is_empty() && resumed > 0 {
+        // The spectra are kept in memory, not in the partial rows: the cases taken over ride
+        // again for theirs (their rows are already on disk and stay as they are).
+        spectra_of(study, 0..resumed, threads, control, quiet, &mut fatigue)?;
+    }
     let mut history = None;
     let used_threads;
     if total == 1 && study.output.time_history && resumed == 0 {
         // Stopped, it leaves no row: the report then counts no case done.
         if let Some((finished, h)) = history::ride_and_write(dir, study, control.stop())? {
             history = h;
+            if let Some(slot) = fatigue.get_mut(0) {
+                *slot = finished.fatigue.clone();
+            }
             failures.extend(finished.failure);
             stream.push(0, &finished.row)?;
         }
@@ -153,6 +166,9 @@ fn sweep_to_disk(
         let bar = progress::bar(total, quiet);
         let mut last_checkpoint = Instant::now();
         let mut sink = |finished: sweep::Finished| -> io::Result<()> {
+            if let Some(slot) = fatigue.get_mut(finished.case) {
+                *slot = finished.fatigue.clone();
+            }
             failures.extend(finished.failure);
             stream.push(finished.case, &finished.row)?;
             if last_checkpoint.elapsed() >= CHECKPOINT_EVERY {
@@ -188,7 +204,45 @@ fn sweep_to_disk(
         wall_time: start.elapsed(),
         threads: used_threads,
         resumed,
+        fatigue,
     })
+}
+
+/// Rides cases `range` of `study` again for their battery fatigue spectra alone, into `fatigue`
+/// (indexed by case); a stop leaves the rest empty, and the run then reports itself interrupted.
+fn spectra_of(
+    study: &Study,
+    range: std::ops::Range<usize>,
+    threads: Option<usize>,
+    control: &Control,
+    quiet: bool,
+    fatigue: &mut [Option<std::sync::Arc<halfcar_core::fatigue::FatigueSpectrum>>],
+) -> io::Result<()> {
+    let bar = progress::bar(range.len(), quiet);
+    let mut sink = |finished: sweep::Finished| -> io::Result<()> {
+        fatigue[finished.case] = finished.fatigue;
+        Ok(())
+    };
+    let mut poll = |done: usize, _total: usize| -> io::Result<()> {
+        if let Some(bar) = &bar {
+            bar.set_position(done as u64);
+        }
+        Ok(())
+    };
+    sweep::sweep(
+        study,
+        range,
+        threads,
+        control,
+        Watch {
+            poll: &mut poll,
+            sink: &mut sink,
+        },
+    )?;
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
+    }
+    Ok(())
 }
 
 /// Writes every output of a complete `report` into `dir`, each file atomically: the summaries
@@ -201,13 +255,22 @@ fn write_outputs(
     report: &Report,
     control: &Control,
 ) -> io::Result<Option<Summary>> {
+    let csv = |name: &str, table: &Table| write::csv(&dir.join(name), table);
     let rms = partial::rms_values(dir, study, &report.checkpoint)?;
-    let summary = Summary::of(study, &rms, Some(report.threads), control.stop());
+    let mut summary = Summary::of(study, &rms, Some(report.threads), control.stop());
     if control.is_cancelled() {
         return Ok(None);
     }
+    if study.battery_duty.is_some() {
+        if let Some(mean) = summary.position_mean.as_mut() {
+            battery_fds::add_damage(mean, study, &report.fatigue);
+        }
+        csv(
+            "battery_fds.csv",
+            &battery_fds::battery_fds_table(study, &report.fatigue),
+        )?;
+    }
     partial::write_results(dir, study, &report.checkpoint)?;
-    let csv = |name: &str, table: &Table| write::csv(&dir.join(name), table);
     if let Some(t) = &summary.optimum {
         csv("optimum.csv", t)?;
     }
@@ -216,6 +279,9 @@ fn write_outputs(
     }
     if study.output.figures {
         figures::draw(dir, study, &rms, &summary, report.history.as_ref())?;
+        if study.battery_duty.is_some() {
+            figures::battery_fds::draw(&dir.join("battery_fds.svg"), study, &report.fatigue)?;
+        }
     }
     write::json(&dir.join("run.json"), &run_json::describe(study, report))?;
     Ok(Some(summary))

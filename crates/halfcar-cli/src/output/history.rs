@@ -167,7 +167,7 @@ fn ride_to_file(
     writer.write_record(history_columns())?;
     let mut thinning = Thinning::every(study.output.history_every_s);
     // The ride's last point is written even when thinning would skip it.
-    let mut last_unwritten: Option<[f64; 26]> = None;
+    let mut last_unwritten: Option<[f64; 27]> = None;
     let mut written = Ok(());
     let mut text = String::new();
     let finished = observed(study, flat, stop, |sample: &Sample| {
@@ -201,7 +201,7 @@ fn ride_to_file(
 /// One row: time to [`HISTORY_TIME_DIGITS`] significant digits, the rest to [`HISTORY_DIGITS`].
 fn write_row<W: io::Write>(
     writer: &mut csv::Writer<W>,
-    row: &[f64; 26],
+    row: &[f64; 27],
     text: &mut String,
 ) -> io::Result<()> {
     for (i, &x) in row.iter().enumerate() {

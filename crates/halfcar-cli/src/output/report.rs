@@ -2,6 +2,9 @@
 
 use std::time::Duration;
 
+use std::sync::Arc;
+
+use halfcar_core::fatigue::FatigueSpectrum;
 use halfcar_core::History;
 use halfcar_study::{CaseFailure, Study};
 
@@ -22,6 +25,8 @@ pub struct Report {
     pub threads: usize,
     /// Cases taken over from a partial run.
     pub resumed: usize,
+    /// Each case's battery fatigue spectra, when the study asks for them (else empty).
+    pub fatigue: Vec<Option<Arc<FatigueSpectrum>>>,
 }
 
 impl Report {

@@ -53,6 +53,10 @@ pub struct Linearised {
     pub tire_stiffness: [f64; 2],
     /// Rear and front tyres' damping at rest, N·s/m.
     pub tire_damping: [f64; 2],
+    /// The battery's lever arm as its acceleration takes the pitch acceleration at the
+    /// equilibrium, `(l_Bat − l_CG) cos θ₀` (the tangent of `ÿ_B − arm (θ̈ cos θ − θ̇² sin θ)` at
+    /// rest), m.
+    pub battery_arm: f64,
     /// `∂ẋ/∂F` of the rear and front motors' unbalance forces (spec §4: `1/m_M` on each motor).
     pub unbalance_input: SMatrix<f64, 14, 2>,
     /// `A` reduced once for fast responses at many frequencies.
@@ -98,6 +102,7 @@ impl Linearised {
             a,
             b,
             deflection_gradient: deflection_gradient(car, cos_theta),
+            battery_arm: car.battery_arm_m() * cos_theta,
             tire_stiffness,
             tire_damping,
         })

@@ -9,7 +9,7 @@
 
 mod hessenberg;
 pub mod linearised;
-mod quadrature;
+pub(crate) mod quadrature;
 pub mod response;
 pub mod spectral;
 

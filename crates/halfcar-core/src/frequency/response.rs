@@ -57,7 +57,7 @@ impl FrfInput {
 }
 
 /// The ride outputs of a frequency response, in the order of [`FRF_OUTPUTS`].
-pub const OUTPUT_COUNT: usize = 8;
+pub const OUTPUT_COUNT: usize = 9;
 
 /// Each output's name (the `frf.csv` column stem) and the unit of its gain per metre of road.
 pub const FRF_OUTPUTS: [(&str, &str); OUTPUT_COUNT] = [
@@ -69,6 +69,7 @@ pub const FRF_OUTPUTS: [(&str, &str); OUTPUT_COUNT] = [
     ("rear_suspension_travel", "m/m"),
     ("front_tire_load", "N/m"),
     ("rear_tire_load", "N/m"),
+    ("battery_acc", "1/s²"),
 ];
 
 /// The complex gains of every output at one frequency.
@@ -78,7 +79,9 @@ pub type Gains = [Complex<f64>; OUTPUT_COUNT];
 /// - `seat_acc`, `body_acc`, `body_pitch_acc`: `jω` times the velocity's amplitude;
 /// - `seat_acc_wk`: `seat_acc` through the ISO 2631-1 Wk weighting;
 /// - suspension travel: the deflection `δ_S − δ_S0` (spec §3, positive in extension);
-/// - tyre load: the dynamic load on the road `−(f_T − f_T0)` (positive pressing the road).
+/// - tyre load: the dynamic load on the road `−(f_T − f_T0)` (positive pressing the road);
+/// - `battery_acc`: the body's acceleration at the battery, `body_acc − (l_Bat − l_CG) cos θ₀ ·
+///   body_pitch_acc`.
 ///
 /// `None` where `jω` is an eigenvalue of the model (an undamped resonance).
 pub fn gains(
@@ -115,11 +118,13 @@ pub fn outputs(
         -(delta * model.tire_stiffness[axle] + delta_rate * model.tire_damping[axle])
     };
     let seat = acceleration(dof::SEAT);
+    let body = acceleration(dof::BODY);
+    let pitch = acceleration(dof::PITCH);
     [
         seat,
         seat * wk.response(f_hz),
-        acceleration(dof::BODY),
-        acceleration(dof::PITCH),
+        body,
+        pitch,
         deflection(pair::FRONT_SUSPENSION),
         deflection(pair::REAR_SUSPENSION),
         tire_load(
@@ -136,6 +141,7 @@ pub fn outputs(
             input::REAR_HEIGHT,
             input::REAR_RATE,
         ),
+        body - pitch * model.battery_arm,
     ]
 }
 

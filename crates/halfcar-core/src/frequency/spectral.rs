@@ -13,6 +13,7 @@
 use nalgebra::Complex;
 
 use crate::comfort::{ComfortMetrics, WkFilter};
+use crate::fatigue::{psd_spectrum, FatigueOptions, FatigueSpectrum};
 use crate::frequency::quadrature::integrate;
 use crate::frequency::response::{gains, outputs, FrfInput, OUTPUT_COUNT};
 use crate::frequency::Linearised;
@@ -35,6 +36,7 @@ mod output {
     pub const REAR_TRAVEL: usize = 5;
     pub const FRONT_TIRE: usize = 6;
     pub const REAR_TIRE: usize = 7;
+    pub const BATTERY: usize = 8;
 }
 
 /// The RMS of every ride output on one random road.
@@ -53,36 +55,62 @@ pub struct SpectralRms {
     pub intervals: usize,
 }
 
+/// The road of a spectral case: its temporal band under the front tyre (Hz), the natural
+/// frequencies of the model within it, and `Gd(n0) n0² V`, the road's temporal PSD times `f²`.
+struct RoadSpectrum {
+    band_hz: (f64, f64),
+    modes_hz: Vec<f64>,
+    density: f64,
+    delay_s: f64,
+}
+
+impl RoadSpectrum {
+    fn of(case: &Case) -> Result<Self, Error> {
+        let Road::Iso8608(road) = &case.road else {
+            return Err(Error::InvalidChoice {
+                path: "solver.method".into(),
+                value: "spectral".into(),
+                valid: crate::case::SPECTRAL_NEEDS_A_SPECTRUM,
+            });
+        };
+        let gd0 = road.gd_n0().unwrap_or(0.0);
+        let v = case.speed_m_s();
+        let band_hz = (
+            v * road.band_min_cycles_per_m,
+            v * road.band_max_cycles_per_m,
+        );
+        let modes_hz = crate::modes::modes(&case.model())
+            .map(|modes| {
+                modes
+                    .iter()
+                    .map(|m| m.frequency_hz)
+                    .filter(|&f| f > band_hz.0 && f < band_hz.1)
+                    .collect()
+            })
+            .unwrap_or_default();
+        Ok(Self {
+            band_hz,
+            modes_hz,
+            density: gd0 * N0 * N0 * v,
+            delay_s: case.vehicle.wheelbase_m / v,
+        })
+    }
+}
+
 /// The RMS of every output of `case`, which must ride an ISO 8608 road.
 pub fn spectral_rms(case: &Case, model: &Linearised) -> Result<SpectralRms, Error> {
-    let Road::Iso8608(road) = &case.road else {
-        return Err(Error::InvalidChoice {
-            path: "solver.method".into(),
-            value: "spectral".into(),
-            valid: crate::case::SPECTRAL_NEEDS_A_SPECTRUM,
-        });
-    };
-    let gd0 = road.gd_n0().unwrap_or(0.0);
-    let v = case.speed_m_s();
-    let delay_s = case.vehicle.wheelbase_m / v;
+    let RoadSpectrum {
+        band_hz: (f1, f2),
+        modes_hz,
+        density,
+        delay_s,
+    } = RoadSpectrum::of(case)?;
     let wk = WkFilter::new();
-    let (f1, f2) = (
-        v * road.band_min_cycles_per_m,
-        v * road.band_max_cycles_per_m,
-    );
     let mut breaks: Vec<f64> = (0..=16)
         .map(|i| f1.ln() + (f2 / f1).ln() * f64::from(i) / 16.0)
         .collect();
-    if let Ok(modes) = crate::modes::modes(&case.model()) {
-        breaks.extend(
-            modes
-                .iter()
-                .map(|m| m.frequency_hz.ln())
-                .filter(|&s| s > f1.ln() && s < f2.ln()),
-        );
-    }
+    breaks.extend(modes_hz.iter().map(|f| f.ln()));
     breaks.sort_by(f64::total_cmp);
-    let density = gd0 * N0 * N0 * v;
     let integral = integrate(
         |s| {
             let f = s.exp();
@@ -98,7 +126,12 @@ pub fn spectral_rms(case: &Case, model: &Linearised) -> Result<SpectralRms, Erro
     if integral.value.iter().any(|v| !v.is_finite()) {
         return Err(Error::Diverged { t: 0.0, step: 0.0 });
     }
-    let unbalance_mean_square = unbalance_lines(case, model, &wk);
+    let mut unbalance_mean_square = [0.0; OUTPUT_COUNT];
+    for (_, line) in unbalance_lines(case, model, &wk) {
+        for k in 0..OUTPUT_COUNT {
+            unbalance_mean_square[k] += line[k];
+        }
+    }
     let rms = std::array::from_fn(|k| (integral.value[k] + unbalance_mean_square[k]).sqrt());
     Ok(SpectralRms {
         rms,
@@ -109,9 +142,47 @@ pub fn spectral_rms(case: &Case, model: &Linearised) -> Result<SpectralRms, Erro
     })
 }
 
-/// The mean square `|Y|²/2` of each output under the motors' unbalance: one line when both wheels
-/// turn alike (the forces in phase, as the time domain drives them), else one per motor.
-fn unbalance_lines(case: &Case, model: &Linearised, wk: &WkFilter) -> [f64; OUTPUT_COUNT] {
+/// The battery's fatigue spectra on an ISO 8608 road, from the PSD of its acceleration
+/// `|H_bat(f)|² G(f)` under the road and the motors' unbalance lines
+/// ([`crate::fatigue::psd_spectrum`]), over the ride's duration.
+pub fn spectral_fatigue(
+    case: &Case,
+    model: &Linearised,
+    options: &FatigueOptions,
+) -> Result<FatigueSpectrum, Error> {
+    let road = RoadSpectrum::of(case)?;
+    let wk = WkFilter::new();
+    let lines: Vec<(f64, f64)> = unbalance_lines(case, model, &wk)
+        .into_iter()
+        .map(|(f, mean_square)| (f, mean_square[output::BATTERY]))
+        .collect();
+    let duration_s = case.road.length_m() / case.speed_m_s();
+    let spectrum = psd_spectrum(
+        options,
+        road.band_hz,
+        &road.modes_hz,
+        &lines,
+        duration_s,
+        |f| {
+            gains(model, &wk, f, FrfInput::Wheelbase, road.delay_s).map_or(f64::NAN, |g| {
+                g[output::BATTERY].norm_sqr() * road.density / (f * f)
+            })
+        },
+    );
+    if spectrum.points.iter().any(|p| !p.fds.is_finite()) {
+        return Err(Error::Diverged { t: 0.0, step: 0.0 });
+    }
+    Ok(spectrum)
+}
+
+/// The frequency (Hz) and mean square `|Y|²/2` of each output of each line the motors'
+/// unbalance draws: one line when both wheels turn alike (the forces in phase, as the time
+/// domain drives them), else one per motor.
+fn unbalance_lines(
+    case: &Case,
+    model: &Linearised,
+    wk: &WkFilter,
+) -> Vec<(f64, [f64; OUTPUT_COUNT])> {
     let car = case.model();
     let (rear, front) = car.unbalance();
     let lines: Vec<(f64, [Complex<f64>; 2])> = if rear.omega_rad_s == front.omega_rad_s {
@@ -131,7 +202,7 @@ fn unbalance_lines(case: &Case, model: &Linearised, wk: &WkFilter) -> [f64; OUTP
             ),
         ]
     };
-    let mut mean_square = [0.0; OUTPUT_COUNT];
+    let mut drawn = Vec::new();
     for (omega, forces) in lines {
         if forces.iter().all(|f| f.norm() == 0.0) {
             continue;
@@ -140,12 +211,11 @@ fn unbalance_lines(case: &Case, model: &Linearised, wk: &WkFilter) -> [f64; OUTP
             continue;
         };
         let flat = nalgebra::SVector::<Complex<f64>, 4>::zeros();
-        let y = outputs(model, wk, omega / (2.0 * std::f64::consts::PI), &x, &flat);
-        for k in 0..OUTPUT_COUNT {
-            mean_square[k] += 0.5 * y[k].norm_sqr();
-        }
+        let f_hz = omega / (2.0 * std::f64::consts::PI);
+        let y = outputs(model, wk, f_hz, &x, &flat);
+        drawn.push((f_hz, y.map(|y| 0.5 * y.norm_sqr())));
     }
-    mean_square
+    drawn
 }
 
 /// The metrics of `case` from its spectral RMS, as a ride reports them: every peak, maximum,
@@ -168,6 +238,8 @@ pub fn spectral_metrics(case: &Case, model: &Linearised, spectral: &SpectralRms)
         comfort,
         chassis: ChassisMetrics {
             body_pitch_acc_rms_rad_s2: rms[output::PITCH],
+            battery_acc_rms_m_s2: rms[output::BATTERY],
+            battery_acc_peak_m_s2: f64::NAN,
             front_suspension_travel_max_m: f64::NAN,
             rear_suspension_travel_max_m: f64::NAN,
             front_suspension_travel_rms_m: rms[output::FRONT_TRAVEL],

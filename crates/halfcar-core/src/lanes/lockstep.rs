@@ -32,9 +32,9 @@ pub const LANES: usize = 4;
 pub const WIDE_LANES: usize = 8;
 
 /// Whether `b` can be integrated together with `a`: both stepped in time without the ISO 2631
-/// states, and equal in everything but the battery's position (the solver included).
+/// states or the battery's fatigue spectrum, and equal in everything but the battery's position (the solver included).
 pub fn can_run_together(a: &Case, b: &Case) -> bool {
-    if a.metrics.iso2631 || a.solver.method == Method::Spectral {
+    if a.metrics.iso2631 || a.metrics.battery_fds.is_some() || a.solver.method == Method::Spectral {
         return false;
     }
     let mut b = b.clone();
@@ -246,6 +246,7 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
             std::array::from_fn(|l| CaseRecorder::new(&cars[l], &rests[l]));
         let seat = dof::VELOCITY + dof::SEAT;
         let pitch = dof::VELOCITY + dof::PITCH;
+        let body = dof::VELOCITY + dof::BODY;
         let breakpoints = signal.breakpoints();
         let problem = Problem::new(y0, signal.duration_s()).with_breakpoints(&breakpoints);
         let integrated = rk4::integrate(
@@ -257,10 +258,18 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
                 let (travel, tires) =
                     cars[0].suspension_and_tires_of(&arms, &unpack::<L, N>(y), &road.at(t).splat());
                 for (l, recorder) in recorders.iter_mut().enumerate() {
+                    let battery = cars[l].point_acceleration(
+                        cars[l].battery_arm_m(),
+                        y[dof::PITCH * L + l],
+                        y[pitch * L + l],
+                        dy[body * L + l],
+                        dy[pitch * L + l],
+                    );
                     recorder.add_point(
                         t,
                         dy[seat * L + l],
                         dy[pitch * L + l],
+                        battery,
                         [travel[0].0[l], travel[1].0[l]],
                         [tires[0].0[l], tires[1].0[l]],
                     );
@@ -324,10 +333,18 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
                 let (travel, tires) =
                     cars[0].suspension_and_tires_of(&system.arms, x, &signal.at_lanes(t));
                 for l in (0..L).filter(|&l| seen[l]) {
+                    let battery = cars[l].point_acceleration(
+                        cars[l].battery_arm_m(),
+                        y[dof::PITCH].0[l],
+                        y[pitch].0[l],
+                        dy[dof::VELOCITY + dof::BODY].0[l],
+                        dy[pitch].0[l],
+                    );
                     recorders[l].add_point(
                         t.0[l],
                         dy[SEAT_ACCELERATION].0[l],
                         dy[pitch].0[l],
+                        battery,
                         [travel[0].0[l], travel[1].0[l]],
                         [tires[0].0[l], tires[1].0[l]],
                     );

@@ -80,6 +80,9 @@ pub struct HalfCar {
     pub(crate) arm_front: f64,
     /// `d_S`: seat lever arm (signed or the thesis' absolute value), m.
     pub(crate) arm_seat: f64,
+    /// `l_Bat − l_CG`: the battery's lever arm ahead of the body CG, m (always signed: the
+    /// thesis' seat mode mirrors the seat, not the pack).
+    pub(crate) arm_battery: f64,
     pub(crate) g: f64,
     pub(crate) rear_suspension: SpringDamper,
     pub(crate) front_suspension: SpringDamper,
@@ -147,6 +150,7 @@ impl HalfCar {
             arm_rear: body.cg_m,
             arm_front: vehicle.wheelbase_m - body.cg_m,
             arm_seat,
+            arm_battery: vehicle.battery.position_m - body.cg_m,
             g: vehicle.gravity_m_s2,
             rear_suspension: pair(vehicle.rear.suspension),
             front_suspension: pair(vehicle.front.suspension),
@@ -259,6 +263,44 @@ impl HalfCar {
     /// The seat's lever arm `d_S` actually used, m (spec §9).
     pub fn seat_arm_m(&self) -> f64 {
         self.arm_seat
+    }
+
+    /// The battery's lever arm `l_Bat − l_CG` ahead of the body CG, m.
+    pub fn battery_arm_m(&self) -> f64 {
+        self.arm_battery
+    }
+
+    /// The vertical acceleration of the body at the battery's centre of gravity at state `x`
+    /// with derivative `dx`, m/s² ([`HalfCar::point_acceleration`] at the battery's arm).
+    #[inline(always)]
+    pub fn battery_acceleration(&self, x: &State, dx: &State) -> f64 {
+        self.point_acceleration(
+            self.arm_battery,
+            x[dof::PITCH],
+            x[dof::VELOCITY + dof::PITCH],
+            dx[dof::VELOCITY + dof::BODY],
+            dx[dof::VELOCITY + dof::PITCH],
+        )
+    }
+
+    /// The vertical acceleration of the body point `arm` metres ahead of its CG: the second
+    /// derivative of its height `y_B − arm · sin θ` (spec §1), `ÿ_B − arm (θ̈ cos θ − θ̇² sin θ)`
+    /// — in the linear model, whose kinematics take `sin θ = θ`, `ÿ_B − arm θ̈`.
+    #[inline(always)]
+    pub fn point_acceleration(
+        &self,
+        arm: f64,
+        pitch: f64,
+        pitch_rate: f64,
+        body_acceleration: f64,
+        pitch_acceleration: f64,
+    ) -> f64 {
+        if self.linear_pitch {
+            body_acceleration - arm * pitch_acceleration
+        } else {
+            let (sin, cos) = small_angle_sin_cos(pitch);
+            body_acceleration - arm * (pitch_acceleration * cos - pitch_rate * pitch_rate * sin)
+        }
     }
 
     /// The rear and front motors' unbalance at this case's speed.

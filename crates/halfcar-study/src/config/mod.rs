@@ -1,5 +1,6 @@
 //! From a configuration document to validated cases: the loader the command line and Python share.
 
+pub mod battery_duty;
 mod case;
 pub mod depth;
 mod deserialize;
@@ -32,6 +33,7 @@ use halfcar_core::{Case, Method};
 use rayon::prelude::*;
 use serde::Deserialize;
 
+use crate::config::battery_duty::BatteryDuty;
 use crate::config::case::deserialize_case;
 use crate::config::deserialize::{core_error, deserialize_at, unknown_key};
 use crate::config::error::ConfigError;
@@ -130,6 +132,9 @@ pub struct Study {
     design: Option<Node>,
     /// The sensitivity study's settings (`sensitivity:`), read by `halfcar sensitivity`.
     sensitivity: Option<Node>,
+    /// The battery's duty cycle and qualification test (`metrics.battery_fds`), when its fatigue
+    /// spectrum is asked for.
+    pub battery_duty: Option<BatteryDuty>,
     /// Its roads described, on first use (by [`crate::roads::descriptions`]), shared by clones.
     pub(crate) road_descriptions: Arc<OnceLock<Vec<RoadDescription>>>,
 }
@@ -417,6 +422,8 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     }
     depth::check_depth(&root)?;
     reject_non_finite(&root, &mut Vec::new())?;
+    let mut root = root;
+    let battery_duty = battery_duty::take(&mut root, base)?;
     let output_location = |key: &str| {
         root.get("output")
             .and_then(|o| o.get(key))
@@ -463,6 +470,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         weights,
         design,
         sensitivity,
+        battery_duty,
         road_descriptions: Arc::default(),
     };
     // Every case is built and validated now, so that a bad one is reported before anything runs —

@@ -58,6 +58,17 @@ impl Node {
         Some(entries.remove(at).1)
     }
 
+    /// The value of `key` in this mapping, to change it.
+    pub fn get_mut(&mut self, key: &str) -> Option<&mut Node> {
+        match &mut self.value {
+            Value::Map(entries) => entries
+                .iter_mut()
+                .find(|(k, _)| k.name == key)
+                .map(|(_, v)| v),
+            _ => None,
+        }
+    }
+
     /// A node without a position (built by code rather than parsed).
     pub fn new(value: Value) -> Self {
         Self {

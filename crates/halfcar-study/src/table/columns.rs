@@ -134,7 +134,7 @@ fn comfort(outcome: &Outcome, pick: fn(&ComfortMetrics) -> f64) -> ColumnValue {
 }
 
 /// Every result column of `results.csv`, in the order it writes them after `status`.
-pub const RESULT_COLUMNS: [ResultColumn; 21] = [
+pub const RESULT_COLUMNS: [ResultColumn; 23] = [
     ride(
         "seat_acc_rms_m_s2",
         "m/s²",
@@ -211,6 +211,20 @@ pub const RESULT_COLUMNS: [ResultColumn; 21] = [
         "rear tyre lift-off time",
         false,
         |o| number(o.metrics.chassis.rear_tire_lift_off_s),
+    ),
+    ride(
+        "battery_acc_rms_m_s2",
+        "m/s²",
+        "battery acceleration RMS",
+        true,
+        |o| number(o.metrics.chassis.battery_acc_rms_m_s2),
+    ),
+    ride(
+        "battery_acc_peak_m_s2",
+        "m/s²",
+        "battery acceleration peak",
+        false,
+        |o| number(o.metrics.chassis.battery_acc_peak_m_s2),
     ),
     column(
         "l_cg_m",

@@ -14,24 +14,30 @@ pub const HISTORY_ROAD_COLUMNS: [&str; 4] = [
     "u_rear_rate_m_s",
 ];
 
-/// The columns of `history.csv`: time, the 14 states, the 7 accelerations and both road inputs.
+/// The column of the vertical acceleration at the battery's centre of gravity, after the road's.
+pub const HISTORY_BATTERY_COLUMN: &str = "a_battery_m_s2";
+
+/// The columns of `history.csv`: time, the 14 states, the 7 accelerations, both road inputs and
+/// the battery's acceleration.
 pub fn history_columns() -> Vec<String> {
     let mut columns = vec!["t_s".to_string()];
     columns.extend(dof::NAMES.iter().map(|c| c.to_string()));
     columns.extend(dof::VELOCITY_NAMES.iter().map(|c| c.to_string()));
     columns.extend(dof::ACCELERATION_NAMES.iter().map(|c| c.to_string()));
     columns.extend(HISTORY_ROAD_COLUMNS.iter().map(|c| c.to_string()));
+    columns.push(HISTORY_BATTERY_COLUMN.to_string());
     columns
 }
 
 /// The row of `history.csv` at one output point, in the order of [`history_columns`].
-pub fn sample_row(sample: &Sample) -> [f64; 26] {
-    let mut row = [0.0; 26];
+pub fn sample_row(sample: &Sample) -> [f64; 27] {
+    let mut row = [0.0; 27];
     row[0] = sample.t;
     row[1..15].copy_from_slice(sample.state.as_slice());
     row[15..22].copy_from_slice(&sample.derivative.as_slice()[dof::VELOCITY..]);
     let r = sample.road();
-    row[22..].copy_from_slice(&[r.front, r.rear, r.front_rate, r.rear_rate]);
+    row[22..26].copy_from_slice(&[r.front, r.rear, r.front_rate, r.rear_rate]);
+    row[26] = sample.battery_acceleration;
     row
 }
 

@@ -2,24 +2,26 @@
 //! the modes, a time history — built once, then written as CSV by the command line or handed to
 //! pandas by Python.
 
+pub mod battery_fds;
 pub mod columns;
 mod equilibria;
 mod frf;
 mod history;
 mod modes;
 mod optimum;
-mod position_mean;
+pub(crate) mod position_mean;
 mod results;
 
 pub use equilibria::{equilibria, EQUILIBRIUM_COLUMNS};
 pub use frf::{frf_block, frf_blocks, frf_columns, frf_table, MAX_FRF_ROWS};
 pub use history::{
     case_history_name, history_columns, history_index_columns, history_index_row, sample_row,
-    write_compact, HISTORY_DIGITS, HISTORY_ROAD_COLUMNS, HISTORY_TIME_DIGITS,
+    write_compact, HISTORY_BATTERY_COLUMN, HISTORY_DIGITS, HISTORY_ROAD_COLUMNS,
+    HISTORY_TIME_DIGITS,
 };
 pub use modes::{modes, MODE_COLUMNS};
 pub use optimum::optimum;
-pub use position_mean::{averaged_axes, position_mean};
+pub use position_mean::{averaged_axes, position_mean, position_members};
 pub use results::{result_row, results_columns, IRI_COLUMN};
 
 use crate::config::node::Value;

@@ -19,13 +19,34 @@ pub fn averaged_axes(study: &Study) -> Vec<usize> {
         .collect()
 }
 
-/// `position_mean.csv` when the battery position is swept with the speed or a weighted key: for
-/// every combination of the remaining keys (a road, say) and every position, the objective
-/// averaged over the [`averaged_axes`] — weighted by `weights`, each value of an axis without
-/// weights counting alike (the speeds: the thesis' "Average" column) — with the best position of
-/// each combination marked. A position with a failed case anywhere in its mean has no mean and is
-/// never best. `rms` holds one value per case, `None` where the case failed.
-pub fn position_mean(study: &Study, rms: &[Option<f64>]) -> Option<Table> {
+/// The cases each row of [`position_mean`] averages, with their weights, row by row in its
+/// order; `None` when the study has no such table (the position not swept, or nothing to
+/// average over).
+pub fn position_members(study: &Study) -> Option<Vec<Vec<(usize, f64)>>> {
+    Some(
+        position_rows(study)?
+            .into_iter()
+            .map(|r| r.members)
+            .collect(),
+    )
+}
+
+/// One row of `position_mean.csv` before its mean: the kept axes' value indices and the cases
+/// averaged with their weights.
+struct PositionRow {
+    kept_index: Vec<usize>,
+    members: Vec<(usize, f64)>,
+}
+
+/// The layout of `position_mean.csv`: the kept axes (the position among them) and, line by line
+/// along the position, each row's members.
+struct PositionLayout {
+    kept: Vec<usize>,
+    kept_position: usize,
+    lines: Vec<Vec<PositionRow>>,
+}
+
+fn layout(study: &Study) -> Option<PositionLayout> {
     let position = study.axis(POSITION_KEY)?;
     let averaged = averaged_axes(study);
     if averaged.is_empty() {
@@ -42,6 +63,62 @@ pub fn position_mean(study: &Study, rms: &[Option<f64>]) -> Option<Table> {
             .map(|&a| study.axes()[a].values.len())
             .collect(),
     );
+    let members_at = |kept_index: &[usize]| -> Vec<(usize, f64)> {
+        let mut index = vec![0; study.axes().len()];
+        for (&a, &i) in kept.iter().zip(kept_index) {
+            index[a] = i;
+        }
+        (0..averaged_grid.len())
+            .map(|flat| {
+                let mut w = 1.0;
+                for (&a, &i) in averaged.iter().zip(&averaged_grid.unravel(flat)) {
+                    index[a] = i;
+                    w *= study.weights().of(a).map_or(1.0, |ws| ws[i]);
+                }
+                (study.grid().ravel(&index), w)
+            })
+            .collect()
+    };
+    let lines = kept_grid
+        .lines_along(kept_position)
+        .into_iter()
+        .map(|line| {
+            line.iter()
+                .map(|&k| {
+                    let kept_index = kept_grid.unravel(k);
+                    let members = members_at(&kept_index);
+                    PositionRow {
+                        kept_index,
+                        members,
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    Some(PositionLayout {
+        kept,
+        kept_position,
+        lines,
+    })
+}
+
+fn position_rows(study: &Study) -> Option<Vec<PositionRow>> {
+    Some(layout(study)?.lines.into_iter().flatten().collect())
+}
+
+/// `position_mean.csv` when the battery position is swept with the speed or a weighted key: for
+/// every combination of the remaining keys (a road, say) and every position, the objective
+/// averaged over the [`averaged_axes`] — weighted by `weights`, each value of an axis without
+/// weights counting alike (the speeds: the thesis' "Average" column) — with the best position of
+/// each combination marked. A position with a failed case anywhere in its mean has no mean and is
+/// never best. `rms` holds one value per case, `None` where the case failed.
+pub fn position_mean(study: &Study, rms: &[Option<f64>]) -> Option<Table> {
+    let position = study.axis(POSITION_KEY)?;
+    let PositionLayout {
+        kept,
+        kept_position,
+        lines,
+    } = layout(study)?;
     let mut columns = axis_columns(study, kept.iter().copied().filter(|&a| a != position));
     columns.extend([
         POSITION_KEY.into(),
@@ -52,37 +129,24 @@ pub fn position_mean(study: &Study, rms: &[Option<f64>]) -> Option<Table> {
     if with_seat {
         columns.push("seat_offset".into());
     }
-    let mean_at = |kept_index: &[usize]| -> Option<f64> {
-        let mut index = vec![0; study.axes().len()];
-        for (&a, &i) in kept.iter().zip(kept_index) {
-            index[a] = i;
-        }
-        // Σ w·v / Σ w in sweep order: without weights exactly the plain mean over the speeds.
+    // Σ w·v / Σ w in sweep order: without weights exactly the plain mean over the speeds.
+    let mean_of = |members: &[(usize, f64)]| -> Option<f64> {
         let (mut sum, mut total) = (0.0, 0.0);
-        for flat in 0..averaged_grid.len() {
-            let mut w = 1.0;
-            for (&a, &i) in averaged.iter().zip(&averaged_grid.unravel(flat)) {
-                index[a] = i;
-                w *= study.weights().of(a).map_or(1.0, |ws| ws[i]);
-            }
-            let v = rms[study.grid().ravel(&index)]?;
-            sum += w * v;
+        for &(flat, w) in members {
+            sum += w * rms[flat]?;
             total += w;
         }
         Some(sum / total)
     };
     let mut rows = Vec::new();
-    for line in kept_grid.lines_along(kept_position) {
-        let values: Vec<Option<f64>> = line
-            .iter()
-            .map(|&k| mean_at(&kept_grid.unravel(k)))
-            .collect();
+    for line in lines {
+        let values: Vec<Option<f64>> = line.iter().map(|r| mean_of(&r.members)).collect();
         let best = argmin(&values).map(|(b, _)| b);
-        for (k, &flat) in line.iter().enumerate() {
-            let index = kept_grid.unravel(flat);
+        for (k, row_of) in line.iter().enumerate() {
+            let index = &row_of.kept_index;
             let mut row: Vec<Cell> = kept
                 .iter()
-                .zip(&index)
+                .zip(index)
                 .filter(|(&a, _)| a != position)
                 .flat_map(|(&a, &i)| axis_cells(study, a, i))
                 .collect();

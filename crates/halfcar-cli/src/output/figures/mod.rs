@@ -3,6 +3,7 @@
 //! single case with its history, `history.svg` (and `frf.svg` of `halfcar frf`). SVG text needs
 //! no fonts on the machine that draws it.
 
+pub mod battery_fds;
 pub mod frf;
 mod history;
 mod optimum;
