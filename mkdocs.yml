@@ -10,6 +10,7 @@ nav:
   - Using the command line: use.md
   - Design studies: design-studies.md
   - Sensitivity and uncertainty: sensitivity.md
+  - The battery's vibration life: battery-fatigue.md
   - Configuration: configuration.md
   - From Python: python.md
   - As a Rust crate: rust.md

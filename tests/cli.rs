@@ -363,8 +363,9 @@ fn a_single_case_with_time_history_writes_history_csv() {
     let out = tmp.path().join("out");
     run_quiet(&config, &out).code(0);
     let rows = read_csv(&out.join("history.csv"));
-    assert_eq!(rows[0].len(), 1 + 14 + 7 + 4);
+    assert_eq!(rows[0].len(), 1 + 14 + 7 + 4 + 1);
     assert_eq!(&rows[0][0], "t_s");
+    assert_eq!(&rows[0][26], "a_battery_m_s2");
     // 2 m at 10 m/s = 0.2 s at 0.1 ms: 2001 samples, t = 0 and t = 0.2 included.
     assert_eq!(rows.len(), 1 + 2001);
     assert_eq!(&rows[2001][0], "0.2");

@@ -6,7 +6,7 @@ use common::{halfcar, read_csv, run_quiet, write_config, SMALL_SWEEP};
 
 mod common;
 
-const OUTPUTS: [&str; 8] = [
+const OUTPUTS: [&str; 9] = [
     "seat_acc",
     "seat_acc_wk",
     "body_acc",
@@ -15,6 +15,7 @@ const OUTPUTS: [&str; 8] = [
     "rear_suspension_travel",
     "front_tire_load",
     "rear_tire_load",
+    "battery_acc",
 ];
 
 #[test]

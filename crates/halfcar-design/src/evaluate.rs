@@ -8,6 +8,11 @@ use halfcar_study::config::node::Value;
 use halfcar_study::objective::{column_indices, row_values};
 use halfcar_study::Study;
 
+use halfcar_core::fatigue::{FatigueOptions, FatigueSpectrum};
+use halfcar_study::table::battery_fds::{
+    damage, damage_value, life_spectrum, test_spectrum, Damage, DESIGN_DAMAGE_COLUMNS,
+};
+
 use crate::robust::Robust;
 use crate::settings::{Aggregate, Bound, DesignSettings};
 
@@ -78,6 +83,7 @@ pub fn evaluate(
     let outcomes = run_controlled(&cases, control, |_, _| on_case());
     let columns = settings.value_columns();
     let indices = column_indices(study, &columns);
+    let duty = DutyColumns::of(study, &columns);
     let weights = case_weights(study);
     let objectives = settings.objectives.len();
     designs
@@ -98,7 +104,16 @@ pub fn evaluate(
                             || format!("case {}: a value it needs is empty", flat + 1),
                             |e| format!("case {}: {e}", flat + 1),
                         );
-                        (row_values(study, flat, outcome, &indices), why)
+                        let mut row = row_values(study, flat, outcome, &indices);
+                        if outcome.is_ok() {
+                            // A duty-cycle column is the whole cycle's, drawn below.
+                            for (value, _) in
+                                row.iter_mut().zip(&columns).filter(|(_, c)| duty.has(c))
+                            {
+                                *value = Some(0.0);
+                            }
+                        }
+                        (row, why)
                     }
                     Err(why) => (vec![None; columns.len()], why.clone()),
                 };
@@ -131,13 +146,30 @@ pub fn evaluate(
                     Bound::Min(_) => values.iter().copied().fold(f64::INFINITY, f64::min),
                 })
             };
-            let objective_values: Vec<Option<f64>> = (0..objectives).map(aggregate).collect();
-            let constraint_values: Vec<Option<f64>> = settings
+            let mut objective_values: Vec<Option<f64>> = (0..objectives).map(aggregate).collect();
+            let mut constraint_values: Vec<Option<f64>> = settings
                 .constraints
                 .iter()
                 .enumerate()
                 .map(|(k, c)| worst(objectives + k, c.bound))
                 .collect();
+            if duty.any() {
+                let members: Vec<(usize, f64)> =
+                    (0..per_design).map(|flat| (flat, weights[flat])).collect();
+                let spectrum_of = |flat: usize| -> Option<&FatigueSpectrum> {
+                    let k = *slots[d * per_design + flat].as_ref().ok()?;
+                    outcomes[k].as_ref()?.as_ref().ok()?.fatigue.as_deref()
+                };
+                let found = duty.damage(study, &members, spectrum_of);
+                for (j, column) in columns.iter().enumerate().filter(|(_, c)| duty.has(c)) {
+                    let value = found.as_ref().and_then(|f| damage_value(column, f));
+                    if j < objectives {
+                        objective_values[j] = value;
+                    } else {
+                        constraint_values[j - objectives] = value;
+                    }
+                }
+            }
             let holds = settings
                 .constraints
                 .iter()
@@ -227,4 +259,62 @@ fn evaluate_robust(
             })
         })
         .collect()
+}
+
+/// The duty-cycle damage columns among a design's value columns, with what drawing them needs:
+/// the oscillators and the test's spectrum, computed once per batch.
+struct DutyColumns {
+    named: Vec<String>,
+    options: Option<FatigueOptions>,
+    test: Option<(FatigueSpectrum, (f64, f64))>,
+}
+
+impl DutyColumns {
+    fn of(study: &Study, columns: &[String]) -> Self {
+        let named: Vec<String> = columns
+            .iter()
+            .filter(|c| DESIGN_DAMAGE_COLUMNS.contains(&c.as_str()))
+            .cloned()
+            .collect();
+        let options = study.first_case().metrics.battery_fds.clone();
+        let test = match (
+            &options,
+            study.battery_duty.as_ref().and_then(|d| d.test.as_ref()),
+        ) {
+            (Some(options), Some(test)) if !named.is_empty() => {
+                Some((test_spectrum(options, test), test.band_hz()))
+            }
+            _ => None,
+        };
+        Self {
+            named,
+            options,
+            test,
+        }
+    }
+
+    fn any(&self) -> bool {
+        !self.named.is_empty()
+    }
+
+    fn has(&self, column: &str) -> bool {
+        self.named.iter().any(|c| c == column)
+    }
+
+    /// The damage of the life made of `members` (every case of one design, with its weight).
+    fn damage<'a>(
+        &self,
+        study: &Study,
+        members: &[(usize, f64)],
+        spectrum_of: impl Fn(usize) -> Option<&'a FatigueSpectrum>,
+    ) -> Option<Damage> {
+        let duty = study.battery_duty.as_ref()?;
+        let life = life_spectrum(study, duty, members, spectrum_of)?;
+        let frequencies = self.options.as_ref()?.frequencies();
+        Some(damage(
+            &life,
+            &frequencies,
+            self.test.as_ref().map(|(t, band)| (t, *band)),
+        ))
+    }
 }

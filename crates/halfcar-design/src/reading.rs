@@ -4,6 +4,7 @@
 use halfcar_study::config::node::{Node, Value};
 use halfcar_study::config::suggest::nearest;
 use halfcar_study::objective::refusal;
+use halfcar_study::table::battery_fds::damage_column_refusal;
 use halfcar_study::{ConfigError, Study};
 
 /// A value as an error names it: text quoted, anything else by its kind.
@@ -171,7 +172,9 @@ pub fn result_columns(
                 format!("an {noun} is a column name, not {}", item.kind()),
             ));
         };
-        if let Some(message) = refusal(study, column, verb) {
+        let refused =
+            damage_column_refusal(study, column).unwrap_or_else(|| refusal(study, column, verb));
+        if let Some(message) = refused {
             return Err(ConfigError::new(key, item.location, message));
         }
         if out.contains(column) {

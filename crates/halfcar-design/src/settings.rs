@@ -5,6 +5,8 @@ use halfcar_study::config::node::{Node, Value};
 use halfcar_study::objective::refusal;
 use halfcar_study::{ConfigError, Study};
 
+use halfcar_study::table::battery_fds::DESIGN_DAMAGE_COLUMNS;
+
 use crate::reading::{choice, describe, number, only_keys, result_columns, whole};
 
 /// Population of NSGA-II when `design.population` is not given (even, as the algorithm pairs).
@@ -258,6 +260,17 @@ fn parse(study: &Study, node: &Node) -> Result<DesignSettings, ConfigError> {
                     "{population} designs × {} uncertain samples ride more than {MAX_DESIGNS} designs per step; give fewer",
                     r.samples
                 ),
+            ));
+        }
+        let damage = objectives
+            .iter()
+            .chain(constraints.iter().map(|c| &c.column))
+            .find(|c| DESIGN_DAMAGE_COLUMNS.contains(&c.as_str()));
+        if let Some(column) = damage {
+            return Err(ConfigError::new(
+                "design.robust",
+                node.get("robust").and_then(|n| n.location),
+                format!("`{column}` is the whole duty cycle's damage, which a robust design's statistic over uncertain samples does not take; drop `design.uncertain` or minimise a ride column"),
             ));
         }
     }

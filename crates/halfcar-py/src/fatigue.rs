@@ -12,7 +12,6 @@ use pyo3::types::PyDict;
 
 use crate::convert::columns;
 use crate::errors::Error;
-use crate::study::{check_signals, Study};
 
 /// `(f0_hz, fds, ers_m_s2, duration_s)` as arrays and a number.
 type SpectrumArrays<'py> = (
@@ -84,7 +83,7 @@ pub fn fatigue_of_history<'py>(
             a.len()
         )));
     }
-    if t.windows(2).any(|w| !(w[1] > w[0])) || t.iter().chain(&a).any(|x| !x.is_finite()) {
+    if t.iter().chain(&a).any(|x| !x.is_finite()) || t.windows(2).any(|w| w[1] <= w[0]) {
         return Err(Error::Argument(
             "t must increase and every value of t and a be finite".into(),
         ));
@@ -125,8 +124,8 @@ pub fn fatigue_of_psd<'py>(
             "frequency and psd must be as long as each other, with at least two points".into(),
         ));
     }
-    if f.windows(2).any(|w| !(w[1] > w[0]))
-        || f.iter().chain(&g).any(|x| !(x.is_finite() && *x > 0.0))
+    if f.iter().chain(&g).any(|x| !(x.is_finite() && *x > 0.0))
+        || f.windows(2).any(|w| w[1] <= w[0])
         || !(duration_s.is_finite() && duration_s > 0.0)
     {
         return Err(Error::Argument(
@@ -153,15 +152,15 @@ pub(crate) type BatteryTables<'py> = (
     Vec<(usize, String, String)>,
 );
 
-/// [`Study::battery_fds`](crate::study::Study): every case of `study` ridden with the battery's
-/// fatigue spectra, GIL released.
+/// `Study.battery_fds`: every case of `study` ridden with the battery's fatigue spectra, GIL
+/// released; `check_signals` is called between cases (Ctrl-C raises KeyboardInterrupt).
 pub(crate) fn battery_tables<'py>(
     py: Python<'py>,
-    study: &Study,
+    study: &halfcar_study::Study,
+    check_signals: &(dyn Fn() -> Result<(), Error> + Sync),
     threads: Option<usize>,
 ) -> Result<BatteryTables<'py>, Error> {
     {
-        let study = &study.inner;
         if study.battery_duty.is_none() {
             return Err(Error::Unsuitable(format!(
                 "{}: the battery's fatigue spectrum is not asked for; add `metrics: {{battery_fds: {{}}}}` to the configuration",
@@ -197,7 +196,7 @@ pub(crate) fn battery_tables<'py>(
         let (table, mean) = py.detach(|| -> Result<_, Error> {
             let mut mean = watched(
                 |stop| Summary::of(study, &rms, threads, stop).position_mean,
-                &mut check_signals,
+                &mut || check_signals(),
             )?;
             if let Some(mean) = mean.as_mut() {
                 add_damage(mean, study, &spectra);

@@ -187,7 +187,7 @@ impl Study {
         py: Python<'py>,
         threads: Option<usize>,
     ) -> Result<crate::fatigue::BatteryTables<'py>, Error> {
-        crate::fatigue::battery_tables(py, self, threads)
+        crate::fatigue::battery_tables(py, &self.inner, &check_signals, threads)
     }
 
     /// `optimum.csv` and `position_mean.csv` as `{column: values}` (or None where the sweep does

@@ -36,7 +36,7 @@ fn every_metric_a_ride_computes_has_its_entry() {
     let outcome = simulate(&study.case(0)).unwrap();
     let metrics = format!("{:?}", outcome.metrics.chassis);
     let fields = debug_fields(&metrics);
-    assert_eq!(fields.len(), 9, "{metrics}");
+    assert_eq!(fields.len(), 11, "{metrics}");
     for field in fields {
         assert!(result_column(&field).is_some(), "{field} has no entry");
     }

@@ -83,7 +83,7 @@ impl TimeDomainFatigue {
             }
             Some((t0, a0)) => {
                 let h = t - t0;
-                if !(h > 0.0) {
+                if h.is_nan() || h <= 0.0 {
                     return;
                 }
                 for tracked in &mut self.tracked {

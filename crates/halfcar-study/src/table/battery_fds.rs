@@ -61,8 +61,34 @@ fn life_seconds(study: &Study, flat: usize, cycle: CycleLength, share: f64) -> f
     }
 }
 
-/// The duty cycle's fatigue damage spectrum of each `position_mean.csv` row: every member case's
-/// spectrum scaled from its ride to its share of the life. `None` for a row with a failed case.
+/// The life's fatigue damage spectrum of a duty cycle of `members` (cases with their weights):
+/// each case's spectrum scaled from its ride to its share of the life (its weight over the
+/// members'). `None` where a member has no spectrum (it failed).
+pub fn life_spectrum<'a>(
+    study: &Study,
+    duty: &BatteryDuty,
+    members: &[(usize, f64)],
+    spectrum_of: impl Fn(usize) -> Option<&'a FatigueSpectrum>,
+) -> Option<Vec<f64>> {
+    let total: f64 = members.iter().map(|m| m.1).sum();
+    let mut life: Option<Vec<f64>> = None;
+    for &(flat, w) in members {
+        let spectrum = spectrum_of(flat)?;
+        let seconds = life_seconds(study, flat, duty.cycle, w / total);
+        let scale = seconds / spectrum.duration_s;
+        let life = life.get_or_insert_with(|| vec![0.0; spectrum.points.len()]);
+        if life.len() != spectrum.points.len() {
+            return None;
+        }
+        for (d, p) in life.iter_mut().zip(&spectrum.points) {
+            *d += scale * p.fds;
+        }
+    }
+    life
+}
+
+/// The duty cycle's fatigue damage spectrum of each `position_mean.csv` row. `None` for a row
+/// with a failed case.
 pub fn cycle_spectra(
     study: &Study,
     duty: &BatteryDuty,
@@ -72,24 +98,86 @@ pub fn cycle_spectra(
     Some(
         rows.iter()
             .map(|members| {
-                let total: f64 = members.iter().map(|m| m.1).sum();
-                let mut life: Option<Vec<f64>> = None;
-                for &(flat, w) in members {
-                    let spectrum = spectra.get(flat)?.as_ref()?;
-                    let seconds = life_seconds(study, flat, duty.cycle, w / total);
-                    let scale = seconds / spectrum.duration_s;
-                    let life = life.get_or_insert_with(|| vec![0.0; spectrum.points.len()]);
-                    if life.len() != spectrum.points.len() {
-                        return None;
-                    }
-                    for (d, p) in life.iter_mut().zip(&spectrum.points) {
-                        *d += scale * p.fds;
-                    }
-                }
-                life
+                life_spectrum(study, duty, members, |flat| spectra.get(flat)?.as_deref())
             })
             .collect(),
     )
+}
+
+/// What a life's spectrum comes to against a test.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Damage {
+    /// The largest of the life's FDS over `f0`.
+    pub fds_max: f64,
+    /// Against the test, when there is one: the worst ratio of the life's FDS to the test's over
+    /// the oscillators within the test's band, where it is (Hz), and whether the test covers the
+    /// life at every oscillator, in its band and out. The ratio is `None` where the test's FDS is
+    /// nil at the worst oscillator.
+    pub against_test: Option<(Option<f64>, f64, bool)>,
+}
+
+/// [`Damage`] of `life` (on the oscillators `frequencies`) against `test`, the test profile's
+/// spectrum ([`test_spectrum`]) and band.
+pub fn damage(
+    life: &[f64],
+    frequencies: &[f64],
+    test: Option<(&FatigueSpectrum, (f64, f64))>,
+) -> Damage {
+    let fds_max = life.iter().copied().fold(0.0, f64::max);
+    let against_test = test.and_then(|(test, (low, high))| {
+        let ratio_at = |k: usize| -> f64 {
+            let t = test.points[k].fds;
+            if t > 0.0 {
+                life[k] / t
+            } else {
+                f64::INFINITY
+            }
+        };
+        let (worst, ratio) = (0..life.len())
+            .filter(|&k| (low..=high).contains(&frequencies[k]))
+            .map(|k| (k, ratio_at(k)))
+            .max_by(|a, b| a.1.total_cmp(&b.1))?;
+        let covers = (0..life.len()).all(|k| ratio_at(k) <= 1.0);
+        Some((
+            ratio.is_finite().then_some(ratio),
+            frequencies[worst],
+            covers,
+        ))
+    });
+    Damage {
+        fds_max,
+        against_test,
+    }
+}
+
+/// The duty-cycle columns a design may minimise or constrain (`halfcar optimize`): the largest
+/// life FDS, and with a test the worst ratio to it.
+pub const DESIGN_DAMAGE_COLUMNS: [&str; 2] = ["battery_fds_max", "battery_damage_ratio"];
+
+/// Whether `column` is a duty-cycle damage column ([`DESIGN_DAMAGE_COLUMNS`]) and, if so, why
+/// `study` cannot compute it (`Some(Some(reason))`) or that it can (`Some(None)`).
+pub fn damage_column_refusal(study: &Study, column: &str) -> Option<Option<String>> {
+    if !DESIGN_DAMAGE_COLUMNS.contains(&column) {
+        return None;
+    }
+    Some(match &study.battery_duty {
+        None => Some(format!(
+            "`{column}` is the duty cycle's battery damage, computed with `metrics: {{battery_fds: {{}}}}`; add that to the configuration"
+        )),
+        Some(duty) if duty.test.is_none() && column == "battery_damage_ratio" => Some(format!(
+            "`{column}` compares the duty cycle with a vibration test; name one in `metrics.battery_fds.test: {{file: test.csv, duration_h: 8}}`"
+        )),
+        Some(_) => None,
+    })
+}
+
+/// The value of the damage column `column` of a [`Damage`].
+pub fn damage_value(column: &str, damage: &Damage) -> Option<f64> {
+    match column {
+        "battery_fds_max" => Some(damage.fds_max),
+        "battery_damage_ratio" => damage.against_test?.0,
+        _ => None,
+    }
 }
 
 /// The columns [`add_damage`] appends to `position_mean.csv`.
@@ -133,32 +221,27 @@ pub fn add_damage(table: &mut Table, study: &Study, spectra: &Spectra) {
             row.extend(damage_columns(duty).iter().map(|_| Cell::Empty));
             continue;
         };
-        row.push(Cell::Number(life.iter().copied().fold(0.0, f64::max)));
-        if let Some((profile, test)) = &test {
-            let (low, high) = profile.band_hz();
-            let ratio_at = |k: usize| -> f64 {
-                let t = test.points[k].fds;
-                if t > 0.0 {
-                    life[k] / t
-                } else {
-                    f64::INFINITY
-                }
-            };
-            // Judged where the test shakes: the oscillators within its band.
-            let worst = (0..life.len())
-                .filter(|&k| (low..=high).contains(&frequencies[k]))
-                .map(|k| (k, ratio_at(k)))
-                .max_by(|a, b| a.1.total_cmp(&b.1));
-            // It covers the life only if no oscillator, in its band or out, sees more damage.
-            let covers = (0..life.len()).all(|k| ratio_at(k) <= 1.0);
-            match worst {
-                Some((k, ratio)) if ratio.is_finite() => row.extend([
+        let found = damage(
+            life,
+            &frequencies,
+            test.as_ref().map(|(profile, t)| (t, profile.band_hz())),
+        );
+        row.push(Cell::Number(found.fds_max));
+        if let Some((profile, _)) = &test {
+            match found.against_test {
+                Some((Some(ratio), worst, covers)) => row.extend([
                     Cell::Number(ratio),
                     Cell::Number(profile.duration_h * ratio),
-                    Cell::Number(frequencies[k]),
+                    Cell::Number(worst),
                     Cell::Bool(covers),
                 ]),
-                _ => row.extend([Cell::Empty, Cell::Empty, Cell::Empty, Cell::Bool(false)]),
+                Some((None, worst, _)) => row.extend([
+                    Cell::Empty,
+                    Cell::Empty,
+                    Cell::Number(worst),
+                    Cell::Bool(false),
+                ]),
+                None => row.extend([Cell::Empty, Cell::Empty, Cell::Empty, Cell::Bool(false)]),
             }
         }
     }

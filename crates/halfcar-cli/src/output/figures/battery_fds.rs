@@ -51,7 +51,12 @@ fn curves(study: &Study, spectra: &Spectra) -> Vec<Curve> {
         let positions = study
             .axis(POSITION_KEY)
             .map_or(1, |a| study.axes()[a].values.len());
-        for (row, fds) in members.iter().zip(&life).take(positions.min(COLOURS.len())) {
+        // The first scenario's positions, at most as many as there are colours, evenly spread.
+        let shown = positions.min(COLOURS.len());
+        let picked: Vec<usize> = (0..shown)
+            .map(|k| if shown > 1 { (k * (positions - 1) + (shown - 1) / 2) / (shown - 1) } else { 0 })
+            .collect();
+        for (row, fds) in picked.iter().map(|&k| (&members[k], &life[k])) {
             let (Some(fds), Some(&(flat, _))) = (fds, row.first()) else {
                 continue;
             };
@@ -222,6 +227,7 @@ where
     chart
         .configure_mesh()
         .x_desc("natural frequency f0 (Hz)")
+        .y_labels(14)
         .x_label_formatter(&|v| compact(*v))
         .y_label_formatter(&|v| compact(*v))
         .draw()?;

@@ -104,7 +104,13 @@ impl<'a> Curves<'a> {
             };
             let root = root.titled(&title, ("sans-serif", 22))?;
             let (charts, legend) = root.split_vertically(300 * rows as u32);
-            for (k, area) in charts.split_evenly((rows, columns)).iter().enumerate() {
+            // An odd number of outputs leaves the last cell empty.
+            for (k, area) in charts
+                .split_evenly((rows, columns))
+                .iter()
+                .enumerate()
+                .take(FRF_OUTPUTS.len())
+            {
                 self.panel(area, k)?;
             }
             self.legend(&legend)?;

@@ -1,0 +1,1 @@
+metrics: {battery_fds: 3}

@@ -1,0 +1,1 @@
+metrics: {battery_fds: {q: [5, 10]}}

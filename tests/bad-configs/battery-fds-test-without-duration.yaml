@@ -1,0 +1,1 @@
+metrics: {battery_fds: {test: {file: navmat.csv}}}

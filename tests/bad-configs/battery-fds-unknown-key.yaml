@@ -1,0 +1,1 @@
+metrics: {battery_fds: {qq: 10}}
