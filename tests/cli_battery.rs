@@ -49,10 +49,20 @@ fn a_duty_cycle_writes_its_spectra_and_damage_alike_for_any_threads() {
     let header: Vec<&str> = spectra[0].iter().collect();
     assert_eq!(
         header,
-        ["vehicle.battery.position_m", "road.name", "speed_kmh", "f0_hz", "fds", "ers_m_s2"]
+        [
+            "vehicle.battery.position_m",
+            "road.name",
+            "speed_kmh",
+            "f0_hz",
+            "fds",
+            "ers_m_s2"
+        ]
     );
     assert_eq!(spectra.len() - 1, 6 * 16);
-    let f0: Vec<f64> = spectra[1..17].iter().map(|r| r[3].parse().unwrap()).collect();
+    let f0: Vec<f64> = spectra[1..17]
+        .iter()
+        .map(|r| r[3].parse().unwrap())
+        .collect();
     assert_eq!((f0[0], f0[15]), (2.0, 80.0));
     assert!(f0.windows(2).all(|w| w[1] > w[0]));
     let mean = read_csv(&one.join("position_mean.csv"));
@@ -121,7 +131,8 @@ fn a_design_minimises_the_packs_damage_against_the_test_as_position_mean_reports
     command_with("optimize", &["-q"], &config, &out).code(0);
     let designs = read_csv(&out.join("design.csv"));
     let at = |name: &str| designs[0].iter().position(|c| c == name).unwrap();
-    let (position_at, objective_at) = (at("vehicle.battery.position_m"), at("battery_damage_ratio"));
+    let (position_at, objective_at) =
+        (at("vehicle.battery.position_m"), at("battery_damage_ratio"));
     let scanned: Vec<&csv::StringRecord> = designs[1..]
         .iter()
         .filter(|d| &d[at("generation")] == "0")
@@ -137,7 +148,10 @@ fn a_design_minimises_the_packs_damage_against_the_test_as_position_mean_reports
     );
     run_quiet(&sweep, &tmp.path().join("sweep")).code(0);
     let mean = read_csv(&tmp.path().join("sweep/position_mean.csv"));
-    let ratio_at = mean[0].iter().position(|c| c == "battery_damage_ratio").unwrap();
+    let ratio_at = mean[0]
+        .iter()
+        .position(|c| c == "battery_damage_ratio")
+        .unwrap();
     for (row, design) in mean[1..].iter().zip(&scanned) {
         assert_eq!(&row[0], &design[position_at]);
         assert_eq!(&row[ratio_at], &design[objective_at], "at {} m", &row[0]);

@@ -118,7 +118,8 @@ def test_simulate_shapes_units_and_rms_agree_with_run():
     k = int(round(0.27 / 1e-4))
     assert np.allclose(sim.road_rear[k:], sim.road_front[: n - k], atol=1e-9)
     frame = sim.to_pandas()
-    assert list(frame.columns)[:2] == ["t_s", "y_rear_motor_m"] and frame.shape == (n, 26)
+    assert list(frame.columns)[:2] == ["t_s", "y_rear_motor_m"] and frame.shape == (n, 27)
+    assert list(frame.columns)[-1] == "a_battery_m_s2"
 
 
 def test_simulate_thins_its_rows_as_history_every_s_says_and_keeps_the_points_it_keeps():

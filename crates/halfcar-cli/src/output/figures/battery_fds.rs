@@ -54,7 +54,13 @@ fn curves(study: &Study, spectra: &Spectra) -> Vec<Curve> {
         // The first scenario's positions, at most as many as there are colours, evenly spread.
         let shown = positions.min(COLOURS.len());
         let picked: Vec<usize> = (0..shown)
-            .map(|k| if shown > 1 { (k * (positions - 1) + (shown - 1) / 2) / (shown - 1) } else { 0 })
+            .map(|k| {
+                if shown > 1 {
+                    (k * (positions - 1) + (shown - 1) / 2) / (shown - 1)
+                } else {
+                    0
+                }
+            })
             .collect();
         for (row, fds) in picked.iter().map(|&k| (&members[k], &life[k])) {
             let (Some(fds), Some(&(flat, _))) = (fds, row.first()) else {
@@ -140,12 +146,7 @@ fn render(study: &Study, curves: &[Curve]) -> Result<String, Box<dyn std::error:
         )?;
         let (charts, legend) = root.split_vertically(440);
         let panels = charts.split_evenly((1, 2));
-        panel(
-            &panels[0],
-            curves,
-            |p| p.1,
-            "fatigue damage spectrum (relative)",
-        )?;
+        decades_panel(&panels[0], curves, "fatigue damage spectrum (relative)")?;
         panel(
             &panels[1],
             curves,
@@ -237,6 +238,76 @@ where
             .iter()
             .filter(|p| value(p) > 0.0 && value(p).is_finite())
             .map(|p| (p.0, value(p).max(bottom / 1.5)))
+            .collect();
+        if curve.dashed {
+            chart.draw_series(DashedLineSeries::new(line, 8, 5, BLACK.stroke_width(2)))?;
+        } else {
+            chart.draw_series(LineSeries::new(line, colour(i).to_rgba().stroke_width(2)))?;
+        }
+    }
+    Ok(())
+}
+
+/// The FDS against `f0`: its tens of decades (the damage goes as `ω0^-2b` at a given
+/// acceleration) on a scale of decades, labelled `1e-20` … `1e2`, where a log axis would label
+/// only a few of them.
+fn decades_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    curves: &[Curve],
+    caption: &str,
+) -> Result<(), Box<dyn std::error::Error>>
+where
+    DB::ErrorType: 'static,
+{
+    let decades = || {
+        curves
+            .iter()
+            .flat_map(|c| c.points.iter())
+            .filter(|p| p.1 > 0.0 && p.1.is_finite())
+            .map(|p| (p.0, p.1.log10()))
+    };
+    let (f0, f1) = decades().fold((f64::INFINITY, 0.0f64), |(lo, hi), p| {
+        (lo.min(p.0), hi.max(p.0))
+    });
+    let top = decades().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    if !(top.is_finite() && f1 > f0) {
+        return Ok(());
+    }
+    // Down to 10^-40 of the largest: below, nothing a fatigue judgement reads.
+    let bottom = decades()
+        .map(|p| p.1)
+        .fold(top, f64::min)
+        .max(top - 40.0)
+        .floor();
+    let top = top.ceil();
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", 16))
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(70)
+        .build_cartesian_2d((f0..f1).log_scale(), bottom..top + 0.5)?;
+    let step = ((top - bottom) / 10.0).ceil().max(1.0);
+    chart
+        .configure_mesh()
+        .x_desc("natural frequency f0 (Hz)")
+        .x_label_formatter(&|v| compact(*v))
+        .y_labels(((top - bottom) / step) as usize + 1)
+        .y_label_formatter(&|v| format!("1e{}", v.round()))
+        .draw()?;
+    for (i, curve) in curves.iter().enumerate() {
+        let line: Vec<(f64, f64)> = curve
+            .points
+            .iter()
+            .map(|p| {
+                (
+                    p.0,
+                    if p.1 > 0.0 {
+                        p.1.log10().max(bottom)
+                    } else {
+                        bottom
+                    },
+                )
+            })
             .collect();
         if curve.dashed {
             chart.draw_series(DashedLineSeries::new(line, 8, 5, BLACK.stroke_width(2)))?;
