@@ -8,7 +8,7 @@ mod common;
 use std::fs;
 use std::path::Path;
 
-use common::{command_with, read_csv, run_quiet, run_with, write_config};
+use common::{command_with, interrupted_run, read_csv, run_quiet, run_with, write_config};
 
 /// NAVMAT P-9492's random vibration screen.
 const NAVMAT: &str = "frequency_hz,psd_g2_hz\n20,0.01\n80,0.04\n350,0.04\n2000,0.007\n";
@@ -96,19 +96,8 @@ fn an_interrupted_duty_cycle_resumes_to_the_same_spectra() {
     let whole = tmp.path().join("whole");
     run_quiet(&config, &whole).code(0);
     let cut = tmp.path().join("cut");
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_halfcar"))
-        .args(["run", "-q", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&cut)
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    std::process::Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert_eq!(child.wait().unwrap().code(), Some(130));
+    let (status, _) = interrupted_run(&config, &cut, std::time::Duration::from_millis(1500));
+    assert_eq!(status.code(), Some(130));
     assert!(!cut.join("battery_fds.csv").exists());
     let kept = read_csv(&cut.join("results.partial.csv")).len() - 1;
     assert!(kept > 0 && kept < 702, "{kept} cases kept");

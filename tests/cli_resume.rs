@@ -2,7 +2,7 @@
 
 use std::fs;
 
-use common::{read_csv, run_quiet, run_with, write_config, SMALL_SWEEP};
+use common::{interrupted_run, read_csv, run_quiet, run_with, write_config, SMALL_SWEEP};
 
 mod common;
 
@@ -19,24 +19,10 @@ fn an_interrupted_sweep_keeps_its_rows_exits_130_and_resumes_to_the_uninterrupte
     run_quiet(&config, &whole).code(0);
 
     let cut = tmp.path().join("cut");
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_halfcar"))
-        .args(["run", "-q", "--config"])
-        .arg(&config)
-        .arg("--out")
-        .arg(&cut)
-        .spawn()
-        .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    let sent = std::time::Instant::now();
-    std::process::Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    let status = child.wait().unwrap();
+    let (status, stopping) = interrupted_run(&config, &cut, std::time::Duration::from_millis(1500));
     assert!(
-        sent.elapsed() < std::time::Duration::from_secs(1),
-        "took {:?} to stop",
-        sent.elapsed()
+        stopping < std::time::Duration::from_secs(1),
+        "took {stopping:?} to stop"
     );
     assert_eq!(status.code(), Some(130));
     assert!(!cut.join("results.csv").exists());

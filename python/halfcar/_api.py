@@ -283,13 +283,13 @@ def fatigue_spectrum(
     as_array = lambda x: np.ascontiguousarray(np.asarray(x, dtype=np.float64).ravel())  # noqa: E731
     if t is not None and acceleration is not None and frequency_hz is None and psd_m2_s4_hz is None:
         f0, fds, ers, duration = _halfcar.fatigue_of_history(
-            as_array(t), as_array(acceleration), *settings
+            as_array(t), as_array(acceleration), settings
         )
     elif frequency_hz is not None and psd_m2_s4_hz is not None and t is None and acceleration is None:
         if duration_s is None:
             raise ValueError("a PSD needs its duration: duration_s")
         f0, fds, ers, duration = _halfcar.fatigue_of_psd(
-            as_array(frequency_hz), as_array(psd_m2_s4_hz), float(duration_s), *settings
+            as_array(frequency_hz), as_array(psd_m2_s4_hz), float(duration_s), settings
         )
     else:
         raise ValueError(

@@ -103,26 +103,17 @@ def sensitivity_tables(
     threads: Optional[int] = None,
 ) -> Dict[str, Any]: ...
 
+# (f_min_hz, f_max_hz, points, q, b, k, c), as metrics.battery_fds names them.
+_FatigueSettings = Tuple[float, float, int, float, float, float, float]
+# (f0_hz, fds, ers_m_s2, duration_s)
+_FatigueArrays = Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], float]
+
 def fatigue_of_history(
-    t: npt.NDArray[np.float64],
-    a: npt.NDArray[np.float64],
-    f_min_hz: float,
-    f_max_hz: float,
-    points: int,
-    q: float,
-    b: float,
-    k: float,
-    c: float,
-) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], float]: ...
+    t: npt.NDArray[np.float64], a: npt.NDArray[np.float64], settings: _FatigueSettings
+) -> _FatigueArrays: ...
 def fatigue_of_psd(
     frequency: npt.NDArray[np.float64],
     psd: npt.NDArray[np.float64],
     duration_s: float,
-    f_min_hz: float,
-    f_max_hz: float,
-    points: int,
-    q: float,
-    b: float,
-    k: float,
-    c: float,
-) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64], float]: ...
+    settings: _FatigueSettings,
+) -> _FatigueArrays: ...

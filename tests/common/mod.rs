@@ -74,3 +74,27 @@ pub fn read_csv(path: &Path) -> Vec<csv::StringRecord> {
     rows.extend(reader.records().map(Result::unwrap));
     rows
 }
+
+/// `halfcar run -q --config CONFIG --out OUT` sent SIGINT after `after`: its exit status, and how
+/// long it took to stop once asked.
+pub fn interrupted_run(
+    config: &Path,
+    out: &Path,
+    after: std::time::Duration,
+) -> (std::process::ExitStatus, std::time::Duration) {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_halfcar"))
+        .args(["run", "-q", "--config"])
+        .arg(config)
+        .arg("--out")
+        .arg(out)
+        .spawn()
+        .unwrap();
+    std::thread::sleep(after);
+    let sent = std::time::Instant::now();
+    std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    let status = child.wait().unwrap();
+    (status, sent.elapsed())
+}

@@ -21,15 +21,11 @@ type SpectrumArrays<'py> = (
     f64,
 );
 
-fn options(
-    f_min_hz: f64,
-    f_max_hz: f64,
-    points: usize,
-    q: f64,
-    b: f64,
-    k: f64,
-    c: f64,
-) -> Result<FatigueOptions, Error> {
+/// `(f_min_hz, f_max_hz, points, q, b, k, c)`, as `metrics.battery_fds` names them.
+type Settings = (f64, f64, usize, f64, f64, f64, f64);
+
+fn options(settings: Settings) -> Result<FatigueOptions, Error> {
+    let (f_min_hz, f_max_hz, points, q, b, k, c) = settings;
     let options = FatigueOptions {
         f_min_hz,
         f_max_hz,
@@ -58,23 +54,15 @@ fn arrays(py: Python<'_>, spectrum: FatigueSpectrum) -> SpectrumArrays<'_> {
 }
 
 /// The spectra of the acceleration `a` (m/s²) sampled at times `t` (s, increasing), linear
-/// between samples (GIL released).
+/// between samples (GIL released), for the oscillators and law of `settings`.
 #[pyfunction]
-#[pyo3(signature = (t, a, f_min_hz, f_max_hz, points, q, b, k, c))]
-#[allow(clippy::too_many_arguments)]
 pub fn fatigue_of_history<'py>(
     py: Python<'py>,
     t: PyReadonlyArray1<'py, f64>,
     a: PyReadonlyArray1<'py, f64>,
-    f_min_hz: f64,
-    f_max_hz: f64,
-    points: usize,
-    q: f64,
-    b: f64,
-    k: f64,
-    c: f64,
+    settings: Settings,
 ) -> Result<SpectrumArrays<'py>, Error> {
-    let options = options(f_min_hz, f_max_hz, points, q, b, k, c)?;
+    let options = options(settings)?;
     let (t, a) = (t.as_array().to_vec(), a.as_array().to_vec());
     if t.len() != a.len() {
         return Err(Error::Argument(format!(
@@ -100,24 +88,16 @@ pub fn fatigue_of_history<'py>(
 
 /// The spectra of a Gaussian acceleration of one-sided PSD `psd` ((m/s²)²/Hz) at `frequency`
 /// (Hz, increasing; straight lines between the points in log-log, 0 outside them) lasting
-/// `duration_s` (the narrow-band path).
+/// `duration_s` (the narrow-band path), for the oscillators and law of `settings`.
 #[pyfunction]
-#[pyo3(signature = (frequency, psd, duration_s, f_min_hz, f_max_hz, points, q, b, k, c))]
-#[allow(clippy::too_many_arguments)]
 pub fn fatigue_of_psd<'py>(
     py: Python<'py>,
     frequency: PyReadonlyArray1<'py, f64>,
     psd: PyReadonlyArray1<'py, f64>,
     duration_s: f64,
-    f_min_hz: f64,
-    f_max_hz: f64,
-    points: usize,
-    q: f64,
-    b: f64,
-    k: f64,
-    c: f64,
+    settings: Settings,
 ) -> Result<SpectrumArrays<'py>, Error> {
-    let options = options(f_min_hz, f_max_hz, points, q, b, k, c)?;
+    let options = options(settings)?;
     let (f, g) = (frequency.as_array().to_vec(), psd.as_array().to_vec());
     if f.len() != g.len() || f.len() < 2 {
         return Err(Error::Argument(

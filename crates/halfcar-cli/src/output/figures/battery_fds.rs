@@ -10,6 +10,7 @@ use halfcar_study::keys::POSITION_KEY;
 use halfcar_study::table::battery_fds::{cycle_spectra, test_spectrum, Spectra};
 use halfcar_study::table::{position_members, write_compact};
 use halfcar_study::Study;
+use plotters::coord::CoordTranslate;
 use plotters::prelude::*;
 
 use crate::output::figures::style::{colour, key_value, COLOURS};
@@ -216,9 +217,7 @@ where
     if !(top > 0.0 && f1 > f0) {
         return Ok(());
     }
-    // Damage spans tens of decades (it goes as ω0^-2b at a given acceleration): all are shown,
-    // the test's too, down to 10^-40 of the largest.
-    let bottom = points().map(value).fold(top, f64::min).max(top * 1e-40);
+    let bottom = points().map(value).fold(top, f64::min).max(top * 1e-6);
     let mut chart = ChartBuilder::on(area)
         .caption(caption, ("sans-serif", 16))
         .margin(10)
@@ -228,21 +227,41 @@ where
     chart
         .configure_mesh()
         .x_desc("natural frequency f0 (Hz)")
-        .y_labels(14)
         .x_label_formatter(&|v| compact(*v))
         .y_label_formatter(&|v| compact(*v))
         .draw()?;
-    for (i, curve) in curves.iter().enumerate() {
-        let line: Vec<(f64, f64)> = curve
+    draw_curves(&mut chart, curves, |curve| {
+        curve
             .points
             .iter()
             .filter(|p| value(p) > 0.0 && value(p).is_finite())
             .map(|p| (p.0, value(p).max(bottom / 1.5)))
-            .collect();
+            .collect()
+    })
+}
+
+/// Each curve's `line`, the test's dashed black, the others in their colours.
+fn draw_curves<DB: DrawingBackend, CT: CoordTranslate<From = (f64, f64)>>(
+    chart: &mut ChartContext<'_, DB, CT>,
+    curves: &[Curve],
+    line: impl Fn(&Curve) -> Vec<(f64, f64)>,
+) -> Result<(), Box<dyn std::error::Error>>
+where
+    DB::ErrorType: 'static,
+{
+    for (i, curve) in curves.iter().enumerate() {
         if curve.dashed {
-            chart.draw_series(DashedLineSeries::new(line, 8, 5, BLACK.stroke_width(2)))?;
+            chart.draw_series(DashedLineSeries::new(
+                line(curve),
+                8,
+                5,
+                BLACK.stroke_width(2),
+            ))?;
         } else {
-            chart.draw_series(LineSeries::new(line, colour(i).to_rgba().stroke_width(2)))?;
+            chart.draw_series(LineSeries::new(
+                line(curve),
+                colour(i).to_rgba().stroke_width(2),
+            ))?;
         }
     }
     Ok(())
