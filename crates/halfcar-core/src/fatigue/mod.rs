@@ -24,6 +24,6 @@ pub mod rainflow;
 mod spectrum;
 
 pub use narrow_band::{narrow_band, psd_spectrum, Moments};
-pub use options::FatigueOptions;
+pub use options::{FatigueOptions, MAX_POINTS};
 pub use oscillator::BaseExcitedOscillator;
 pub use spectrum::{FatiguePoint, FatigueSpectrum, TimeDomainFatigue};
