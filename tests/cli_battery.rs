@@ -79,6 +79,9 @@ fn a_duty_cycle_writes_its_spectra_and_damage_alike_for_any_threads() {
     let results = read_csv(&one.join("results.csv"));
     let header: Vec<&str> = results[0].iter().collect();
     assert!(header.contains(&"battery_acc_rms_m_s2") && header.contains(&"battery_acc_peak_m_s2"));
+    let run: serde_json::Value = serde_json::from_str(&read(&one, "run.json")).unwrap();
+    assert_eq!(run["battery_duty"]["life"]["distance_km"], 160000.0);
+    assert_eq!(run["battery_duty"]["test"]["psd_g2_hz"][1], 0.04);
     let svg = read(&one, "battery_fds.svg");
     assert!(svg.contains("battery position = 1.2 m") && svg.contains("test navmat.csv"));
 }

@@ -4,6 +4,7 @@ use std::time::Duration;
 
 use serde_json::{json, Value};
 
+use halfcar_study::config::battery_duty::CycleLength;
 use halfcar_study::keys::SEAT_OFFSET_KEY;
 use halfcar_study::{CaseFailure, Study};
 
@@ -31,8 +32,30 @@ pub fn describe(study: &Study, report: &Report) -> Value {
         "resumed_cases": report.resumed,
         "wall_time_s": report.wall_time.as_secs_f64(),
         "failures": failures,
+        "battery_duty": battery_duty_json(study),
         "resolved": resolved,
     })
+}
+
+/// The battery's life and test (`metrics.battery_fds`), which the cases do not hold and
+/// `resolved` therefore lacks; null without the spectra.
+fn battery_duty_json(study: &Study) -> Value {
+    let Some(duty) = &study.battery_duty else {
+        return Value::Null;
+    };
+    let life = match duty.cycle {
+        CycleLength::Hours(h) => json!({ "duration_h": h }),
+        CycleLength::Kilometres(km) => json!({ "distance_km": km }),
+    };
+    let test = duty.test.as_ref().map(|t| {
+        json!({
+            "file": t.file,
+            "duration_h": t.duration_h,
+            "frequency_hz": t.points.iter().map(|p| p.0).collect::<Vec<_>>(),
+            "psd_g2_hz": t.points.iter().map(|p| p.1).collect::<Vec<_>>(),
+        })
+    });
+    json!({ "life": life, "test": test })
 }
 
 /// Every swept key with its values, in column order; a key zipped with another names it

@@ -11,6 +11,8 @@ use crate::regular_file;
 
 /// The group's path.
 const GROUP: &str = "metrics.battery_fds";
+/// The group's keys that are the study's rather than each case's.
+pub const DUTY_KEYS: [&str; 3] = ["duration_h", "distance_km", "test"];
 /// The most of a test profile read, bytes.
 const MAX_TEST_BYTES: u64 = 1 << 20;
 

@@ -54,7 +54,11 @@ pub(crate) fn deserialize_over<T: Typed>(
             let path = join(prefix, &parent_segments.join("."));
             let expected = expected_names(&inner);
             let location = at.key(field).and_then(|k| k.location).or(at.location);
-            let expected: Vec<&str> = expected.iter().map(String::as_str).collect();
+            let mut expected: Vec<&str> = expected.iter().map(String::as_str).collect();
+            if path == "metrics.battery_fds" {
+                // The life and the test are the study's, read before the case.
+                expected.extend(crate::config::battery_duty::DUTY_KEYS);
+            }
             return unknown_key(field, location, &path, &expected);
         }
         if let Some(variant) = between(&inner, "unknown variant `", "`") {
