@@ -207,6 +207,7 @@ impl<const L: usize> Group<L> {
             front: arm(|a| a.front),
             seat: arm(|a| a.seat),
             inv_inertia: arm(|a| a.inv_inertia),
+            battery: arm(|a| a.battery),
         };
         Some(Self {
             cars,
@@ -255,21 +256,24 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
             cases[0].solver.step_s,
             stop,
             |t, y, dy| {
+                let x = unpack::<L, N>(y);
                 let (travel, tires) =
-                    cars[0].suspension_and_tires_of(&arms, &unpack::<L, N>(y), &road.at(t).splat());
+                    cars[0].suspension_and_tires_of(&arms, &x, &road.at(t).splat());
+                // Every lane's battery acceleration at once, as each case alone computes it.
+                let lanes_of = |s: usize| Lanes(std::array::from_fn(|l| dy[s * L + l]));
+                let battery = cars[0].point_acceleration_at(
+                    arms.battery,
+                    cars[0].pitch_sin_cos_of(x[dof::PITCH]),
+                    x[pitch],
+                    lanes_of(body),
+                    lanes_of(pitch),
+                );
                 for (l, recorder) in recorders.iter_mut().enumerate() {
-                    let battery = cars[l].point_acceleration(
-                        cars[l].battery_arm_m(),
-                        y[dof::PITCH * L + l],
-                        y[pitch * L + l],
-                        dy[body * L + l],
-                        dy[pitch * L + l],
-                    );
                     recorder.add_point(
                         t,
                         dy[seat * L + l],
                         dy[pitch * L + l],
-                        battery,
+                        battery.0[l],
                         [travel[0].0[l], travel[1].0[l]],
                         [tires[0].0[l], tires[1].0[l]],
                     );
@@ -332,19 +336,19 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
                 let x: &[Lanes<L>; 14] = y[..14].try_into().expect("fourteen states");
                 let (travel, tires) =
                     cars[0].suspension_and_tires_of(&system.arms, x, &signal.at_lanes(t));
+                let battery = cars[0].point_acceleration_at(
+                    system.arms.battery,
+                    cars[0].pitch_sin_cos_of(x[dof::PITCH]),
+                    x[pitch],
+                    dy[dof::VELOCITY + dof::BODY],
+                    dy[pitch],
+                );
                 for l in (0..L).filter(|&l| seen[l]) {
-                    let battery = cars[l].point_acceleration(
-                        cars[l].battery_arm_m(),
-                        y[dof::PITCH].0[l],
-                        y[pitch].0[l],
-                        dy[dof::VELOCITY + dof::BODY].0[l],
-                        dy[pitch].0[l],
-                    );
                     recorders[l].add_point(
                         t.0[l],
                         dy[SEAT_ACCELERATION].0[l],
                         dy[pitch].0[l],
-                        battery,
+                        battery.0[l],
                         [travel[0].0[l], travel[1].0[l]],
                         [tires[0].0[l], tires[1].0[l]],
                     );

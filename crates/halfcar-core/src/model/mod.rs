@@ -36,6 +36,8 @@ pub struct Arms<T> {
     pub seat: T,
     /// `1 / I_B`, 1/(kg·m²).
     pub inv_inertia: T,
+    /// `l_Bat − l_CG`, m: where the battery's acceleration is read (not in the equations).
+    pub battery: T,
 }
 
 /// Deflections of the seven pairs (spec §3), m.
@@ -247,7 +249,7 @@ impl HalfCar {
 
     /// [`HalfCar::pitch_sin_cos`] in every lane.
     #[inline(always)]
-    fn pitch_sin_cos_of<T: Real>(&self, theta: T) -> (T, T) {
+    pub fn pitch_sin_cos_of<T: Real>(&self, theta: T) -> (T, T) {
         if self.linear_pitch {
             (theta, T::splat(1.0))
         } else {
@@ -295,10 +297,29 @@ impl HalfCar {
         body_acceleration: f64,
         pitch_acceleration: f64,
     ) -> f64 {
+        self.point_acceleration_at(
+            arm,
+            self.pitch_sin_cos(pitch),
+            pitch_rate,
+            body_acceleration,
+            pitch_acceleration,
+        )
+    }
+
+    /// [`HalfCar::point_acceleration`] in every lane, the pitch's sine and cosine given as
+    /// [`HalfCar::pitch_sin_cos`] takes them.
+    #[inline(always)]
+    pub fn point_acceleration_at<T: Real>(
+        &self,
+        arm: T,
+        (sin, cos): (T, T),
+        pitch_rate: T,
+        body_acceleration: T,
+        pitch_acceleration: T,
+    ) -> T {
         if self.linear_pitch {
             body_acceleration - arm * pitch_acceleration
         } else {
-            let (sin, cos) = small_angle_sin_cos(pitch);
             body_acceleration - arm * (pitch_acceleration * cos - pitch_rate * pitch_rate * sin)
         }
     }
@@ -335,6 +356,7 @@ impl HalfCar {
             front: self.arm_front,
             seat: self.arm_seat,
             inv_inertia: self.inv_i_body,
+            battery: self.arm_battery,
         }
     }
 
