@@ -341,6 +341,8 @@ fn check_counts_the_shipped_studies_without_running_them() {
         ("bumps.yaml", "190 cases"),
         ("obstacle-study.yaml", "380 cases"),
         ("sine-sweep.yaml", "5184 cases"),
+        ("sine-footprint.yaml", "2592 cases"),
+        ("humps-footprint.yaml", "380 cases"),
     ];
     for (file, count) in expected {
         halfcar()

@@ -7,7 +7,7 @@ use crate::fatigue::FatigueOptions;
 use crate::model::{HalfCar, ModelOptions};
 use crate::ode::AdaptiveOptions;
 use crate::params::Vehicle;
-use crate::road::{Road, RoadSignal};
+use crate::road::{Footprints, Road, RoadSignal};
 use crate::validate::{join, positive, within};
 use crate::Error;
 
@@ -300,8 +300,22 @@ impl Case {
         HalfCar::new(&self.vehicle, &self.model, self.speed_m_s())
     }
 
-    /// The road as a time signal at this case's speed.
+    /// The road as a time signal at this case's speed, under the tyres' contact patches.
     pub fn road_signal(&self) -> RoadSignal {
-        RoadSignal::new(&self.road, self.speed_m_s(), self.vehicle.wheelbase_m)
+        RoadSignal::under_patches(
+            &self.road,
+            self.speed_m_s(),
+            self.vehicle.wheelbase_m,
+            self.footprints(),
+        )
+    }
+
+    /// Each tyre's contact patch at this case's speed, in seconds of travel.
+    pub fn footprints(&self) -> Footprints {
+        Footprints::of_lengths(
+            self.vehicle.front.tire.footprint_m,
+            self.vehicle.rear.tire.footprint_m,
+            self.speed_m_s(),
+        )
     }
 }

@@ -10,6 +10,10 @@ use crate::element::{Damper, Spring, SpringDamper};
 use crate::validate::{finite, join, mass, non_negative, positive, within};
 use crate::Error;
 
+/// The shortest and longest contact patch, m: a point (the thesis) to a metre, beyond any road
+/// tyre's 10–25 cm.
+pub const FOOTPRINT_RANGE_M: (f64, f64) = (0.0, 1.0);
+
 /// The complete half-car (spec §8): body, seat, and one [`Axle`] at each end.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -92,6 +96,21 @@ pub struct Tire {
     pub damper: Damper,
     /// Rolling diameter `D`, m; > 0.
     pub diameter_m: f64,
+    /// Length `L` of the contact patch along the road, m; 0 … 1. 0 is the thesis' point contact.
+    pub footprint_m: f64,
+    /// How the patch sees the road under it (read only where `footprint_m > 0`).
+    pub enveloping: Enveloping,
+}
+
+/// How a tyre with a contact patch of length `L` feels the road under it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Enveloping {
+    /// The road under the tyre is the profile's mean over the patch, `(1/L) ∫ h dx` from
+    /// `x − L/2` to `x + L/2`, with its rate `V (h(x + L/2) − h(x − L/2)) / L`: a rectangular
+    /// footprint, which passes a wave of length `λ` with gain `sinc(L/λ)`.
+    #[default]
+    Average,
 }
 
 /// An in-wheel motor with a rotating unbalance (spec §4).
@@ -175,6 +194,8 @@ impl Default for Tire {
             spring: Spring::new(280000.0, 56000.0),
             damper: Damper::new(300.0, 60.0),
             diameter_m: 0.632,
+            footprint_m: 0.0,
+            enveloping: Enveloping::Average,
         }
     }
 }
@@ -229,6 +250,13 @@ impl Axle {
         validate_spring(&join(&tire, "spring"), &self.tire.spring)?;
         validate_damper(&join(&tire, "damper"), &self.tire.damper)?;
         positive(&join(&tire, "diameter_m"), self.tire.diameter_m)?;
+        within(
+            &join(&tire, "footprint_m"),
+            self.tire.footprint_m,
+            0.0,
+            FOOTPRINT_RANGE_M.1,
+            "a tyre's contact patch is 0 (a point) to a metre long",
+        )?;
         let motor = join(path, "motor");
         mass(&join(&motor, "mass_kg"), self.motor.mass_kg)?;
         non_negative(

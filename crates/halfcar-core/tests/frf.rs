@@ -6,7 +6,7 @@
 use std::f64::consts::PI;
 
 use halfcar_core::comfort::weight_samples;
-use halfcar_core::frequency::{frequency_response, FrfInput, Linearised, FRF_OUTPUTS};
+use halfcar_core::frequency::{frequency_response, FrfInput, Linearised, Track, FRF_OUTPUTS};
 use halfcar_core::model::dof;
 use halfcar_core::{simulate_with_history, Case, Road, SineRoad};
 use nalgebra::Complex;
@@ -66,12 +66,26 @@ fn fitted_gain(t: &[f64], signal: &[f64], f_hz: f64, start: usize) -> Complex<f6
 /// The largest relative difference, over every output, between the time-domain steady state and
 /// the frequency response at `f_hz`.
 fn worst_difference(f_hz: f64, nonlinear: bool) -> (f64, &'static str) {
-    let probe = sine_case(f_hz, nonlinear, 1.0);
+    worst_difference_under(f_hz, nonlinear, (0.0, 0.0))
+}
+
+/// [`worst_difference`] under tyres with contact patches of `(front, rear)` metres.
+fn worst_difference_under(
+    f_hz: f64,
+    nonlinear: bool,
+    footprints_m: (f64, f64),
+) -> (f64, &'static str) {
+    let on_patches = |mut case: Case| {
+        case.vehicle.front.tire.footprint_m = footprints_m.0;
+        case.vehicle.rear.tire.footprint_m = footprints_m.1;
+        case
+    };
+    let probe = on_patches(sine_case(f_hz, nonlinear, 1.0));
     // Fifteen time constants of the slowest mode: its transient is below 1e-6 of itself.
     let settle_s = (15.0 / slowest_decay(&probe)).max(4.0);
     let periods = (2.0 * f_hz).ceil().max(2.0);
     let window_s = periods / f_hz;
-    let case = sine_case(f_hz, nonlinear, settle_s + window_s);
+    let case = on_patches(sine_case(f_hz, nonlinear, settle_s + window_s));
     let (outcome, history) = simulate_with_history(&case).unwrap();
     let car = case.model();
     let static_state = outcome.equilibrium.state();
@@ -137,6 +151,55 @@ fn the_frequency_response_is_the_linear_models_steady_state() {
 }
 
 #[test]
+fn under_contact_patches_the_frequency_response_is_the_linear_models_steady_state() {
+    // Patches of 15 cm in front and 25 cm behind: each tyre's input is the road's mean over its
+    // patch in the time domain and `sinc(f L / V)` times the road in the frequency domain.
+    for f in twenty_frequencies() {
+        let (difference, output) = worst_difference_under(f, false, (0.15, 0.25));
+        assert!(
+            difference < 5e-4,
+            "{f:.3} Hz: {output} differs by {:.4} %",
+            100.0 * difference
+        );
+    }
+}
+
+/// The steady amplitude of the seat's acceleration on a sinusoid of wavelength `wavelength_m`
+/// under patches of `footprint_m` on both tyres.
+fn steady_seat_gain(wavelength_m: f64, footprint_m: f64) -> f64 {
+    let v = SPEED_KMH / 3.6;
+    let f_hz = v / wavelength_m;
+    let probe = sine_case(f_hz, false, 1.0);
+    let settle_s = (15.0 / slowest_decay(&probe)).max(4.0);
+    let window_s = (2.0 * f_hz).ceil().max(2.0) / f_hz;
+    let mut case = sine_case(f_hz, false, settle_s + window_s);
+    case.vehicle.front.tire.footprint_m = footprint_m;
+    case.vehicle.rear.tire.footprint_m = footprint_m;
+    let (_, history) = simulate_with_history(&case).unwrap();
+    let seat: Vec<f64> = history.accelerations.iter().map(|a| a[dof::SEAT]).collect();
+    let start = history
+        .t
+        .iter()
+        .position(|&t| t >= settle_s - 1e-9)
+        .unwrap();
+    fitted_gain(&history.t, &seat, f_hz, start).norm()
+}
+
+#[test]
+fn a_patch_scales_the_steady_seat_response_by_sinc_of_patch_over_wavelength() {
+    let footprint_m = 0.15;
+    for wavelength_m in halfcar_core::frequency::log_spaced(0.2, 20.0, 9) {
+        let ratio =
+            steady_seat_gain(wavelength_m, footprint_m) / steady_seat_gain(wavelength_m, 0.0);
+        let want = halfcar_core::road::sinc(footprint_m / wavelength_m).abs();
+        assert!(
+            (ratio / want - 1.0).abs() < 0.005,
+            "λ = {wavelength_m:.3} m: the patch passes {ratio:.5}, sinc(L/λ) is {want:.5}"
+        );
+    }
+}
+
+#[test]
 fn a_single_axle_input_needs_no_speed_and_the_wheelbase_input_is_their_delayed_sum() {
     let mut case = Case::default();
     case.model.motor_unbalance = false;
@@ -176,7 +239,11 @@ fn the_hessenberg_response_is_the_factorised_one() {
     let model = Linearised::of(&case.model()).unwrap();
     for f in halfcar_core::frequency::log_spaced(0.05, 200.0, 60) {
         let omega = 2.0 * PI * f;
-        let u = FrfInput::Wheelbase.amplitude(omega, 0.3);
+        let track = Track {
+            delay_s: 0.3,
+            ..Track::default()
+        };
+        let u = FrfInput::Wheelbase.amplitude(omega, &track);
         let exact = model.state_response(omega, &u).unwrap();
         let fast = model.response(omega, &u).unwrap();
         let scale = exact.iter().map(|c| c.norm()).fold(0.0, f64::max);

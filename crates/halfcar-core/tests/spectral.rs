@@ -64,8 +64,9 @@ fn spectral_metrics(o: &Outcome) -> [(&'static str, f64); 7] {
 }
 
 /// The largest relative difference between the time domain and the spectrum over 10 km roads of
-/// classes A and C, four battery positions and two speeds, printed case by case.
-fn worst_gap(nonlinear: bool, motor_unbalance: bool) -> f64 {
+/// classes A and C, four battery positions and two speeds, under tyres with a patch of
+/// `footprint_m` (0: a point), printed case by case.
+fn worst_gap(nonlinear: bool, motor_unbalance: bool, footprint_m: f64) -> f64 {
     let mut cases = Vec::new();
     for class in ["A", "C"] {
         for speed_kmh in [40.0, 90.0] {
@@ -82,6 +83,8 @@ fn worst_gap(nonlinear: bool, motor_unbalance: bool) -> f64 {
                 case.vehicle.battery.position_m = position_m;
                 case.model.nonlinear = nonlinear;
                 case.model.motor_unbalance = motor_unbalance;
+                case.vehicle.front.tire.footprint_m = footprint_m;
+                case.vehicle.rear.tire.footprint_m = footprint_m;
                 case.metrics.iso2631 = true;
                 case.solver.method = Method::Dopri5;
                 case.solver.rtol = 1e-7;
@@ -130,7 +133,7 @@ fn the_spectral_rms_is_the_nonlinear_time_domain_rms_within_two_percent() {
     // The road alone: with the motors' unbalance on, the cubic isolators and suspensions answer
     // the unbalance line differently from their tangents (up to 3.4 % in pitch on class A at
     // 90 km/h, where the road excites least) — the nonlinearity, which no linear method gives.
-    let worst = worst_gap(true, false);
+    let worst = worst_gap(true, false, 0.0);
     assert!(worst < 0.02, "worst gap {:.2} %", 100.0 * worst);
 }
 
@@ -139,6 +142,14 @@ fn on_the_linear_model_the_spectral_and_time_domain_rms_agree_within_half_a_perc
     // Road and unbalance together. What remains is the road's fade-in, the start from rest and
     // the rear axle's first τ on level ground: the spectrum and the linear ride are otherwise the
     // same integral.
-    let worst = worst_gap(false, true);
+    let worst = worst_gap(false, true, 0.0);
+    assert!(worst < 0.005, "worst gap {:.2} %", 100.0 * worst);
+}
+
+#[test]
+fn under_a_15_cm_patch_the_spectral_and_linear_time_domain_rms_agree_within_half_a_percent() {
+    // The time domain rides the exact mean of the road over each patch; the spectrum multiplies
+    // each tyre's input by the patch's sinc(f L / V). The two must meet as the point contact's do.
+    let worst = worst_gap(false, true, 0.15);
     assert!(worst < 0.005, "worst gap {:.2} %", 100.0 * worst);
 }

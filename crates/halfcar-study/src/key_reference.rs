@@ -62,6 +62,8 @@ const TABLE: &[(&str, Words)] = &[
     ("vehicle.seat.position_m", words("m", "within a wheelbase of the axles", "seat position from the rear axle")),
     ("vehicle.AXLE.unsprung_mass_kg", words("kg", "0.001 … 1000000", "AXLE unsprung mass (axle, wheel)")),
     ("vehicle.AXLE.tire.diameter_m", words("m", "> 0", "AXLE tyre rolling diameter: the wheel's, and the motor's unbalance, rotation speed")),
+    ("vehicle.AXLE.tire.footprint_m", words("m", "0 … 1", "AXLE tyre contact patch length L along the road: the tyre feels the road's mean over it (gain sinc(L/λ)); 0 is the thesis' point contact")),
+    ("vehicle.AXLE.tire.enveloping", words("", "`average`", "how the AXLE tyre's patch feels the road: `average`, the profile's mean over the patch")),
     ("vehicle.AXLE.motor.mass_kg", words("kg", "0.001 … 1000000", "AXLE in-wheel motor mass, on its isolator")),
     ("vehicle.AXLE.motor.unbalance_mass_kg", words("kg", "≥ 0", "AXLE motor's unbalanced rotating mass")),
     ("vehicle.AXLE.motor.eccentricity_m", words("m", "≥ 0", "AXLE motor's unbalance eccentricity")),

@@ -16,7 +16,7 @@ pub mod spectral;
 use serde::{Deserialize, Serialize};
 
 pub use linearised::Linearised;
-pub use response::{gains, log_spaced, FrfInput, Gains, FRF_OUTPUTS, OUTPUT_COUNT};
+pub use response::{gains, log_spaced, FrfInput, Gains, Track, FRF_OUTPUTS, OUTPUT_COUNT};
 
 use crate::comfort::WkFilter;
 use crate::validate::within;
@@ -95,11 +95,11 @@ pub fn frequency_response(
     let car = case.model();
     let model = Linearised::of(&car)?;
     let wk = WkFilter::new();
-    let delay_s = case.vehicle.wheelbase_m / case.speed_m_s();
+    let track = Track::of(case);
     Ok(frequencies
         .iter()
         .map(|&f| {
-            gains(&model, &wk, f, input, delay_s)
+            gains(&model, &wk, f, input, &track)
                 .unwrap_or([nalgebra::Complex::new(f64::NAN, f64::NAN); OUTPUT_COUNT])
         })
         .collect())

@@ -4,9 +4,32 @@
 use nalgebra::{Complex, SVector};
 use serde::{Deserialize, Serialize};
 
+use crate::case::Case;
 use crate::comfort::WkFilter;
 use crate::frequency::linearised::{input, pair, Linearised};
 use crate::model::dof;
+use crate::road::{sinc, Footprints};
+
+/// How one road reaches both tyres at one speed: the rear axle's lag `τ = l / V` and each tyre's
+/// contact patch, whose mean over the road passes a frequency `f` with gain `sinc(f T)`
+/// (`T = L / V`: the rectangular footprint's transfer function, `sinc(L/λ)`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Track {
+    /// The rear axle's lag `τ`, s.
+    pub delay_s: f64,
+    /// Each tyre's patch, s of travel.
+    pub footprints: Footprints,
+}
+
+impl Track {
+    /// The track of `case`: its wheelbase and tyres at its speed.
+    pub fn of(case: &Case) -> Self {
+        Self {
+            delay_s: case.vehicle.wheelbase_m / case.speed_m_s(),
+            footprints: case.footprints(),
+        }
+    }
+}
 
 /// Where the road excites the car.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -35,16 +58,20 @@ impl FrfInput {
         }
     }
 
-    /// The road input amplitude `u = (z_R, z_F, ż_R, ż_F)` for a unit road height at angular
-    /// frequency `omega`; `delay_s` is the rear axle's lag `τ` (used by [`FrfInput::Wheelbase`]).
-    pub fn amplitude(self, omega: f64, delay_s: f64) -> SVector<Complex<f64>, 4> {
+    /// The road input amplitude `u = (z_R, z_F, ż_R, ż_F)` under the tyres for a unit road
+    /// height at angular frequency `omega`: the rear's lag `τ` of `track` (used by
+    /// [`FrfInput::Wheelbase`]) and each patch's gain `sinc(f T)` (exactly 1 for a point).
+    pub fn amplitude(self, omega: f64, track: &Track) -> SVector<Complex<f64>, 4> {
+        let f = omega / (2.0 * std::f64::consts::PI);
+        let Footprints { front_s, rear_s } = track.footprints;
+        let (rear_gain, front_gain) = (sinc(f * rear_s), sinc(f * front_s));
         let (rear, front) = match self {
             FrfInput::Wheelbase => (
-                Complex::from_polar(1.0, -omega * delay_s),
-                Complex::new(1.0, 0.0),
+                Complex::from_polar(rear_gain, -omega * track.delay_s),
+                Complex::new(front_gain, 0.0),
             ),
-            FrfInput::Front => (Complex::new(0.0, 0.0), Complex::new(1.0, 0.0)),
-            FrfInput::Rear => (Complex::new(1.0, 0.0), Complex::new(0.0, 0.0)),
+            FrfInput::Front => (Complex::new(0.0, 0.0), Complex::new(front_gain, 0.0)),
+            FrfInput::Rear => (Complex::new(rear_gain, 0.0), Complex::new(0.0, 0.0)),
         };
         let jw = Complex::new(0.0, omega);
         let mut u = SVector::<Complex<f64>, 4>::zeros();
@@ -89,10 +116,10 @@ pub fn gains(
     wk: &WkFilter,
     f_hz: f64,
     source: FrfInput,
-    delay_s: f64,
+    track: &Track,
 ) -> Option<Gains> {
     let omega = 2.0 * std::f64::consts::PI * f_hz;
-    let u = source.amplitude(omega, delay_s);
+    let u = source.amplitude(omega, track);
     let x = model.response(omega, &u)?;
     Some(outputs(model, wk, f_hz, &x, &u))
 }

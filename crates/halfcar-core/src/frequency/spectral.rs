@@ -15,7 +15,7 @@ use nalgebra::Complex;
 use crate::comfort::{ComfortMetrics, WkFilter};
 use crate::fatigue::{psd_spectrum, FatigueOptions, FatigueSpectrum};
 use crate::frequency::quadrature::integrate;
-use crate::frequency::response::{gains, outputs, FrfInput, OUTPUT_COUNT};
+use crate::frequency::response::{gains, outputs, FrfInput, Track, OUTPUT_COUNT};
 use crate::frequency::Linearised;
 use crate::metrics::{ChassisMetrics, Metrics};
 use crate::road::random::N0;
@@ -61,7 +61,7 @@ struct RoadSpectrum {
     band_hz: (f64, f64),
     modes_hz: Vec<f64>,
     density: f64,
-    delay_s: f64,
+    track: Track,
 }
 
 impl RoadSpectrum {
@@ -92,7 +92,7 @@ impl RoadSpectrum {
             band_hz,
             modes_hz,
             density: gd0 * N0 * N0 * v,
-            delay_s: case.vehicle.wheelbase_m / v,
+            track: Track::of(case),
         })
     }
 }
@@ -103,7 +103,7 @@ pub fn spectral_rms(case: &Case, model: &Linearised) -> Result<SpectralRms, Erro
         band_hz: (f1, f2),
         modes_hz,
         density,
-        delay_s,
+        track,
     } = RoadSpectrum::of(case)?;
     let wk = WkFilter::new();
     let mut breaks: Vec<f64> = (0..=16)
@@ -114,7 +114,7 @@ pub fn spectral_rms(case: &Case, model: &Linearised) -> Result<SpectralRms, Erro
     let integral = integrate(
         |s| {
             let f = s.exp();
-            let g = gains(model, &wk, f, FrfInput::Wheelbase, delay_s)
+            let g = gains(model, &wk, f, FrfInput::Wheelbase, &track)
                 .unwrap_or([Complex::new(f64::NAN, 0.0); OUTPUT_COUNT]);
             g.map(|h| h.norm_sqr() * density / f)
         },
@@ -164,7 +164,7 @@ pub fn spectral_fatigue(
         &lines,
         duration_s,
         |f| {
-            gains(model, &wk, f, FrfInput::Wheelbase, road.delay_s).map_or(f64::NAN, |g| {
+            gains(model, &wk, f, FrfInput::Wheelbase, &road.track).map_or(f64::NAN, |g| {
                 g[output::BATTERY].norm_sqr() * road.density / (f * f)
             })
         },

@@ -3,12 +3,14 @@
 mod breakpoints;
 pub mod crg;
 pub mod describe;
+mod footprint;
 mod input;
 pub mod iri;
 pub mod profile;
 pub mod random;
 
 pub use breakpoints::{merged_breakpoints, BREAKPOINT_MERGE};
+pub use footprint::{sinc, Footprints};
 pub use input::{RecentRoad, RoadAt, RoadInput};
 
 use serde::{Deserialize, Serialize};
@@ -218,8 +220,9 @@ enum Shape {
         omega: f64,
         t_end: f64,
     },
-    /// `u = A sin(Ω t)` for every `t`.
-    Sine { amplitude: f64, omega: f64 },
+    /// `u = A sin(Ω t)` for every `t`; the amplitude under each tyre, `(front, rear)`, is `A`
+    /// times its footprint's gain `sinc(L/λ)` (exactly `A` for a point contact).
+    Sine { amplitude: (f64, f64), omega: f64 },
     /// Linear between measured stations: `u = profile(V t)`.
     Profile { stations: Arc<Stations>, speed: f64 },
     /// `u = table(V t)`, zero before the road's start.
@@ -240,11 +243,29 @@ pub struct RoadSignal {
     duration_s: f64,
     /// `(cos Ωτ, sin Ωτ)`: the rear axle's phase lag.
     lag: (f64, f64),
+    /// Each tyre's contact patch, in seconds of travel.
+    footprints: Footprints,
+    /// Whether the road is averaged over a patch at evaluation (a sinusoid's patches are in its
+    /// amplitudes instead).
+    averaged: bool,
 }
 
 impl RoadSignal {
-    /// The signal of `road` driven at `speed_m_s` by a vehicle of wheelbase `wheelbase_m`.
+    /// The signal of `road` driven at `speed_m_s` by a vehicle of wheelbase `wheelbase_m`, under
+    /// tyres that touch it at a point.
     pub fn new(road: &Road, speed_m_s: f64, wheelbase_m: f64) -> Self {
+        Self::under_patches(road, speed_m_s, wheelbase_m, Footprints::default())
+    }
+
+    /// The signal of `road` under tyres whose contact patches are `footprints` (seconds of
+    /// travel; [`Footprints::of_lengths`] makes them from metres): each tyre feels the road's
+    /// mean over its patch (spec §6 with a rectangular footprint).
+    pub fn under_patches(
+        road: &Road,
+        speed_m_s: f64,
+        wheelbase_m: f64,
+        footprints: Footprints,
+    ) -> Self {
         let shape = match road {
             Road::SineSquared(r) => Shape::SineSquared {
                 half_height: 0.5 * r.height_m,
@@ -253,10 +274,17 @@ impl RoadSignal {
                     / r.obstacle_length_m,
                 t_end: r.obstacle_length_m / speed_m_s,
             },
-            Road::Sine(r) => Shape::Sine {
-                amplitude: r.amplitude_m,
-                omega: 2.0 * std::f64::consts::PI * speed_m_s / r.wavelength_m,
-            },
+            Road::Sine(r) => {
+                // A patch of L passes the wave with gain sinc(L/λ), L = V·T.
+                let gain = |patch_s: f64| sinc(speed_m_s * patch_s / r.wavelength_m);
+                Shape::Sine {
+                    amplitude: (
+                        r.amplitude_m * gain(footprints.front_s),
+                        r.amplitude_m * gain(footprints.rear_s),
+                    ),
+                    omega: 2.0 * std::f64::consts::PI * speed_m_s / r.wavelength_m,
+                }
+            }
             Road::Profile(ProfileRoad { stations, .. }) | Road::Crg(CrgRoad { stations, .. }) => {
                 Shape::Profile {
                     stations: Arc::clone(stations),
@@ -275,11 +303,14 @@ impl RoadSignal {
             Shape::Table { .. } | Shape::Profile { .. } => 0.0,
         };
         let (sin_lag, cos_lag) = (omega * delay_s).sin_cos();
+        let averaged = footprints.any() && !matches!(shape, Shape::Sine { .. });
         Self {
             shape,
             delay_s,
             duration_s: road.length_m() / speed_m_s,
             lag: (cos_lag, sin_lag),
+            footprints,
+            averaged,
         }
     }
 
@@ -299,6 +330,9 @@ impl RoadSignal {
     /// front's rotated back by `Ω τ` (precomputed), `sin(a − b) = sin a cos b − cos a sin b`.
     #[inline(always)]
     pub fn at(&self, t: f64) -> RoadInput {
+        if self.averaged {
+            return self.averaged_at(t);
+        }
         let (cos_lag, sin_lag) = self.lag;
         match &self.shape {
             &Shape::SineSquared {
@@ -333,14 +367,17 @@ impl RoadSignal {
             }
             Shape::Profile { stations, speed } => self.along(t, *speed, |x| stations.at(x)),
             Shape::Table { table, speed, .. } => self.along(t, *speed, |x| table.at(x)),
-            &Shape::Sine { amplitude, omega } => {
+            &Shape::Sine {
+                amplitude: (front, rear),
+                omega,
+            } => {
                 let (s, c) = trig::sin_cos(omega * t);
                 let (s_rear, c_rear) = (s * cos_lag - c * sin_lag, c * cos_lag + s * sin_lag);
                 RoadInput {
-                    front: amplitude * s,
-                    front_rate: amplitude * omega * c,
-                    rear: amplitude * s_rear,
-                    rear_rate: amplitude * omega * c_rear,
+                    front: front * s,
+                    front_rate: front * omega * c,
+                    rear: rear * s_rear,
+                    rear_rate: rear * omega * c_rear,
                 }
             }
         }
@@ -350,21 +387,27 @@ impl RoadSignal {
     /// answers, a sinusoid's phases in one packed `sin_cos` for all lanes.
     #[inline(always)]
     pub fn at_lanes<const L: usize>(&self, t: Lanes<L>) -> RoadInput<Lanes<L>> {
+        if self.averaged {
+            return self.at_each_lane(t);
+        }
         let k = Lanes::<L>::splat;
         let (cos_lag, sin_lag) = self.lag;
         let mut input = RoadInput::default().splat::<Lanes<L>>();
         match &self.shape {
-            &Shape::Sine { amplitude, omega } => {
+            &Shape::Sine {
+                amplitude: (front, rear),
+                omega,
+            } => {
                 let (s, c) = trig::sin_cos_lanes(k(omega) * t);
                 let (s_rear, c_rear) = (
                     s * k(cos_lag) - c * k(sin_lag),
                     c * k(cos_lag) + s * k(sin_lag),
                 );
                 input = RoadInput {
-                    front: k(amplitude) * s,
-                    front_rate: k(amplitude) * k(omega) * c,
-                    rear: k(amplitude) * s_rear,
-                    rear_rate: k(amplitude) * k(omega) * c_rear,
+                    front: k(front) * s,
+                    front_rate: k(front) * k(omega) * c,
+                    rear: k(rear) * s_rear,
+                    rear_rate: k(rear) * k(omega) * c_rear,
                 };
             }
             &Shape::SineSquared {
@@ -423,23 +466,32 @@ impl RoadSignal {
         }
     }
 
-    /// Times in `(0, L/V)` where an input's derivative jumps, sorted: the integrators stop exactly there.
+    /// Times in `(0, L/V)` where an input's derivative jumps (or, under a patch, where the
+    /// patch's edges cross such a kink of the road, so that the rate's slope jumps), sorted: the
+    /// integrators stop exactly there.
     pub fn breakpoints(&self) -> Vec<f64> {
-        let points = match &self.shape {
-            // The rear reaches the obstacles at τ; each axle leaves them at t_end (+ τ).
-            &Shape::SineSquared { t_end, .. } => vec![self.delay_s, t_end, t_end + self.delay_s],
+        let kinks: Vec<f64> = match &self.shape {
+            // Each axle meets the obstacles at 0 (+ τ) and leaves them at t_end (+ τ).
+            &Shape::SineSquared { t_end, .. } => vec![0.0, t_end],
             Shape::Sine { .. } => Vec::new(),
-            // The rear reaches the road at τ; each axle ends its fade-in at F/V (+ τ).
-            &Shape::Table { fade_end_s, .. } => {
-                vec![self.delay_s, fade_end_s, fade_end_s + self.delay_s]
-            }
+            // Each axle reaches the road at 0 (+ τ) and ends its fade-in at F/V (+ τ).
+            &Shape::Table { fade_end_s, .. } => vec![0.0, fade_end_s],
             // every station is a kink of the input, for each axle
-            Shape::Profile { stations, speed } => stations
-                .positions()
-                .iter()
-                .flat_map(|&x| [x / speed, x / speed + self.delay_s])
-                .collect(),
+            Shape::Profile { stations, speed } => {
+                stations.positions().iter().map(|&x| x / speed).collect()
+            }
         };
+        let Footprints { front_s, rear_s } = self.footprints;
+        let mut points = Vec::with_capacity(4 * kinks.len());
+        for &k in &kinks {
+            for (at, patch_s) in [(k, front_s), (k + self.delay_s, rear_s)] {
+                if patch_s > 0.0 && self.averaged {
+                    points.extend([at - 0.5 * patch_s, at + 0.5 * patch_s]);
+                } else {
+                    points.push(at);
+                }
+            }
+        }
         merged_breakpoints(points, self.duration_s)
     }
 }

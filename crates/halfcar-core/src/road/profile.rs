@@ -135,6 +135,38 @@ impl Stations {
         let slope = (self.height[k + 1] - self.height[k]) / (self.x[k + 1] - self.x[k]);
         (self.height[k] + slope * (x - self.x[k]), slope)
     }
+
+    /// The mean height over `[a, b]` (m from the first station, `a < b`): the exact integral of
+    /// the linear interpolation that [`Stations::at`] rides, flat outside the stations, over
+    /// `b − a`. Each segment inside the window adds its trapezoid, so no running sum along the
+    /// road (whose rounding grows with its length) enters.
+    pub fn mean(&self, a: f64, b: f64) -> f64 {
+        let n = self.x.len();
+        if n < 2 {
+            return 0.0;
+        }
+        let last = self.x[n - 1];
+        let mut integral = 0.0;
+        // Beyond the last station the road stays at its last height; before the first, at 0.
+        if b > last {
+            integral += self.height[n - 1] * (b - a.max(last));
+        }
+        let (low, high) = (a.max(0.0), b.min(last));
+        if low < high {
+            // the segment [x_k, x_{k+1}) holding `low`; `low ≥ x_0 = 0` makes the index ≥ 1
+            let mut k = self.x.partition_point(|&xi| xi <= low) - 1;
+            let mut from = low;
+            while from < high {
+                let to = self.x[k + 1].min(high);
+                let slope = (self.height[k + 1] - self.height[k]) / (self.x[k + 1] - self.x[k]);
+                let at = |x: f64| self.height[k] + slope * (x - self.x[k]);
+                integral += 0.5 * (at(from) + at(to)) * (to - from);
+                from = to;
+                k += 1;
+            }
+        }
+        integral / (b - a)
+    }
 }
 
 #[cfg(test)]
@@ -170,5 +202,21 @@ mod tests {
         assert!((h - 0.0).abs() < 1e-12 && (slope + 0.1).abs() < 1e-12);
         assert_eq!(s.at(-1.0), (0.0, 0.0));
         assert_eq!(s.at(5.0).1, 0.0);
+    }
+
+    #[test]
+    fn the_mean_over_a_window_is_the_integral_of_the_interpolation_over_its_length() {
+        let s = Stations::new("p.csv", &[(0.0, 0.0), (1.0, 0.2), (1.5, -0.1), (3.0, 0.3)]).unwrap();
+        // Within one segment the mean is the height at the window's centre.
+        assert!((s.mean(0.2, 0.6) - s.at(0.4).0).abs() < 1e-15);
+        // Across three segments: the trapezoids by hand.
+        let want =
+            (0.5 * (0.1 + 0.2) * 0.5 + 0.5 * (0.2 - 0.1) * 0.5 + 0.5 * (-0.1 + s.at(2.0).0) * 0.5)
+                / 1.5;
+        assert!((s.mean(0.5, 2.0) - want).abs() < 1e-15);
+        // Before the first station the road is flat at 0, after the last at its last height.
+        assert!((s.mean(-1.0, 1.0) - 0.5 * 0.1).abs() < 1e-15);
+        assert!((s.mean(3.0, 4.0) - 0.3).abs() < 1e-15);
+        assert!((s.mean(2.5, 3.5) - (0.5 * (s.at(2.5).0 + 0.3) * 0.5 + 0.3 * 0.5)).abs() < 1e-15);
     }
 }

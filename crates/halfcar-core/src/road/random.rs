@@ -248,6 +248,49 @@ impl Table {
             + (3.0 * s2 - 2.0 * s) * m1;
         (height, d / self.dx)
     }
+
+    /// The mean height over `[a, b]` (m, `a < b`): the exact integral of the cubic Hermite
+    /// interpolant that [`Table::at`] rides (zero before the start, flat after the end), over
+    /// `b − a`, summed cell by cell inside the window.
+    pub fn mean(&self, a: f64, b: f64) -> f64 {
+        let last = self.height.len() - 1;
+        let end = last as f64 * self.dx;
+        let mut integral = 0.0;
+        if b > end {
+            integral += self.height[last] * (b - a.max(end));
+        }
+        let (low, high) = (a.max(0.0), b.min(end));
+        if low < high {
+            let mut k = ((low / self.dx).floor() as usize).min(last - 1);
+            let mut from = low;
+            while from < high && k < last {
+                let cell_end = (k + 1) as f64 * self.dx;
+                let to = cell_end.min(high);
+                let s0 = (from / self.dx - k as f64).clamp(0.0, 1.0);
+                let s1 = (to / self.dx - k as f64).clamp(0.0, 1.0);
+                integral += self.cell_integral(k, s0, s1);
+                from = to;
+                k += 1;
+            }
+        }
+        integral / (b - a)
+    }
+
+    /// `∫ u dx` over the fraction `[s0, s1]` of cell `k`: the Hermite basis' antiderivatives,
+    /// `∫ h00 = s⁴/2 − s³ + s`, `∫ h10 = s⁴/4 − 2s³/3 + s²/2`, `∫ h01 = −s⁴/2 + s³`,
+    /// `∫ h11 = s⁴/4 − s³/3`, times the cell's length.
+    fn cell_integral(&self, k: usize, s0: f64, s1: f64) -> f64 {
+        let (h0, h1) = (self.height[k], self.height[k + 1]);
+        let (m0, m1) = (self.slope[k] * self.dx, self.slope[k + 1] * self.dx);
+        let antiderivative = |s: f64| {
+            let (s2, s3, s4) = (s * s, s * s * s, s * s * s * s);
+            h0 * (0.5 * s4 - s3 + s)
+                + m0 * (0.25 * s4 - 2.0 / 3.0 * s3 + 0.5 * s2)
+                + h1 * (-0.5 * s4 + s3)
+                + m1 * (0.25 * s4 - s3 / 3.0)
+        };
+        (antiderivative(s1) - antiderivative(s0)) * self.dx
+    }
 }
 
 /// SplitMix64 (Steele, Lea & Flood 2014): a tiny generator whose output is fixed by its definition.
@@ -327,6 +370,58 @@ mod tests {
             let h = 1e-6;
             let numeric = (table.at(x + h).0 - table.at(x - h).0) / (2.0 * h);
             assert!((numeric - table.at(x).1).abs() < 1e-6, "{x}");
+        }
+    }
+
+    #[test]
+    fn the_mean_over_a_window_is_the_integral_of_the_interpolant() {
+        let road = Iso8608Road {
+            length_m: 30.0,
+            fade_in_m: 2.0,
+            ..Iso8608Road::default()
+        };
+        let table = road.tabulate(TABLE_SPACING_M);
+        // Three-point Gauss–Legendre per cell is exact for the cubic Hermite pieces.
+        let gauss = |a: f64, b: f64| {
+            let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
+            let r = (0.6f64).sqrt();
+            h * (5.0 * table.at(m - h * r).0 + 8.0 * table.at(m).0 + 5.0 * table.at(m + h * r).0)
+                / 9.0
+        };
+        for (a, b) in [
+            (1.003, 1.153),
+            (-0.07, 0.08),
+            (0.0, 0.2),
+            (12.3456, 12.5),
+            (29.95, 30.1),
+        ] {
+            // The window cut at the table's own nodes.
+            let mut cuts = vec![a];
+            let mut k = (a / table.dx).floor() + 1.0;
+            while k * table.dx < b {
+                cuts.push(k * table.dx);
+                k += 1.0;
+            }
+            cuts.push(b);
+            let end = (table.height.len() - 1) as f64 * table.dx;
+            let reference: f64 = cuts
+                .windows(2)
+                .map(|w| {
+                    let (lo, hi) = (w[0].max(0.0), w[1].max(0.0));
+                    if lo >= end {
+                        table.height[table.height.len() - 1] * (hi - lo)
+                    } else {
+                        gauss(lo, hi.min(end))
+                            + table.height[table.height.len() - 1] * (hi - hi.min(end))
+                    }
+                })
+                .sum::<f64>()
+                / (b - a);
+            let got = table.mean(a, b);
+            assert!(
+                (got - reference).abs() < 1e-15,
+                "[{a}, {b}]: {got} against {reference}"
+            );
         }
     }
 }

@@ -1,0 +1,3 @@
+vehicle:
+  rear:
+    tire: {footprint_m: 1.5}
