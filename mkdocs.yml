@@ -11,6 +11,7 @@ nav:
   - Design studies: design-studies.md
   - Sensitivity and uncertainty: sensitivity.md
   - The battery's vibration life: battery-fatigue.md
+  - Tyre patches and suspension stops: tyre-contact.md
   - Configuration: configuration.md
   - From Python: python.md
   - As a Rust crate: rust.md

@@ -343,6 +343,7 @@ fn check_counts_the_shipped_studies_without_running_them() {
         ("sine-sweep.yaml", "5184 cases"),
         ("sine-footprint.yaml", "2592 cases"),
         ("humps-footprint.yaml", "380 cases"),
+        ("humps-stops.yaml", "190 cases"),
     ];
     for (file, count) in expected {
         halfcar()

@@ -295,9 +295,18 @@ impl Case {
         self.speed_kmh / 3.6
     }
 
-    /// The flattened model of this case.
+    /// The flattened model of this case, its suspensions' stops placed about their static
+    /// deflections (a model without an equilibrium keeps them about zero: its case fails at its
+    /// own equilibrium before it rides).
     pub fn model(&self) -> HalfCar {
-        HalfCar::new(&self.vehicle, &self.model, self.speed_m_s())
+        let mut car = HalfCar::new(&self.vehicle, &self.model, self.speed_m_s());
+        if car.has_end_stops() {
+            // The equilibrium leaves the stops out: they are off there, whatever their clearance.
+            if let Ok(equilibrium) = crate::equilibrium::solve(&car) {
+                car.place_end_stops(car.suspension_deflections(&equilibrium.state()));
+            }
+        }
+        car
     }
 
     /// The road as a time signal at this case's speed, under the tyres' contact patches.

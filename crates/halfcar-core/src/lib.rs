@@ -32,6 +32,7 @@ pub mod brent;
 mod case;
 pub mod comfort;
 pub mod element;
+pub mod end_stop;
 pub mod equilibrium;
 mod error;
 pub mod fatigue;

@@ -1,6 +1,7 @@
 //! Ride-comfort figures (spec §7).
 
 use crate::comfort::ComfortMetrics;
+use crate::end_stop::AxleStops;
 
 /// The metrics of one case.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,6 +41,24 @@ pub struct ChassisMetrics {
     pub front_tire_lift_off_s: f64,
     /// Time the rear tyre is (or would be) off the road, s.
     pub rear_tire_lift_off_s: f64,
+    /// How the front suspension met its bump stop (`None`: it has none, or the method gives no
+    /// time history).
+    pub front_bump_stop: Option<StopContact>,
+    /// How the rear suspension met its bump stop.
+    pub rear_bump_stop: Option<StopContact>,
+    /// How the front suspension met its rebound stop.
+    pub front_rebound_stop: Option<StopContact>,
+    /// How the rear suspension met its rebound stop.
+    pub rear_rebound_stop: Option<StopContact>,
+}
+
+/// How a ride met one suspension stop, from the output points.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StopContact {
+    /// Time the suspension is on the stop (past its clearance), s.
+    pub contact_s: f64,
+    /// The stop's largest force, N.
+    pub force_max_n: f64,
 }
 
 /// Accumulates [`ChassisMetrics`] over output points, each weighted by the time since the last
@@ -56,6 +75,9 @@ pub struct ChassisRecorder {
     lift_off: [f64; 2],
     static_travel: [f64; 2],
     static_load: [f64; 2],
+    /// The rear and front suspensions' stops, and how each was met so far: `[axle][bump, rebound]`.
+    end_stops: [AxleStops; 2],
+    stop_contact: [[Option<StopContact>; 2]; 2],
 }
 
 impl ChassisRecorder {
@@ -67,6 +89,22 @@ impl ChassisRecorder {
             static_load,
             ..Self::default()
         }
+    }
+
+    /// Also records how the suspensions meet their stops (rear, front).
+    pub fn with_end_stops(mut self, end_stops: [AxleStops; 2]) -> Self {
+        self.end_stops = end_stops;
+        for (contact, stops) in self.stop_contact.iter_mut().zip(&end_stops) {
+            for (c, present) in contact
+                .iter_mut()
+                .zip([stops.bump.is_some(), stops.rebound.is_some()])
+            {
+                if present {
+                    *c = Some(StopContact::default());
+                }
+            }
+        }
+        self
     }
 
     /// Records one output point: time, pitch acceleration, the battery's acceleration,
@@ -111,9 +149,36 @@ impl ChassisRecorder {
                     *airborne += dt;
                 }
             }
+            self.add_stop_contact(dt, suspension);
             self.duration += dt;
+        } else {
+            self.add_stop_contact(0.0, suspension);
         }
         self.last = Some((t, squares));
+    }
+
+    /// Counts `dt` for each stop the suspensions (`deflections`, rear and front) are on, and its
+    /// force towards the largest.
+    #[inline(always)]
+    fn add_stop_contact(&mut self, dt: f64, deflections: [f64; 2]) {
+        for axle in 0..2 {
+            if !self.end_stops[axle].any() {
+                continue;
+            }
+            let stops = self.end_stops[axle];
+            // The stops are placed about zero travel, the static deflection the ride starts from.
+            let (bump, rebound) = stops.forces(deflections[axle] - self.static_travel[axle]);
+            for (contact, force) in self.stop_contact[axle]
+                .iter_mut()
+                .zip([bump, rebound])
+                .filter_map(|(c, f)| Some((c.as_mut()?, f)))
+            {
+                if force > 0.0 {
+                    contact.contact_s += dt;
+                }
+                contact.force_max_n = contact.force_max_n.max(force);
+            }
+        }
     }
 
     /// The metrics so far (rear and front reordered front first, as named).
@@ -139,6 +204,10 @@ impl ChassisRecorder {
             rear_tire_load_rms_ratio: ratio(1, 0),
             front_tire_lift_off_s: self.lift_off[1],
             rear_tire_lift_off_s: self.lift_off[0],
+            front_bump_stop: self.stop_contact[1][0],
+            rear_bump_stop: self.stop_contact[0][0],
+            front_rebound_stop: self.stop_contact[1][1],
+            rear_rebound_stop: self.stop_contact[0][1],
         }
     }
 }

@@ -37,9 +37,18 @@ pub struct Mode {
 /// `J` the static Jacobian of equilibrium.rs and `C = Dᵀ diag(c) D` the linear damping.
 pub fn state_matrix(car: &HalfCar, eq: &Equilibrium) -> StateMatrix {
     let q = eq.coordinates;
-    let (_, jacobian) = residual_and_jacobian(car, &q);
+    let (_, mut jacobian) = residual_and_jacobian(car, &q);
     let (_, cos_theta) = car.pitch_sin_cos(q[dof::PITCH]);
     let d = deflection_gradient(car, cos_theta);
+    // The suspensions' stops, off at rest, stiffen small oscillations only where one is met
+    // there (end_stop.rs); their force at rest is zero, so no geometric term follows.
+    let [rear_stops, front_stops] = car.end_stops();
+    let mut stop_stiffness = SVector::<f64, 7>::zeros();
+    stop_stiffness[0] = rear_stops.stiffness_at_rest();
+    stop_stiffness[1] = front_stops.stiffness_at_rest();
+    if stop_stiffness.iter().any(|&k| k != 0.0) {
+        jacobian -= d.transpose() * SMatrix::<f64, 7, 7>::from_diagonal(&stop_stiffness) * d;
+    }
     let c = SVector::<f64, 7>::from([
         car.rear_suspension.damper.linear,
         car.front_suspension.damper.linear,

@@ -7,6 +7,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::element::{Damper, Spring, SpringDamper};
+use crate::end_stop::EndStop;
 use crate::validate::{finite, join, mass, non_negative, positive, within};
 use crate::Error;
 
@@ -79,11 +80,36 @@ pub struct Axle {
     /// Unsprung mass `m_U` (axle and wheel), kg; > 0.
     pub unsprung_mass_kg: f64,
     /// Suspension between body and unsprung mass.
-    pub suspension: SpringDamper,
+    pub suspension: Suspension,
     /// Tyre between unsprung mass and road.
     pub tire: Tire,
     /// In-wheel motor on its vibration isolator.
     pub motor: Motor,
+}
+
+/// A suspension: the spring and damper between a body corner and its unsprung mass, and the stops
+/// at the ends of its travel.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Suspension {
+    /// Suspension spring (N/m, N/m³).
+    pub spring: Spring,
+    /// Suspension damper (N·s/m, N·s³/m³).
+    pub damper: Damper,
+    /// The stop met in compression; none by default.
+    pub bump_stop: Option<EndStop>,
+    /// The stop met in extension; none by default.
+    pub rebound_stop: Option<EndStop>,
+}
+
+impl Suspension {
+    /// The spring and damper, without the stops.
+    pub fn pair(&self) -> SpringDamper {
+        SpringDamper {
+            spring: self.spring,
+            damper: self.damper,
+        }
+    }
 }
 
 /// A tyre: a spring–damper pair to the road and the rolling diameter that sets the wheel speed.
@@ -178,9 +204,11 @@ impl Default for Axle {
     fn default() -> Self {
         Self {
             unsprung_mass_kg: 45.0,
-            suspension: SpringDamper {
+            suspension: Suspension {
                 spring: Spring::new(61000.0, 12000.0),
                 damper: Damper::new(3600.0, 720.0),
+                bump_stop: None,
+                rebound_stop: None,
             },
             tire: Tire::default(),
             motor: Motor::default(),
@@ -245,7 +273,14 @@ fn validate_pair(path: &str, p: &SpringDamper) -> Result<(), Error> {
 impl Axle {
     fn validate(&self, path: &str) -> Result<(), Error> {
         mass(&join(path, "unsprung_mass_kg"), self.unsprung_mass_kg)?;
-        validate_pair(&join(path, "suspension"), &self.suspension)?;
+        let suspension = join(path, "suspension");
+        validate_pair(&suspension, &self.suspension.pair())?;
+        if let Some(stop) = &self.suspension.bump_stop {
+            stop.validate(&join(&suspension, "bump_stop"))?;
+        }
+        if let Some(stop) = &self.suspension.rebound_stop {
+            stop.validate(&join(&suspension, "rebound_stop"))?;
+        }
         let tire = join(path, "tire");
         validate_spring(&join(&tire, "spring"), &self.tire.spring)?;
         validate_damper(&join(&tire, "damper"), &self.tire.damper)?;

@@ -327,7 +327,8 @@ impl CaseRecorder {
         let (load_rear, load_front) = car.tire_forces(rest, &RoadInput::default());
         Self {
             seat: SampledRms::default(),
-            chassis: ChassisRecorder::new([static_rear, static_front], [load_rear, load_front]),
+            chassis: ChassisRecorder::new([static_rear, static_front], [load_rear, load_front])
+                .with_end_stops(car.end_stops()),
         }
     }
 

@@ -3,12 +3,12 @@
 
 use halfcar_core::model::dof;
 use halfcar_study::keys::{POSITION_KEY, SPEED_KEY};
-use halfcar_study::table::columns::{always_present_names, iso2631_names};
+use halfcar_study::table::columns::{always_present_names, end_stop_names, iso2631_names};
 use halfcar_study::table::{HISTORY_BATTERY_COLUMN, HISTORY_ROAD_COLUMNS, MODE_COLUMNS};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-/// `{group: [column, ...]}`: the metric and ISO 2631-1 columns of `results.csv`, the states,
+/// `{group: [column, ...]}`: the metric, ISO 2631-1 and suspension-stop columns of `results.csv`, the states,
 /// accelerations and road of `history.csv`, the columns of `modes.csv` after the swept keys; and
 /// under `keys` the swept keys the reductions look for (`position`, `speed`).
 #[pyfunction]
@@ -16,6 +16,7 @@ pub fn column_names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let out = PyDict::new(py);
     out.set_item("metrics", always_present_names())?;
     out.set_item("comfort", iso2631_names())?;
+    out.set_item("end_stops", end_stop_names())?;
     let states: Vec<&str> = dof::NAMES
         .iter()
         .chain(dof::VELOCITY_NAMES.iter())

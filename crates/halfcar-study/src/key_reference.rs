@@ -62,6 +62,12 @@ const TABLE: &[(&str, Words)] = &[
     ("vehicle.seat.position_m", words("m", "within a wheelbase of the axles", "seat position from the rear axle")),
     ("vehicle.AXLE.unsprung_mass_kg", words("kg", "0.001 … 1000000", "AXLE unsprung mass (axle, wheel)")),
     ("vehicle.AXLE.tire.diameter_m", words("m", "> 0", "AXLE tyre rolling diameter: the wheel's, and the motor's unbalance, rotation speed")),
+    ("vehicle.AXLE.suspension.bump_stop.clearance_m", words("m", "0 … 1, required with the group", "AXLE bump stop (off unless given): free compression from the static position before it is met")),
+    ("vehicle.AXLE.suspension.bump_stop.stiffness_n_m", words("N/mⁿ", "> 0, required with the group", "AXLE bump stop: k of its force k (compression − clearance)ⁿ (N/m for exponent 1)")),
+    ("vehicle.AXLE.suspension.bump_stop.exponent", words("", "1 … 4", "AXLE bump stop: n of its force, 1 for a linear stop")),
+    ("vehicle.AXLE.suspension.rebound_stop.clearance_m", words("m", "0 … 1, required with the group", "AXLE rebound stop (off unless given): free extension from the static position before it is met")),
+    ("vehicle.AXLE.suspension.rebound_stop.stiffness_n_m", words("N/mⁿ", "> 0, required with the group", "AXLE rebound stop: k of its force k (extension − clearance)ⁿ (N/m for exponent 1)")),
+    ("vehicle.AXLE.suspension.rebound_stop.exponent", words("", "1 … 4", "AXLE rebound stop: n of its force, 1 for a linear stop")),
     ("vehicle.AXLE.tire.footprint_m", words("m", "0 … 1", "AXLE tyre contact patch length L along the road: the tyre feels the road's mean over it (gain sinc(L/λ)); 0 is the thesis' point contact")),
     ("vehicle.AXLE.tire.enveloping", words("", "`average`", "how the AXLE tyre's patch feels the road: `average`, the profile's mean over the patch")),
     ("vehicle.AXLE.motor.mass_kg", words("kg", "0.001 … 1000000", "AXLE in-wheel motor mass, on its isolator")),
@@ -252,7 +258,18 @@ pub fn key_reference() -> Vec<KeyReference> {
                 let mut flat = Vec::new();
                 flatten(key, value, &mut flat);
                 for (k, v) in flat {
-                    if k == "metrics.battery_fds" {
+                    if k.ends_with(".suspension.bump_stop")
+                        || k.ends_with(".suspension.rebound_stop")
+                    {
+                        // Off by default; given, a stop needs its clearance and stiffness.
+                        for (key, default) in [
+                            ("clearance_m", Value::Null),
+                            ("stiffness_n_m", Value::Null),
+                            ("exponent", Value::from(1.0)),
+                        ] {
+                            leaves.push((format!("{k}.{key}"), None, default));
+                        }
+                    } else if k == "metrics.battery_fds" {
                         // Off by default; its keys at the defaults `metrics.battery_fds: {}` takes.
                         let mut fds = Vec::new();
                         flatten(
@@ -458,6 +475,8 @@ mod tests {
                 ("road.name", _) => Value::from("a road"),
                 ("road.length_m", Value::Null) => Value::from(5.0),
                 ("road.file", _) => Value::Null,
+                (key, Value::Null) if key.ends_with("stop.clearance_m") => Value::from(0.07),
+                (key, Value::Null) if key.ends_with("stop.stiffness_n_m") => Value::from(1e5),
                 (_, Value::Null) => panic!("`{}` has no default and no value to try", k.key),
                 (_, v) => v.clone(),
             };
@@ -468,6 +487,14 @@ mod tests {
                 Some("profile") => node["file"] = Value::from(profile.display().to_string()),
                 Some("crg") => node["file"] = Value::from(crg.display().to_string()),
                 _ => {}
+            }
+            // A stop is given with its clearance and stiffness, which it has no default for.
+            if path.last().is_some_and(|p| p.ends_with("_stop")) {
+                for (required, value) in [("clearance_m", 0.07), ("stiffness_n_m", 1e5)] {
+                    if node.get(required).is_none() {
+                        node[required] = Value::from(value);
+                    }
+                }
             }
             if let Some(kind) = k.road_kind {
                 node["kind"] = Value::from(kind);

@@ -22,9 +22,15 @@ fn debug_fields(text: &str) -> Vec<String> {
         .collect()
 }
 
+/// A study with every column: the ISO 2631-1 metrics and both stops on both suspensions.
 fn comfort_study() -> Study {
+    let stops = "suspension: {bump_stop: {clearance_m: 0.05, stiffness_n_m: 1.0e7, exponent: 2}, \
+                 rebound_stop: {clearance_m: 0.05, stiffness_n_m: 1.0e5}}";
     Study::from_yaml(
-        "speed_kmh: 40\nmetrics: {iso2631: true}\nroad: {length_m: 30, obstacle_length_m: 10, count: 2}\n",
+        &format!(
+            "speed_kmh: 40\nmetrics: {{iso2631: true}}\nroad: {{length_m: 30, obstacle_length_m: 10, count: 2}}\n\
+             vehicle: {{front: {{{stops}}}, rear: {{{stops}}}}}\n"
+        ),
         "columns.yaml",
     )
     .unwrap()
@@ -35,10 +41,21 @@ fn every_metric_a_ride_computes_has_its_entry() {
     let study = comfort_study();
     let outcome = simulate(&study.case(0)).unwrap();
     let metrics = format!("{:?}", outcome.metrics.chassis);
-    let fields = debug_fields(&metrics);
-    assert_eq!(fields.len(), 11, "{metrics}");
+    // A stop's figures are a group of their own: `front_bump_stop: StopContact { contact_s, .. }`.
+    let fields: Vec<String> = debug_fields(&metrics)
+        .into_iter()
+        .filter(|f| f != "contact_s" && f != "force_max_n")
+        .collect();
+    assert_eq!(fields.len(), 15, "{metrics}");
     for field in fields {
-        assert!(result_column(&field).is_some(), "{field} has no entry");
+        let names = if field.ends_with("_stop") {
+            vec![format!("{field}_contact_s"), format!("{field}_force_max_n")]
+        } else {
+            vec![field]
+        };
+        for name in names {
+            assert!(result_column(&name).is_some(), "{name} has no entry");
+        }
     }
     let comfort = format!("{:?}", outcome.metrics.comfort.unwrap());
     for field in debug_fields(&comfort) {

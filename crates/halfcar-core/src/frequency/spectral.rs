@@ -248,6 +248,10 @@ pub fn spectral_metrics(case: &Case, model: &Linearised, spectral: &SpectralRms)
             rear_tire_load_rms_ratio: ratio(rms[output::REAR_TIRE], rear_load),
             front_tire_lift_off_s: f64::NAN,
             rear_tire_lift_off_s: f64::NAN,
+            front_bump_stop: None,
+            rear_bump_stop: None,
+            front_rebound_stop: None,
+            rear_rebound_stop: None,
         },
     }
 }

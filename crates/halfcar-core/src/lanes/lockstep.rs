@@ -208,6 +208,8 @@ impl<const L: usize> Group<L> {
             seat: arm(|a| a.seat),
             inv_inertia: arm(|a| a.inv_inertia),
             battery: arm(|a| a.battery),
+            rear_rest: arm(|a| a.rear_rest),
+            front_rest: arm(|a| a.front_rest),
         };
         Some(Self {
             cars,

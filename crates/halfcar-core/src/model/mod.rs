@@ -12,6 +12,7 @@ pub use unbalance::Unbalance;
 
 use crate::body::BodyProperties;
 use crate::element::{Spring, SpringDamper};
+use crate::end_stop::AxleStops;
 use crate::lanes::trig;
 use crate::lanes::Real;
 use crate::params::Vehicle;
@@ -38,6 +39,11 @@ pub struct Arms<T> {
     pub inv_inertia: T,
     /// `l_Bat − l_CG`, m: where the battery's acceleration is read (not in the equations).
     pub battery: T,
+    /// The rear suspension's static deflection `δ_SR0`, m: its stops are met their clearance
+    /// away from it (the load on each axle, and so `δ₀`, follows the battery).
+    pub rear_rest: T,
+    /// The front suspension's static deflection `δ_SF0`, m.
+    pub front_rest: T,
 }
 
 /// Deflections of the seven pairs (spec §3), m.
@@ -99,11 +105,21 @@ pub struct HalfCar {
     pub(crate) linear_pitch: bool,
     /// Tyres that cannot pull on the road.
     pub(crate) unilateral: bool,
+    /// The rear and front suspensions' bump and rebound stops, placed about zero travel.
+    end_stops: [AxleStops; 2],
+    /// The rear and front suspensions' static deflections, where travel is zero, m.
+    suspension_rest: (f64, f64),
+    /// Whether either suspension has a stop (the derivative skips them otherwise).
+    has_end_stops: bool,
 }
 
 impl HalfCar {
     /// The model of `vehicle` under `options`, driven at `speed_m_s` (which sets the motors' unbalance).
     /// The vehicle should have passed [`Vehicle::validate`].
+    ///
+    /// The suspensions' stops are placed about zero deflection until
+    /// [`HalfCar::place_end_stops`] puts them about the static one (which [`crate::Case::model`]
+    /// does once it knows the equilibrium).
     pub fn new(vehicle: &Vehicle, options: &ModelOptions, speed_m_s: f64) -> Self {
         let body = BodyProperties::of(vehicle);
         let signed_arm = vehicle.seat.position_m - body.cg_m;
@@ -154,8 +170,8 @@ impl HalfCar {
             arm_seat,
             arm_battery: vehicle.battery.position_m - body.cg_m,
             g: vehicle.gravity_m_s2,
-            rear_suspension: pair(vehicle.rear.suspension),
-            front_suspension: pair(vehicle.front.suspension),
+            rear_suspension: pair(vehicle.rear.suspension.pair()),
+            front_suspension: pair(vehicle.front.suspension.pair()),
             rear_isolator: pair(vehicle.rear.motor.isolator),
             front_isolator: pair(vehicle.front.motor.isolator),
             rear_tire: pair(tire(&vehicle.rear.tire)),
@@ -168,7 +184,41 @@ impl HalfCar {
             front_unbalance: unbalance(&vehicle.front),
             linear_pitch: !options.nonlinear,
             unilateral: options.tire_contact == TireContact::Unilateral,
+            end_stops: [&vehicle.rear, &vehicle.front].map(|axle| {
+                AxleStops::placed(axle.suspension.bump_stop, axle.suspension.rebound_stop, 0.0)
+            }),
+            suspension_rest: (0.0, 0.0),
+            has_end_stops: [&vehicle.rear, &vehicle.front].iter().any(|axle| {
+                axle.suspension.bump_stop.is_some() || axle.suspension.rebound_stop.is_some()
+            }),
         }
+    }
+
+    /// Places the stops about the suspensions' static deflections `(rear, front)`, m: each stop
+    /// is met its clearance away from them.
+    pub fn place_end_stops(&mut self, static_deflections: (f64, f64)) {
+        self.suspension_rest = static_deflections;
+    }
+
+    /// The rear and front suspensions' stops, placed about zero travel (the deflection less the
+    /// static one, [`HalfCar::place_end_stops`]).
+    pub fn end_stops(&self) -> [AxleStops; 2] {
+        self.end_stops
+    }
+
+    /// The force magnitudes `(bump, rebound)` of the rear and front suspensions' stops at
+    /// suspension deflections `(rear, front)`, N.
+    pub fn end_stop_forces(&self, deflections: (f64, f64)) -> [(f64, f64); 2] {
+        let (rear_rest, front_rest) = self.suspension_rest;
+        [
+            self.end_stops[0].forces(deflections.0 - rear_rest),
+            self.end_stops[1].forces(deflections.1 - front_rest),
+        ]
+    }
+
+    /// Whether either suspension has a stop.
+    pub fn has_end_stops(&self) -> bool {
+        self.has_end_stops
     }
 
     /// The rear and front unbalance forces at `t`: one sine for both when the wheels turn alike.
@@ -357,6 +407,8 @@ impl HalfCar {
             seat: self.arm_seat,
             inv_inertia: self.inv_i_body,
             battery: self.arm_battery,
+            rear_rest: self.suspension_rest.0,
+            front_rest: self.suspension_rest.1,
         }
     }
 
@@ -418,8 +470,12 @@ impl HalfCar {
         let r_tf = v[dof::FRONT_UNSPRUNG] - road.front_rate;
         let r_st = v[dof::SEAT] - (v_b - arms.seat * pitch_rate);
 
-        let f_sr = self.rear_suspension.force(d.rear_suspension, r_sr);
-        let f_sf = self.front_suspension.force(d.front_suspension, r_sf);
+        let mut f_sr = self.rear_suspension.force(d.rear_suspension, r_sr);
+        let mut f_sf = self.front_suspension.force(d.front_suspension, r_sf);
+        if self.has_end_stops {
+            f_sr = f_sr + self.end_stops[0].force_of(d.rear_suspension - arms.rear_rest);
+            f_sf = f_sf + self.end_stops[1].force_of(d.front_suspension - arms.front_rest);
+        }
         let f_mr = self.rear_isolator.force(d.rear_isolator, r_mr);
         let f_mf = self.front_isolator.force(d.front_isolator, r_mf);
         let (f_tr, f_tf) = self.contact(
@@ -466,7 +522,12 @@ impl HalfCar {
             (&self.front_tire.spring, d.front_tire),
             (&self.seat.spring, d.seat),
         ];
-        let elastic: f64 = springs.iter().map(|(s, delta)| s.energy(*delta)).sum();
+        let elastic: f64 = springs
+            .iter()
+            .map(|(s, delta)| s.energy(*delta))
+            .sum::<f64>()
+            + self.end_stops[0].energy(d.rear_suspension - self.suspension_rest.0)
+            + self.end_stops[1].energy(d.front_suspension - self.suspension_rest.1);
         let gravity: f64 = (0..6).map(|i| masses[i] * q[i]).sum::<f64>() * self.g;
         kinetic + elastic + gravity
     }

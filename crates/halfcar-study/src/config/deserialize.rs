@@ -76,6 +76,17 @@ pub(crate) fn deserialize_over<T: Typed>(
                 format!("unknown value `{variant}`{hint}; valid: {valid}"),
             );
         }
+        if let Some(missing) = between(&inner, "missing field `", "`") {
+            // A group given without a key it has no default for (a stop's stiffness, say).
+            return ConfigError::new(
+                path.clone(),
+                at.location,
+                format!(
+                    "`{missing}` is missing: a {} needs it (it has no default)",
+                    segments.last().copied().unwrap_or("group")
+                ),
+            );
+        }
         let field = segments.last().copied().unwrap_or_default();
         let message = if inner.contains("expected struct ") {
             // A scalar or a list where a group belongs: say which keys the group takes.

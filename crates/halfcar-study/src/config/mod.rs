@@ -126,6 +126,8 @@ pub struct Study {
     comfort: bool,
     /// Whether any case is ridden by its spectrum (`solver.method: spectral`).
     spectral: bool,
+    /// Whether any case's suspension has a bump or rebound stop.
+    end_stops: bool,
     /// How much each value of a swept key counts in the position means (`weights:`).
     weights: Weights,
     /// The design study's settings (`design:`), read by `halfcar optimize`; `run` ignores them.
@@ -265,6 +267,12 @@ impl Study {
     /// Whether any case asks for the ISO 2631-1 metrics (`metrics.iso2631`).
     pub fn has_comfort(&self) -> bool {
         self.comfort
+    }
+
+    /// Whether any case's suspension has a bump or rebound stop (`results.csv` then reports
+    /// how each was met).
+    pub fn has_end_stops(&self) -> bool {
+        self.end_stops
     }
 
     /// Whether any case is ridden by its spectrum (`solver.method: spectral`), which gives no
@@ -467,6 +475,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         first: Case::default(),
         comfort: false,
         spectral: false,
+        end_stops: false,
         weights,
         design,
         sensitivity,
@@ -479,6 +488,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     study.first = study.build(0)?;
     let comfort = AtomicBool::new(study.first.metrics.iso2631);
     let spectral = AtomicBool::new(study.first.solver.method == Method::Spectral);
+    let end_stops = AtomicBool::new(has_end_stops(&study.first));
     let first_error = (1..study.grid.len())
         .into_par_iter()
         .find_map_first(|flat| match study.build(flat) {
@@ -489,6 +499,9 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
                 if case.solver.method == Method::Spectral {
                     spectral.store(true, Ordering::Relaxed);
                 }
+                if has_end_stops(&case) {
+                    end_stops.store(true, Ordering::Relaxed);
+                }
                 None
             }
             Err(e) => Some(e),
@@ -498,6 +511,7 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     }
     study.comfort = comfort.into_inner();
     study.spectral = spectral.into_inner();
+    study.end_stops = end_stops.into_inner();
     history::check(&study, history_locations)?;
     objective::check(&study, objective_location)?;
     Ok(study)
@@ -564,4 +578,11 @@ fn parse_settings<T: deserialize::Typed>(node: &Node, group: &str) -> Result<T, 
         }
     }
     deserialize_at(node, group)
+}
+
+/// Whether `case` has a bump or rebound stop on either suspension.
+fn has_end_stops(case: &Case) -> bool {
+    [&case.vehicle.front, &case.vehicle.rear]
+        .iter()
+        .any(|axle| axle.suspension.bump_stop.is_some() || axle.suspension.rebound_stop.is_some())
 }

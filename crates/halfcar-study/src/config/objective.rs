@@ -13,7 +13,7 @@ pub const DEFAULT_OBJECTIVE: &str = "seat_acc_rms_m_s2";
 /// ISO 2631-1 ones when any case computes them (`metrics.iso2631`), and of those only what a
 /// spectral ride computes when any case is spectral.
 pub fn objective_columns(study: &Study) -> Vec<&'static str> {
-    present_columns(study.has_comfort())
+    present_columns(study.has_comfort(), study.has_end_stops())
         .filter(|c| c.is_rankable() && (c.spectral || !study.has_spectral()))
         .map(|c| c.name)
         .collect()
@@ -30,6 +30,9 @@ pub fn refusal(study: &Study, column: &str, what: &str) -> Option<String> {
     Some(match result_column(column) {
         Some(c) if c.is_rankable() && c.presence == Presence::Iso2631 && !study.has_comfort() => {
             format!("`{column}` is computed only with `metrics.iso2631: true`; add that to the configuration, or {what} one of {choices}")
+        }
+        Some(c) if c.presence == Presence::EndStops && !study.has_end_stops() => {
+            format!("`{column}` is computed only for a suspension with a stop (`vehicle.front.suspension.bump_stop`, say); add one, or {what} one of {choices}")
         }
         Some(c) if c.is_rankable() && !c.spectral => format!(
             "`{column}` needs a time history, which `solver.method: spectral` does not give; {what} one of {choices}, or ride the road with rk4, dopri5, tsit5 or vern6"

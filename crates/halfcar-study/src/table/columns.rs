@@ -6,6 +6,7 @@
 //! This file names nothing else of the crate, so that every module may read it.
 
 use halfcar_core::comfort::ComfortMetrics;
+use halfcar_core::metrics::StopContact;
 use halfcar_core::Outcome;
 
 /// What a column holds, and so what it may be used for.
@@ -29,6 +30,8 @@ pub enum Presence {
     Always,
     /// When any case computes the ISO 2631-1 metrics (`metrics.iso2631: true`).
     Iso2631,
+    /// When any case's suspension has a bump or rebound stop.
+    EndStops,
 }
 
 /// A value of one result column, as a ride gives it.
@@ -110,6 +113,24 @@ const fn ride(
     )
 }
 
+/// A column of a suspension stop: a time-domain figure of the ride, present when a stop is.
+const fn end_stop(
+    name: &'static str,
+    unit: &'static str,
+    words: &'static str,
+    value: fn(&Outcome) -> ColumnValue,
+) -> ResultColumn {
+    column(
+        name,
+        unit,
+        words,
+        ColumnKind::Ride,
+        Presence::EndStops,
+        false,
+        value,
+    )
+}
+
 const fn iso2631(
     name: &'static str,
     unit: &'static str,
@@ -125,6 +146,11 @@ fn number(x: f64) -> ColumnValue {
     ColumnValue::Number(x)
 }
 
+/// A figure of a suspension stop; empty where the suspension has none.
+fn stop(contact: Option<StopContact>, f: fn(&StopContact) -> f64) -> ColumnValue {
+    contact.map_or(ColumnValue::Number(f64::NAN), |c| number(f(&c)))
+}
+
 /// An ISO 2631-1 metric of the ride, absent where the case did not compute them.
 fn comfort(outcome: &Outcome, pick: fn(&ComfortMetrics) -> f64) -> ColumnValue {
     outcome
@@ -134,7 +160,7 @@ fn comfort(outcome: &Outcome, pick: fn(&ComfortMetrics) -> f64) -> ColumnValue {
 }
 
 /// Every result column of `results.csv`, in the order it writes them after `status`.
-pub const RESULT_COLUMNS: [ResultColumn; 23] = [
+pub const RESULT_COLUMNS: [ResultColumn; 31] = [
     ride(
         "seat_acc_rms_m_s2",
         "m/s²",
@@ -225,6 +251,54 @@ pub const RESULT_COLUMNS: [ResultColumn; 23] = [
         "battery acceleration peak",
         false,
         |o| number(o.metrics.chassis.battery_acc_peak_m_s2),
+    ),
+    end_stop(
+        "front_bump_stop_contact_s",
+        "s",
+        "time on the front bump stop",
+        |o| stop(o.metrics.chassis.front_bump_stop, |s| s.contact_s),
+    ),
+    end_stop(
+        "front_bump_stop_force_max_n",
+        "N",
+        "front bump stop force peak",
+        |o| stop(o.metrics.chassis.front_bump_stop, |s| s.force_max_n),
+    ),
+    end_stop(
+        "rear_bump_stop_contact_s",
+        "s",
+        "time on the rear bump stop",
+        |o| stop(o.metrics.chassis.rear_bump_stop, |s| s.contact_s),
+    ),
+    end_stop(
+        "rear_bump_stop_force_max_n",
+        "N",
+        "rear bump stop force peak",
+        |o| stop(o.metrics.chassis.rear_bump_stop, |s| s.force_max_n),
+    ),
+    end_stop(
+        "front_rebound_stop_contact_s",
+        "s",
+        "time on the front rebound stop",
+        |o| stop(o.metrics.chassis.front_rebound_stop, |s| s.contact_s),
+    ),
+    end_stop(
+        "front_rebound_stop_force_max_n",
+        "N",
+        "front rebound stop force peak",
+        |o| stop(o.metrics.chassis.front_rebound_stop, |s| s.force_max_n),
+    ),
+    end_stop(
+        "rear_rebound_stop_contact_s",
+        "s",
+        "time on the rear rebound stop",
+        |o| stop(o.metrics.chassis.rear_rebound_stop, |s| s.contact_s),
+    ),
+    end_stop(
+        "rear_rebound_stop_force_max_n",
+        "N",
+        "rear rebound stop force peak",
+        |o| stop(o.metrics.chassis.rear_rebound_stop, |s| s.force_max_n),
     ),
     column(
         "l_cg_m",
@@ -322,16 +396,31 @@ pub fn result_column(name: &str) -> Option<&'static ResultColumn> {
     RESULT_COLUMNS.iter().find(|c| c.name == name)
 }
 
-/// The result columns present in a study, by whether it computes the ISO 2631-1 metrics.
-pub fn present_columns(with_iso2631: bool) -> impl Iterator<Item = &'static ResultColumn> {
-    RESULT_COLUMNS
-        .iter()
-        .filter(move |c| with_iso2631 || c.presence == Presence::Always)
+/// The result columns present in a study, by whether it computes the ISO 2631-1 metrics and
+/// whether any of its suspensions has a stop.
+pub fn present_columns(
+    with_iso2631: bool,
+    with_end_stops: bool,
+) -> impl Iterator<Item = &'static ResultColumn> {
+    RESULT_COLUMNS.iter().filter(move |c| match c.presence {
+        Presence::Always => true,
+        Presence::Iso2631 => with_iso2631,
+        Presence::EndStops => with_end_stops,
+    })
 }
 
 /// The names of the result columns that are always present (`results.csv` without ISO 2631-1).
 pub fn always_present_names() -> Vec<&'static str> {
-    present_columns(false).map(|c| c.name).collect()
+    present_columns(false, false).map(|c| c.name).collect()
+}
+
+/// The names of the columns of the suspensions' stops.
+pub fn end_stop_names() -> Vec<&'static str> {
+    RESULT_COLUMNS
+        .iter()
+        .filter(|c| c.presence == Presence::EndStops)
+        .map(|c| c.name)
+        .collect()
 }
 
 /// The names of the ISO 2631-1 columns.

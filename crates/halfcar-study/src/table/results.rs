@@ -22,7 +22,9 @@ pub fn results_columns(study: &Study) -> Vec<String> {
         columns.push(IRI_COLUMN.into());
     }
     columns.push("status".into());
-    columns.extend(present_columns(with_comfort(study)).map(|c| c.name.to_owned()));
+    columns.extend(
+        present_columns(with_comfort(study), study.has_end_stops()).map(|c| c.name.to_owned()),
+    );
     if seat_offset_column(study) {
         columns.push("seat_offset".into());
     }
@@ -39,7 +41,7 @@ pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreErro
         let road = &descriptions(study)[road_index(study, flat)];
         row.push(Cell::Number(road.iri_m_km));
     }
-    let present = present_columns(with_comfort(study));
+    let present = present_columns(with_comfort(study), study.has_end_stops());
     match outcome {
         Ok(o) => {
             row.push(Cell::Text(Status::Ok.as_str().into()));

@@ -1,0 +1,4 @@
+vehicle:
+  front:
+    suspension:
+      bump_stop: {clearance_m: 0.07}
