@@ -66,10 +66,13 @@ impl PlacedStop {
     /// `penetration^n`, exactly `penetration` for a linear stop and its square for `n = 2`.
     #[inline(always)]
     fn power(&self, penetration: f64) -> f64 {
-        match self.stop.exponent {
-            n if n == 1.0 => penetration,
-            n if n == 2.0 => penetration * penetration,
-            n => penetration.powf(n),
+        let n = self.stop.exponent;
+        if n == 1.0 {
+            penetration
+        } else if n == 2.0 {
+            penetration * penetration
+        } else {
+            penetration.powf(n)
         }
     }
 

@@ -161,14 +161,18 @@ impl ChassisRecorder {
     /// force towards the largest.
     #[inline(always)]
     fn add_stop_contact(&mut self, dt: f64, deflections: [f64; 2]) {
-        for axle in 0..2 {
-            if !self.end_stops[axle].any() {
+        let axles = self
+            .end_stops
+            .iter()
+            .zip(self.stop_contact.iter_mut())
+            .zip(deflections.iter().zip(&self.static_travel));
+        for ((stops, contacts), (&deflection, &rest)) in axles {
+            if !stops.any() {
                 continue;
             }
-            let stops = self.end_stops[axle];
             // The stops are placed about zero travel, the static deflection the ride starts from.
-            let (bump, rebound) = stops.forces(deflections[axle] - self.static_travel[axle]);
-            for (contact, force) in self.stop_contact[axle]
+            let (bump, rebound) = stops.forces(deflection - rest);
+            for (contact, force) in contacts
                 .iter_mut()
                 .zip([bump, rebound])
                 .filter_map(|(c, f)| Some((c.as_mut()?, f)))
