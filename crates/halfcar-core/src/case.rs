@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::fatigue::FatigueOptions;
+use crate::frequency::response::Track;
 use crate::model::{HalfCar, ModelOptions};
 use crate::ode::AdaptiveOptions;
 use crate::params::Vehicle;
@@ -317,6 +318,15 @@ impl Case {
             self.vehicle.wheelbase_m,
             self.footprints(),
         )
+    }
+
+    /// How the road reaches both tyres at this case's speed: the rear's lag `l / V` and each
+    /// tyre's patch (the frequency domain's input, [`Track`]).
+    pub fn track(&self) -> Track {
+        Track {
+            delay_s: self.vehicle.wheelbase_m / self.speed_m_s(),
+            footprints: self.footprints(),
+        }
     }
 
     /// Each tyre's contact patch at this case's speed, in seconds of travel.

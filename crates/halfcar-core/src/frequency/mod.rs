@@ -95,7 +95,7 @@ pub fn frequency_response(
     let car = case.model();
     let model = Linearised::of(&car)?;
     let wk = WkFilter::new();
-    let track = Track::of(case);
+    let track = case.track();
     Ok(frequencies
         .iter()
         .map(|&f| {

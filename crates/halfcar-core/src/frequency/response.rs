@@ -4,7 +4,6 @@
 use nalgebra::{Complex, SVector};
 use serde::{Deserialize, Serialize};
 
-use crate::case::Case;
 use crate::comfort::WkFilter;
 use crate::frequency::linearised::{input, pair, Linearised};
 use crate::model::dof;
@@ -19,16 +18,6 @@ pub struct Track {
     pub delay_s: f64,
     /// Each tyre's patch, s of travel.
     pub footprints: Footprints,
-}
-
-impl Track {
-    /// The track of `case`: its wheelbase and tyres at its speed.
-    pub fn of(case: &Case) -> Self {
-        Self {
-            delay_s: case.vehicle.wheelbase_m / case.speed_m_s(),
-            footprints: case.footprints(),
-        }
-    }
 }
 
 /// Where the road excites the car.

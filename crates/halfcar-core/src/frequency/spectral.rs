@@ -92,7 +92,7 @@ impl RoadSpectrum {
             band_hz,
             modes_hz,
             density: gd0 * N0 * N0 * v,
-            track: Track::of(case),
+            track: case.track(),
         })
     }
 }
