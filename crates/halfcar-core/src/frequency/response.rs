@@ -28,7 +28,8 @@ pub enum FrfInput {
     /// (`z_R = z_F e^{−jωτ}`); gains per metre at the front tyre.
     #[default]
     Wheelbase,
-    /// The front tyre alone (the rear road flat); no speed enters.
+    /// The front tyre alone (the rear road flat); no speed enters but through the tyre's
+    /// contact patch, whose gain is `sinc(f L / V)`.
     Front,
     /// The rear tyre alone (the front road flat); gains per metre at the rear tyre.
     Rear,
