@@ -7,11 +7,12 @@ use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-const CRATES: [&str; 5] = [
+const CRATES: [&str; 6] = [
     "halfcar-core",
     "halfcar-study",
     "halfcar-design",
     "halfcar-cli",
+    "halfcar-fmi",
     "halfcar-py",
 ];
 const MAX_LINES: usize = 600;

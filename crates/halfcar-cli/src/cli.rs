@@ -115,6 +115,21 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Export the configured vehicle as an FMI 2.0 FMU for x86-64 Linux (co-simulation, model
+    /// exchange or both): every vehicle and model key a parameter, the history's columns outputs,
+    /// the corner forces (and, with `road.kind: external`, the road) inputs.
+    Fmu {
+        /// The YAML configuration: one vehicle (no swept key).
+        #[arg(long, short, value_name = "FILE")]
+        config: PathBuf,
+        /// The FMU to write.
+        #[arg(long, value_name = "FILE", default_value = "halfcar.fmu")]
+        out: PathBuf,
+        /// The interfaces it offers.
+        #[arg(long, value_name = "KIND", default_value = "both",
+              value_parser = clap::builder::PossibleValuesParser::new(halfcar_fmi::FmuKind::NAMES))]
+        kind: String,
+    },
     /// Print every configuration key: unit, default, allowed values and what it sets (the
     /// guide's table in docs/configuration.md).
     Keys {

@@ -10,7 +10,7 @@ use clap::{CommandFactory, Parser};
 
 use crate::cli::{Cli, Command};
 use crate::commands::{
-    check, equilibrium, exit, frf, keys, modes, optimize, road, run, sensitivity, CommandError,
+    check, equilibrium, exit, fmu, frf, keys, modes, optimize, road, run, sensitivity, CommandError,
 };
 
 fn main() -> ExitCode {
@@ -49,6 +49,7 @@ fn dispatch(command: Command) -> Result<u8, CommandError> {
         Command::Modes { config, json, out } => modes::modes(&config, json, out),
         Command::Road { config, json } => road::road(&config, json),
         Command::Keys { json } => keys::keys(json),
+        Command::Fmu { config, out, kind } => fmu::fmu(&config, &out, &kind),
         Command::Completions { shell } => {
             let mut command = Cli::command();
             clap_complete::generate(shell, &mut command, "halfcar", &mut std::io::stdout());

@@ -78,7 +78,7 @@ const TABLE: &[(&str, Words)] = &[
     ("model.tire_contact", words("", "`bilateral`, `unilateral`", "`unilateral`: a tyre can leave the road (no tension)")),
     ("model.nonlinear", words("", "`true`, `false`", "`false`: the linear half-car (no cubic terms, sin θ ≈ θ)")),
     ("model.allow_softening", words("", "`true`, `false`", "accept a negative cubic term that softens a spring to zero stiffness within the study's reach")),
-    ("road.kind", words("", "`sine_squared`, `sine`, `iso8608`, `profile`, `crg`", "the road; the keys below belong to one kind each")),
+    ("road.kind", words("", "`sine_squared`, `sine`, `iso8608`, `profile`, `crg`; `external` for an FMU", "the road; the keys below belong to one kind each (`external`, which `halfcar fmu` alone takes, has none: the FMU's inputs give the road)")),
     ("road.name", words("", "text", "label of the road in the results; required for each road of a road list")),
     ("road.sine_squared.height_m", words("m", "finite", "obstacle height h")),
     ("road.sine_squared.count", words("", "whole number ≥ 1", "number N of back-to-back sin² obstacles")),

@@ -2,6 +2,7 @@
 
 pub mod check;
 pub mod equilibrium;
+pub mod fmu;
 pub mod frf;
 pub mod keys;
 pub mod modes;

@@ -1,10 +1,12 @@
 //! The 7-DOF nonlinear half-car: state layout, element deflections and the state derivative (spec §1–4).
 
+mod corner_forces;
 pub mod dof;
 mod options;
 mod small_angle;
 mod unbalance;
 
+pub use corner_forces::CornerForces;
 pub use options::{ModelOptions, SeatOffset, TireContact};
 pub use small_angle::small_angle_sin_cos;
 use small_angle::small_angle_sin_cos_of;

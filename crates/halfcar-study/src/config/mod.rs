@@ -19,6 +19,7 @@ mod zip;
 pub use history::{
     history_rows_bound, thinned_rows_bound, MAX_HISTORY_ROWS, MAX_SWEEP_HISTORY_ROWS,
 };
+pub use road::EXTERNAL_ROAD;
 
 use std::io::Read;
 use std::ops::Range;
@@ -101,6 +102,26 @@ impl Default for Output {
     }
 }
 
+/// The configuration file at `path` parsed, not yet validated: a regular file of at most
+/// [`MAX_CONFIG_BYTES`], its errors labelled with the path.
+pub fn read_document(path: &Path) -> Result<Node, ConfigError> {
+    let name = path.display().to_string();
+    let cannot = |why: String| ConfigError::new("", None, why).in_source(&name);
+    let mut text = String::new();
+    crate::regular_file::open(path, "the configuration")
+        .map_err(cannot)?
+        .take(MAX_CONFIG_BYTES + 1)
+        .read_to_string(&mut text)
+        .map_err(|e| cannot(format!("cannot read the configuration: {e}")))?;
+    if text.len() as u64 > MAX_CONFIG_BYTES {
+        return Err(cannot(format!(
+            "the configuration is larger than {} MiB; a sweep's values belong in ranges (`{{from, to, step}}`), not in the file",
+            MAX_CONFIG_BYTES >> 20
+        )));
+    }
+    crate::config::yaml::parse(&text).map_err(|e| e.in_source(&name))
+}
+
 /// A validated configuration: its sweep axes, and the document every case is built from when a
 /// sweep reaches it (each was built and validated once on loading), so that a study of a million
 /// cases holds one document, not a million cases.
@@ -145,25 +166,10 @@ impl Study {
     /// Reads and validates the configuration file at `path`.
     pub fn from_file(path: &Path) -> Result<Study, ConfigError> {
         let name = path.display().to_string();
-        let cannot = |why: String| ConfigError::new("", None, why).in_source(&name);
-        let mut text = String::new();
-        crate::regular_file::open(path, "the configuration")
-            .map_err(cannot)?
-            .take(MAX_CONFIG_BYTES + 1)
-            .read_to_string(&mut text)
-            .map_err(|e| cannot(format!("cannot read the configuration: {e}")))?;
-        if text.len() as u64 > MAX_CONFIG_BYTES {
-            return Err(cannot(format!(
-                "the configuration is larger than {} MiB; a sweep's values belong in ranges (`{{from, to, step}}`), not in the file",
-                MAX_CONFIG_BYTES >> 20
-            )));
-        }
-        let root = crate::config::yaml::parse(&text).map_err(|e| e.in_source(&name))?;
+        let root = read_document(path)?;
         // A road profile's file is found next to the configuration that names it.
         let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
-        let mut study = resolve(root, &base).map_err(|e| e.in_source(&name))?;
-        study.source_name = name;
-        Ok(study)
+        Study::from_node_in(root, &base, &name)
     }
 
     /// Parses and validates YAML text; `source_name` labels its errors.
@@ -174,7 +180,13 @@ impl Study {
 
     /// Validates a parsed document.
     pub fn from_node(root: Node, source_name: &str) -> Result<Study, ConfigError> {
-        let mut study = resolve(root, Path::new("")).map_err(|e| e.in_source(source_name))?;
+        Study::from_node_in(root, Path::new(""), source_name)
+    }
+
+    /// Validates a parsed document whose road profiles are found relative to the folder `base`
+    /// (a file's folder, as [`Study::from_file`] takes it).
+    pub fn from_node_in(root: Node, base: &Path, source_name: &str) -> Result<Study, ConfigError> {
+        let mut study = resolve(root, base).map_err(|e| e.in_source(source_name))?;
         study.source_name = source_name.to_owned();
         Ok(study)
     }

@@ -11,6 +11,10 @@ use crate::config::suggest::nearest;
 /// The road kinds a configuration may name (`road.kind`).
 pub const ROAD_KINDS: [&str; 5] = ["sine_squared", "sine", "iso8608", "profile", "crg"];
 
+/// The road kind of an FMU whose road comes from its inputs (`halfcar fmu`): no ride of
+/// halfcar's own can take it.
+pub const EXTERNAL_ROAD: &str = "external";
+
 /// A road mapping: `kind` (default `sine_squared`) chooses the profile; the other keys are that
 /// profile's. Parsed here rather than by serde's tagged enum so that errors keep their key path.
 pub(crate) fn parse_road(node: &Node, profiles: &Profiles) -> Result<Road, ConfigError> {
@@ -100,6 +104,16 @@ pub(crate) fn parse_road(node: &Node, profiles: &Profiles) -> Result<Road, Confi
                 .map_err(|message| ConfigError::new("road.file", at, message))?;
             Ok(Road::Crg(road))
         }
+        EXTERNAL_ROAD => Err(ConfigError::new(
+            "road.kind",
+            node.get("kind").and_then(|k| k.location),
+            format!(
+                "`external` is the road of an FMU, set through its inputs u_front_m, u_rear_m, \
+                 u_front_rate_m_s and u_rear_rate_m_s (`halfcar fmu`); a ride of halfcar's own \
+                 needs a road it can drive: {}",
+                ROAD_KINDS.join(", ")
+            ),
+        )),
         other => {
             let hint = nearest(other, ROAD_KINDS)
                 .map(|n| format!(" (did you mean `{n}`?)"))
