@@ -32,6 +32,7 @@ from ._api import (
 )
 from ._design import Design, evaluate, optimize
 from ._errors import ConfigError, HalfcarError, SimulationError
+from ._fmu import fmu
 from ._sensitivity import Sensitivity, sensitivity
 from ._halfcar import __version__
 
@@ -50,6 +51,7 @@ __all__ = [
     "equilibrium",
     "evaluate",
     "fatigue_spectrum",
+    "fmu",
     "frf",
     "modes",
     "optimize",

@@ -27,6 +27,7 @@ __all__ = [
     "sensitivity_samples",
     "sensitivity_tables",
     "weighting_wk",
+    "write_fmu_file",
 ]
 __version__: str
 
@@ -117,3 +118,7 @@ def fatigue_of_psd(
     duration_s: float,
     settings: _FatigueSettings,
 ) -> _FatigueArrays: ...
+
+def write_fmu_file(
+    config: Any, is_path: bool, out: str, kind: str, binary: str
+) -> Dict[str, Any]: ...

@@ -23,5 +23,5 @@ pub mod setup;
 pub mod variables;
 
 pub use description::{model_description, FmuKind, MODEL_IDENTIFIER};
-pub use package::{write_fmu, PackageError, Written};
+pub use package::{write_fmu, write_fmu_of, PackageError, Written};
 pub use setup::Setup;

@@ -62,9 +62,22 @@ pub fn write_fmu(
 ) -> Result<Written, PackageError> {
     let name = config.display().to_string();
     let base = config.parent().map(Path::to_path_buf).unwrap_or_default();
-    let mut root = read_document(config)?;
+    write_fmu_of(read_document(config)?, &base, &name, kind, binary, out)
+}
+
+/// [`write_fmu`] of a parsed configuration whose road profiles are found relative to `base`;
+/// `source_name` labels its errors.
+pub fn write_fmu_of(
+    root: Node,
+    base: &Path,
+    source_name: &str,
+    kind: FmuKind,
+    binary: &Path,
+    out: &Path,
+) -> Result<Written, PackageError> {
+    let mut root = root;
     // Validate as written first, so that errors name the user's own file and lines.
-    Setup::from_node_in(root.clone(), &base, &name)?;
+    Setup::from_node_in(root.clone(), base, source_name)?;
     for group in STUDY_GROUPS {
         root.take(group);
     }

@@ -11,6 +11,7 @@ mod design;
 mod equilibrium;
 mod errors;
 mod fatigue;
+mod fmu;
 mod sensitivity;
 mod study;
 
@@ -39,6 +40,9 @@ mod _halfcar {
 
     #[pymodule_export]
     use super::equilibrium::Equilibrium;
+
+    #[pymodule_export]
+    use super::fmu::write_fmu_file;
 
     use pyo3::prelude::*;
 

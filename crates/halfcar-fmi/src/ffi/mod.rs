@@ -96,23 +96,25 @@ fn log_with(
     message: &str,
 ) {
     let Some(logger) = logger else { return };
-    let message = CString::new(message.replace('\0', " ")).unwrap_or_default();
+    // The message is the format itself, every `%` doubled: an importer that formats it prints
+    // the message, and one whose callback is not variadic (ctypes, say) reads it all the same.
+    let format = message.replace('\0', " ").replace('%', "%%");
+    let format = CString::new(format).unwrap_or_default();
     let category: &CStr = if status >= ERROR {
         c"logStatusError"
     } else {
         c"logAll"
     };
     // SAFETY: the logger is the importer's, given to fmi2Instantiate for this purpose; every
-    // string passed is NUL-terminated and outlives the call, and the format "%s" reads exactly
-    // the one string argument that follows it.
+    // string passed is NUL-terminated and outlives the call, and the format has no conversion
+    // (each `%` is doubled), so it reads no argument beyond those given.
     unsafe {
         logger(
             environment,
             name.as_ptr(),
             status,
             category.as_ptr(),
-            c"%s".as_ptr(),
-            message.as_ptr(),
+            format.as_ptr(),
         );
     }
 }

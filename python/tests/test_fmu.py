@@ -1,0 +1,203 @@
+"""The FMU against FMPy, the FMI importer Python users trust: its validation, its co-simulation
+and model-exchange drivers (CVode), and its inputs."""
+
+from __future__ import annotations
+
+import io
+import os
+import pathlib
+import zipfile
+from contextlib import redirect_stdout
+
+import numpy as np
+import pytest
+
+import halfcar
+
+from conftest import ROOT, run_cli
+
+fmpy = pytest.importorskip("fmpy")
+from fmpy.validation import validate_fmu  # noqa: E402
+
+CONFIG = ROOT / "configs" / "fmu.yaml"
+EXTERNAL = ROOT / "configs" / "fmu-external.yaml"
+STEP = 1e-4
+OUTPUTS = ["a_seat_m_s2", "y_body_m", "theta_rad", "v_front_unsprung_m_s"]
+
+
+@pytest.fixture(scope="module")
+def fmus(tmp_path_factory: pytest.TempPathFactory) -> dict:
+    folder = tmp_path_factory.mktemp("fmu")
+    made = {}
+    for kind in ["both", "co-simulation", "model-exchange"]:
+        path = folder / f"{kind}.fmu"
+        halfcar.fmu(CONFIG, path, kind=kind)
+        made[kind] = path
+    made["external"] = folder / "external.fmu"
+    summary = halfcar.fmu(EXTERNAL, made["external"])
+    assert summary["external_road"] is True
+    return made
+
+
+@pytest.fixture(scope="module")
+def reference() -> halfcar.Simulation:
+    """`halfcar.simulate`: the engine of `halfcar run`, every digit of its history."""
+    return halfcar.simulate(CONFIG)
+
+
+def reference_columns(sim: halfcar.Simulation) -> dict:
+    names = list(sim.state_names) + list(sim.acceleration_names)
+    values = np.hstack([sim.states, sim.accelerations])
+    return {name: values[:, i] for i, name in enumerate(names)}
+
+
+@pytest.mark.parametrize("kind", ["both", "co-simulation", "model-exchange"])
+def test_fmpy_finds_nothing_to_report_and_lists_the_variables_with_units(fmus: dict, kind: str) -> None:
+    assert validate_fmu(os.fspath(fmus[kind])) == []
+    shown = io.StringIO()
+    with redirect_stdout(shown):
+        fmpy.dump(os.fspath(fmus[kind]))
+    text = shown.getvalue()
+    for name, unit in [("a_seat_m_s2", "m/s2"), ("front_force_n", "N"), ("theta_rad", "rad")]:
+        line = next(line for line in text.splitlines() if line.strip().startswith(name))
+        assert unit in line.split(), line
+    description = fmpy.read_model_description(os.fspath(fmus[kind]))
+    params = {v.name: v for v in description.modelVariables if v.causality == "parameter"}
+    assert params["vehicle.battery.position_m"].start == "1.1"
+    assert params["vehicle.battery.position_m"].unit == "m"
+    assert params["vehicle.front.suspension.damper.linear"].variability == "tunable"
+    assert params["model.nonlinear"].type == "Boolean"
+    assert description.numberOfContinuousStates == 14
+    assert (description.modelExchange is not None) == (kind != "co-simulation")
+    assert (description.coSimulation is not None) == (kind != "model-exchange")
+
+
+def test_the_command_line_and_python_write_the_same_model_description(fmus: dict, halfcar_bin, tmp_path) -> None:
+    path = tmp_path / "cli.fmu"
+    done = run_cli(halfcar_bin, "fmu", "--config", os.fspath(CONFIG), "--out", os.fspath(path))
+    assert done.returncode == 0, done.stderr
+    read = lambda p: zipfile.ZipFile(p).read("modelDescription.xml")  # noqa: E731
+    assert read(path) == read(fmus["both"])
+
+
+def test_co_simulation_at_the_solver_step_retraces_the_run(fmus: dict, reference, halfcar_bin, tmp_path) -> None:
+    result = fmpy.simulate_fmu(
+        os.fspath(fmus["co-simulation"]),
+        fmi_type="CoSimulation",
+        output_interval=STEP,
+        output=OUTPUTS,
+    )
+    assert len(result) == len(reference.t)
+    np.testing.assert_allclose(result["time"], reference.t, rtol=0, atol=1e-9)
+    columns = reference_columns(reference)
+    for name in OUTPUTS:
+        want = columns[name]
+        scale = np.max(np.abs(want))
+        assert np.max(np.abs(result[name] - want)) <= 1e-12 * scale, name
+    # The seat RMS the thesis takes (every RK4 sample counts once) is halfcar run's.
+    out = tmp_path / "run"
+    done = run_cli(halfcar_bin, "run", "--config", os.fspath(CONFIG), "--out", os.fspath(out), "--quiet")
+    assert done.returncode == 0, done.stderr
+    import pandas as pd
+
+    results = pd.read_csv(out / "results.csv")
+    rms = float(np.sqrt(np.mean(result["a_seat_m_s2"] ** 2)))
+    assert rms == pytest.approx(results["seat_acc_rms_m_s2"][0], rel=1e-12)
+    # And the history file, to the seven digits it is written with.
+    history = pd.read_csv(out / "history.csv")
+    for name in OUTPUTS:
+        scale = np.max(np.abs(history[name]))
+        assert np.max(np.abs(result[name] - history[name])) <= 1e-6 * scale, name
+
+
+def test_model_exchange_under_cvode_follows_the_run(fmus: dict, reference) -> None:
+    result = fmpy.simulate_fmu(
+        os.fspath(fmus["model-exchange"]),
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=1e-8,
+        output_interval=1e-3,
+        output=OUTPUTS,
+    )
+    # Every tenth RK4 grid point is an output point of the model exchange.
+    at = np.rint(result["time"] / STEP).astype(int)
+    assert np.all(np.abs(reference.t[at] - result["time"]) < 1e-9)
+    columns = reference_columns(reference)
+    for name in OUTPUTS:
+        want = columns[name][at]
+        scale = np.max(np.abs(want))
+        assert np.max(np.abs(result[name] - want)) <= 1e-5 * scale, name
+
+
+def road_input(sim: halfcar.Simulation) -> np.ndarray:
+    names = ["u_front_m", "u_rear_m", "u_front_rate_m_s", "u_rear_rate_m_s"]
+    signal = np.zeros(len(sim.t), dtype=[("time", np.float64)] + [(n, np.float64) for n in names])
+    signal["time"] = sim.t
+    signal["u_front_m"] = sim.road_front
+    signal["u_rear_m"] = sim.road_rear
+    signal["u_front_rate_m_s"] = sim.road_front_rate
+    signal["u_rear_rate_m_s"] = sim.road_rear_rate
+    return signal
+
+
+def test_an_external_road_fed_the_humps_rides_as_the_built_in_one(fmus: dict, reference) -> None:
+    signal = road_input(reference)
+    stop = float(reference.t[-1])
+    # Co-simulation: FMPy sets each input at each communication point (its samples are those
+    # points) and the FMU holds it over the step: RK4's stages within a step see the road of its
+    # start, not the road under them.
+    cs = fmpy.simulate_fmu(
+        os.fspath(fmus["external"]),
+        fmi_type="CoSimulation",
+        stop_time=stop,
+        output_interval=STEP,
+        input=signal,
+        output=["a_seat_m_s2", "y_body_m"],
+    )
+    want = reference.accelerations[:, reference.acceleration_names.index("a_seat_m_s2")]
+    rms = lambda a: float(np.sqrt(np.mean(a**2)))  # noqa: E731
+    assert rms(cs["a_seat_m_s2"]) == pytest.approx(rms(want), rel=2e-3)
+    body = reference.states[:, 5]
+    assert np.max(np.abs(cs["y_body_m"] - body)) <= 2e-3 * np.max(np.abs(body - body[0]))
+    # Model exchange: FMPy interpolates the samples linearly to every instant CVode asks for,
+    # which on a 0.1 ms grid is the road itself to a few parts in a million.
+    me = fmpy.simulate_fmu(
+        os.fspath(fmus["external"]),
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=1e-8,
+        stop_time=stop,
+        output_interval=1e-3,
+        input=signal,
+        output=["a_seat_m_s2", "y_body_m"],
+    )
+    at = np.rint(me["time"] / STEP).astype(int)
+    assert np.max(np.abs(me["y_body_m"] - body[at])) <= 1e-4 * np.max(np.abs(body - body[0]))
+    assert np.max(np.abs(me["a_seat_m_s2"] - want[at])) <= 1e-3 * np.max(np.abs(want))
+
+
+def test_a_skyhook_in_the_loop_calms_the_body(fmus: dict) -> None:
+    """examples/fmu_skyhook.py: a controller in Python closing the loop through the forces."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("fmu_skyhook", ROOT / "examples" / "fmu_skyhook.py")
+    assert spec is not None and spec.loader is not None
+    example = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(example)
+    passive = example.ride(os.fspath(fmus["co-simulation"]), c_sky=0.0, stop_time=6.0)
+    skyhook = example.ride(os.fspath(fmus["co-simulation"]), c_sky=4000.0, stop_time=6.0)
+    assert skyhook["body_velocity_rms_m_s"] < 0.8 * passive["body_velocity_rms_m_s"]
+    assert skyhook["actuator_power_mean_w"] > 0.0
+    assert passive["actuator_power_mean_w"] == 0.0
+
+
+def test_python_refuses_what_the_command_line_refuses(tmp_path: pathlib.Path) -> None:
+    with pytest.raises(halfcar.ConfigError, match="one vehicle"):
+        halfcar.fmu({"speed_kmh": [30, 60]}, tmp_path / "x.fmu")
+    with pytest.raises(halfcar.ConfigError, match="inputs"):
+        halfcar.fmu({"road": {"kind": "external", "height_m": 0.1}}, tmp_path / "x.fmu")
+    with pytest.raises(ValueError, match="kind"):
+        halfcar.fmu({"speed_kmh": 30}, tmp_path / "x.fmu", kind="hybrid")
+    assert not (tmp_path / "x.fmu").exists()
+    with pytest.raises(halfcar.ConfigError, match="halfcar fmu"):
+        halfcar.simulate(EXTERNAL)
