@@ -140,40 +140,48 @@ def road_input(sim: halfcar.Simulation) -> np.ndarray:
     return signal
 
 
+def ride_external(fmu: pathlib.Path, reference, interval: float, stop: float, kind: str = "CoSimulation"):
+    """The external-road FMU fed the built-in road's heights and rates every ``interval``."""
+    every = int(round(interval / STEP))
+    options = dict(solver="CVode", relative_tolerance=1e-8) if kind == "ModelExchange" else {}
+    return fmpy.simulate_fmu(
+        os.fspath(fmu),
+        fmi_type=kind,
+        stop_time=stop,
+        output_interval=interval,
+        input=road_input(reference)[::every],
+        output=["a_seat_m_s2", "y_body_m"],
+        **options,
+    )
+
+
 def test_an_external_road_fed_the_humps_rides_as_the_built_in_one(fmus: dict, reference) -> None:
-    signal = road_input(reference)
-    stop = float(reference.t[-1])
-    # Co-simulation: FMPy sets each input at each communication point (its samples are those
-    # points) and the FMU holds it over the step: RK4's stages within a step see the road of its
-    # start, not the road under them.
-    cs = fmpy.simulate_fmu(
-        os.fspath(fmus["external"]),
-        fmi_type="CoSimulation",
-        stop_time=stop,
-        output_interval=STEP,
-        input=signal,
-        output=["a_seat_m_s2", "y_body_m"],
-    )
-    want = reference.accelerations[:, reference.acceleration_names.index("a_seat_m_s2")]
-    rms = lambda a: float(np.sqrt(np.mean(a**2)))  # noqa: E731
-    assert rms(cs["a_seat_m_s2"]) == pytest.approx(rms(want), rel=2e-3)
+    seat = reference.accelerations[:, reference.acceleration_names.index("a_seat_m_s2")]
     body = reference.states[:, 5]
-    assert np.max(np.abs(cs["y_body_m"] - body)) <= 2e-3 * np.max(np.abs(body - body[0]))
-    # Model exchange: FMPy interpolates the samples linearly to every instant CVode asks for,
-    # which on a 0.1 ms grid is the road itself to a few parts in a million.
-    me = fmpy.simulate_fmu(
-        os.fspath(fmus["external"]),
-        fmi_type="ModelExchange",
-        solver="CVode",
-        relative_tolerance=1e-8,
-        stop_time=stop,
-        output_interval=1e-3,
-        input=signal,
-        output=["a_seat_m_s2", "y_body_m"],
-    )
-    at = np.rint(me["time"] / STEP).astype(int)
-    assert np.max(np.abs(me["y_body_m"] - body[at])) <= 1e-4 * np.max(np.abs(body - body[0]))
-    assert np.max(np.abs(me["a_seat_m_s2"] - want[at])) <= 1e-3 * np.max(np.abs(want))
+    travel = lambda window: np.max(np.abs(body[window] - body[0]))  # noqa: E731
+
+    def body_error(result) -> float:
+        at = np.rint(result["time"] / STEP).astype(int)
+        return float(np.max(np.abs(result["y_body_m"] - body[at]))) / travel(slice(0, at[-1] + 1))
+
+    # FMPy sets each input at each communication point and the FMU holds it over the step: the
+    # stages of RK4 within a step see the road at its start. Over the whole ride at 0.1 ms that
+    # hold leaves the seat RMS where the built-in road puts it.
+    full = ride_external(fmus["external"], reference, STEP, float(reference.t[-1]))
+    rms = lambda a: float(np.sqrt(np.mean(a**2)))  # noqa: E731
+    assert rms(full["a_seat_m_s2"]) == pytest.approx(rms(seat), rel=1e-5)
+    # The hold is a delay of half a sample: its error is first order in the sample interval,
+    # halving with it, so the external road converges on the built-in one.
+    errors = [body_error(ride_external(fmus["external"], reference, h, 4.0)) for h in (STEP, 2 * STEP, 4 * STEP)]
+    assert errors[0] < 1e-3
+    for coarse, fine in zip(errors[1:], errors):
+        assert coarse / fine == pytest.approx(2.0, rel=0.05), errors
+    # Model exchange: FMPy sets the inputs at its communication points (and wherever its CVode
+    # driver evaluates the root function), holding them in between: the same kind of hold, so
+    # the same order of error as the co-simulation's at that interval.
+    me = ride_external(fmus["external"], reference, STEP, 2.0, kind="ModelExchange")
+    cs = ride_external(fmus["external"], reference, STEP, 2.0)
+    assert body_error(me) <= 2.0 * body_error(cs), (body_error(me), body_error(cs))
 
 
 def test_a_skyhook_in_the_loop_calms_the_body(fmus: dict) -> None:

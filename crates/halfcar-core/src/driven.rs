@@ -56,7 +56,7 @@ impl<'a> DrivenRide<'a> {
 
     /// Integrates from `x0` at `t0` to `t1` with the method and settings of `solver`, landing on
     /// `breakpoints` in between: RK4 on the grid `t0 + k h` (so that intervals of one step each
-    /// retrace [`crate::simulate`]'s grid), an adaptive pair from a fresh step-size estimate.
+    /// retrace [`crate::simulate()`]'s grid), an adaptive pair from a fresh step-size estimate.
     /// Ends with [`Error::Stopped`] soon after `stop` is requested.
     pub fn advance(
         &self,

@@ -40,16 +40,22 @@ pub fn fmu(config: &Path, out: &Path, kind: &str) -> Result<u8, CommandError> {
 }
 
 /// The FMU's binary: `HALFCAR_FMI_LIBRARY`, else `libhalfcar_fmi.so` beside this executable
-/// (where cargo builds both).
+/// (where `cargo build` puts both) or in the `deps/` folder beside it (where `cargo test`
+/// leaves it).
 fn library() -> Result<PathBuf, CommandError> {
     if let Some(path) = std::env::var_os(LIBRARY_VARIABLE) {
         return Ok(PathBuf::from(path));
     }
-    let beside = std::env::current_exe()
+    let folder = std::env::current_exe()
         .ok()
-        .and_then(|exe| exe.parent().map(|dir| dir.join(LIBRARY_FILE)));
-    match beside {
-        Some(path) if path.is_file() => Ok(path),
+        .and_then(|exe| exe.parent().map(Path::to_path_buf));
+    let found = folder.and_then(|dir| {
+        [dir.join(LIBRARY_FILE), dir.join("deps").join(LIBRARY_FILE)]
+            .into_iter()
+            .find(|path| path.is_file())
+    });
+    match found {
+        Some(path) => Ok(path),
         _ => Err(CommandError::BadInput(format!(
             "the FMU's binary {LIBRARY_FILE} is not beside halfcar: build it with `cargo build \
              --release -p halfcar-fmi` (it lands beside target/release/halfcar), or name it \
