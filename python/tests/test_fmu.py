@@ -209,3 +209,64 @@ def test_python_refuses_what_the_command_line_refuses(tmp_path: pathlib.Path) ->
     assert not (tmp_path / "x.fmu").exists()
     with pytest.raises(halfcar.ConfigError, match="halfcar fmu"):
         halfcar.simulate(EXTERNAL)
+
+
+def test_parameters_set_through_fmpy_ride_as_the_configuration_with_those_keys(fmus: dict) -> None:
+    changed = {
+        "vehicle.battery.position_m": 0.5,
+        "vehicle.seat.damper.linear": 900.0,
+        "model.nonlinear": False,
+        "model.seat_offset": "thesis",
+    }
+    result = fmpy.simulate_fmu(
+        os.fspath(fmus["co-simulation"]),
+        fmi_type="CoSimulation",
+        stop_time=2.0,
+        output_interval=STEP,
+        start_values=changed,
+        output=OUTPUTS,
+    )
+    config = {
+        "vehicle": {"battery": {"position_m": 0.5}, "seat": {"damper": {"linear": 900.0}}},
+        "model": {"nonlinear": False, "seat_offset": "thesis"},
+        "speed_kmh": 30,
+        "road": {"kind": "sine_squared", "height_m": 0.12, "count": 14, "obstacle_length_m": 70, "length_m": 140},
+        "solver": {"method": "rk4", "step_s": STEP},
+    }
+    columns = reference_columns(halfcar.simulate(config))
+    n = len(result)
+    for name in OUTPUTS:
+        want = columns[name][:n]
+        assert np.max(np.abs(result[name] - want)) <= 1e-12 * np.max(np.abs(want)), name
+
+
+def test_a_tunable_damper_changes_the_ride_from_where_it_is_tuned_and_a_fixed_key_does_not(fmus: dict) -> None:
+    from fmpy.fmi2 import FMU2Slave
+
+    description = fmpy.read_model_description(os.fspath(fmus["co-simulation"]))
+    reference = {v.name: v.valueReference for v in description.modelVariables}
+    folder = fmpy.extract(os.fspath(fmus["co-simulation"]))
+
+    def ride(tune_at: float) -> np.ndarray:
+        fmu = FMU2Slave(guid=description.guid, unzipDirectory=folder,
+                        modelIdentifier="halfcar", instanceName="tuned")
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        seat = []
+        for k in range(10000):
+            if k == int(round(tune_at / STEP)):
+                fmu.setReal([reference["vehicle.front.suspension.damper.linear"]], [6000.0])
+            seat.append(fmu.getReal([reference["a_seat_m_s2"]])[0])
+            fmu.doStep(currentCommunicationPoint=k * STEP, communicationStepSize=STEP)
+        with pytest.raises(Exception):  # a fixed parameter once the ride has begun
+            fmu.setReal([reference["vehicle.battery.position_m"]], [0.5])
+        fmu.terminate()
+        fmu.freeInstance()
+        return np.asarray(seat)
+
+    untuned, tuned = ride(tune_at=10.0), ride(tune_at=0.5)
+    at = int(round(0.5 / STEP))
+    assert np.array_equal(untuned[:at], tuned[:at])
+    assert np.max(np.abs(untuned[at + 10 :] - tuned[at + 10 :])) > 1e-3 * np.max(np.abs(untuned))
