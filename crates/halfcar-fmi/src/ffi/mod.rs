@@ -146,6 +146,9 @@ fn with(
             ERROR
         }
         Err(_) => {
+            // Whatever the panic left half done, the instance answers nothing more but a reset
+            // or its freeing.
+            handle.instance.mark_failed();
             handle.log(
                 FATAL,
                 &format!("{call}: an internal error stopped the instance"),

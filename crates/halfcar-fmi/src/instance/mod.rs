@@ -168,6 +168,12 @@ impl Instance {
         ))
     }
 
+    /// Marks the instance failed: only `fmi2Reset` and `fmi2FreeInstance` remain (after an
+    /// internal error that may have left it half changed).
+    pub fn mark_failed(&mut self) {
+        self.phase = Phase::Failed;
+    }
+
     /// Marks the instance failed when `result` is an error from the model.
     fn failing<T>(&mut self, result: Result<T, FmiError>) -> Result<T, FmiError> {
         if result.is_err() {

@@ -120,3 +120,29 @@ fn model_exchange_gives_the_derivative_with_the_inputs() {
     assert!(fmu.set_states(&x[..13]).is_err());
     assert!(fmu.do_step(0.0, 1e-3).is_err());
 }
+
+#[test]
+fn a_failed_step_leaves_only_reset_and_reset_starts_afresh() {
+    let mut fmu = instance(HUMPS, Interface::CoSimulation);
+    fmu.enter_initialization().unwrap();
+    fmu.exit_initialization().unwrap();
+    // A force no car survives: the state leaves the finite numbers within the step.
+    let force = reference(&fmu, "front_force_n");
+    fmu.set_real(&[force], &[1e300]).unwrap();
+    let error = fmu.do_step(0.0, 1e-3).unwrap_err();
+    assert!(error.0.contains("failed"), "{error}");
+    assert_eq!(fmu.phase(), Phase::Failed);
+    let mut value = [0.0];
+    assert!(fmu
+        .get_real(&[reference(&fmu, "a_seat_m_s2")], &mut value)
+        .is_err());
+    assert!(fmu.set_real(&[force], &[0.0]).is_err());
+    assert!(fmu.do_step(0.0, 1e-3).is_err());
+    fmu.reset();
+    fmu.enter_initialization().unwrap();
+    fmu.exit_initialization().unwrap();
+    fmu.do_step(0.0, 1e-3).unwrap();
+    // An internal error marks it failed in the same way.
+    fmu.mark_failed();
+    assert!(fmu.terminate().is_err());
+}
