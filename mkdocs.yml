@@ -12,6 +12,7 @@ nav:
   - Sensitivity and uncertainty: sensitivity.md
   - The battery's vibration life: battery-fatigue.md
   - Tyre patches and suspension stops: tyre-contact.md
+  - Controlled suspensions: control.md
   - halfcar as an FMU: fmu.md
   - Configuration: configuration.md
   - From Python: python.md

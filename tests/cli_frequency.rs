@@ -177,3 +177,159 @@ fn the_spectral_method_refuses_roads_without_a_spectrum_and_time_histories() {
             .stderr(predicates::str::contains(expected));
     }
 }
+
+#[test]
+fn the_frequency_domain_gives_a_linear_laws_closed_loop_and_refuses_a_switching_one() {
+    let tmp = tempfile::tempdir().unwrap();
+    let frf = |name: &str, control: &str| {
+        let config = write_config(
+            tmp.path(),
+            &format!("{name}.yaml"),
+            &format!("frf: {{ min_hz: 0.5, max_hz: 20, points: 30 }}\n{control}"),
+        );
+        let out = tmp.path().join(name);
+        let assert = halfcar()
+            .args(["frf", "--quiet", "--config"])
+            .arg(&config)
+            .arg("--out")
+            .arg(&out)
+            .assert();
+        (assert, out)
+    };
+    let (passive, passive_out) = frf("passive", "");
+    passive.code(0);
+    let (sky, sky_out) = frf("sky", "control: { law: active_skyhook, c_sky: 4000 }\n");
+    sky.code(0);
+    let gain = |out: &std::path::Path, column: &str| -> Vec<f64> {
+        let rows = read_csv(&out.join("frf.csv"));
+        let c = rows[0].iter().position(|n| n == column).unwrap();
+        rows[1..].iter().map(|r| r[c].parse().unwrap()).collect()
+    };
+    // Hooked to the sky, the body hardly resonates: its peak heave gain falls.
+    let peak = |v: Vec<f64>| v.into_iter().fold(0.0, f64::max);
+    let passive_peak = peak(gain(&passive_out, "body_acc_gain"));
+    let sky_peak = peak(gain(&sky_out, "body_acc_gain"));
+    assert!(
+        sky_peak < 0.8 * passive_peak,
+        "{sky_peak} vs {passive_peak}"
+    );
+    for (law, why) in [
+        ("skyhook", "it switches its damper's coefficient"),
+        ("{ law: active_skyhook, force_max_n: 500 }", "saturate"),
+    ] {
+        let control = if law.starts_with('{') {
+            format!("control: {law}\n")
+        } else {
+            format!("control: {{ law: {law} }}\n")
+        };
+        let (refused, _) = frf("refused", &control);
+        refused
+            .code(2)
+            .stderr(predicates::str::contains("control.law"))
+            .stderr(predicates::str::contains(why));
+    }
+}
+
+#[test]
+fn halfcar_control_prints_one_lqr_design_per_vehicle_and_refuses_other_laws() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "lqr.yaml",
+        "vehicle: { battery: { position_m: [0.5, 2.0] } }\nspeed_kmh: [40, 80]\ncontrol: { law: lqr, lqr: { weights: { seat_acc: 1, suspension_travel: 1.0e4 } } }\n",
+    );
+    let output = halfcar()
+        .args(["control", "--json", "--config"])
+        .arg(&config)
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(0), "{output:?}");
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let designs = json["designs"].as_array().unwrap();
+    assert_eq!(designs.len(), 2);
+    for design in designs {
+        for (key, rows, cols) in [
+            ("a", 14, 14),
+            ("b", 14, 2),
+            ("c", 7, 14),
+            ("d", 7, 2),
+            ("q", 14, 14),
+            ("r", 2, 2),
+            ("n", 14, 2),
+            ("p", 14, 14),
+            ("k", 2, 14),
+        ] {
+            let m = design[key].as_array().unwrap();
+            assert_eq!(m.len(), rows, "{key}");
+            assert!(
+                m.iter().all(|r| r.as_array().unwrap().len() == cols),
+                "{key}"
+            );
+        }
+        let poles = design["poles"].as_array().unwrap();
+        assert_eq!(poles.len(), 14);
+        assert!(poles.iter().all(|p| p["re"].as_f64().unwrap() < 0.0));
+    }
+    // The table: the gain by state and the poles.
+    halfcar()
+        .args(["control", "--config"])
+        .arg(&config)
+        .assert()
+        .code(0)
+        .stdout(predicates::str::contains("pitch_rate_rad_s"))
+        .stdout(predicates::str::contains("closed-loop poles"));
+    let passive = write_config(tmp.path(), "passive.yaml", "control: { law: groundhook }\n");
+    halfcar()
+        .args(["control", "--config"])
+        .arg(&passive)
+        .assert()
+        .code(2)
+        .stderr(predicates::str::contains("control.law"))
+        .stderr(predicates::str::contains("groundhook"));
+}
+
+#[test]
+fn a_controlled_run_adds_its_damper_and_actuator_columns_and_histories() {
+    let tmp = tempfile::tempdir().unwrap();
+    let config = write_config(
+        tmp.path(),
+        "controlled.yaml",
+        "road: { kind: sine, amplitude_m: 0.01, wavelength_m: 5, length_m: 30 }\ncontrol: { law: [passive, skyhook, active_skyhook] }\noutput: { time_history: true }\n",
+    );
+    let out = tmp.path().join("out");
+    run_quiet(&config, &out).code(0);
+    let rows = read_csv(&out.join("results.csv"));
+    let column = |name: &str| {
+        rows[0]
+            .iter()
+            .position(|c| c == name)
+            .unwrap_or_else(|| panic!("no column {name}"))
+    };
+    let value = |r: usize, name: &str| -> Option<f64> { rows[r][column(name)].parse().ok() };
+    // Passive, skyhook, active skyhook: every damper dissipates, only the active law has
+    // actuators.
+    for r in 1..=3 {
+        assert!(value(r, "front_damper_power_mean_w").unwrap() > 0.0);
+        assert!(value(r, "rear_damper_force_rms_n").unwrap() > 0.0);
+    }
+    assert_eq!(value(1, "front_actuator_power_mean_w"), None);
+    assert_eq!(value(2, "front_actuator_power_mean_w"), None);
+    assert!(value(3, "front_actuator_power_mean_w").unwrap() > 0.0);
+    assert!(value(3, "rear_actuator_force_max_n").unwrap() > 0.0);
+    let header = |case: usize| {
+        let history = read_csv(&out.join(format!("history/case-{:04}.csv", case + 1)));
+        history[0].iter().map(str::to_owned).collect::<Vec<_>>()
+    };
+    assert_eq!(header(0).len(), 27);
+    assert_eq!(
+        &header(1)[27..],
+        [
+            "front_damper_coefficient_n_s_m",
+            "rear_damper_coefficient_n_s_m"
+        ]
+    );
+    assert_eq!(
+        &header(2)[27..],
+        ["front_actuator_force_n", "rear_actuator_force_n"]
+    );
+}

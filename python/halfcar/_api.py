@@ -128,7 +128,9 @@ class Simulation:
     ``states`` columns are the 7 coordinates (m, rad) then their 7 velocities, in the order
     ``state_names`` gives; ``accelerations`` the 7 accelerations (m/s², rad/s²);
     ``battery_acceleration`` the body's vertical acceleration at the battery's centre of gravity
-    (m/s²).
+    (m/s²). For a controlled suspension, ``control`` holds each axle's damper coefficient
+    (N·s/m, semi-active) or actuator force (N, active), front then rear, as ``control_names``
+    names them (the columns ``history.csv`` adds); empty for the passive car.
     """
 
     t: np.ndarray
@@ -142,6 +144,8 @@ class Simulation:
     state_names: List[str]
     acceleration_names: List[str]
     metrics: Dict[str, float]
+    control: np.ndarray = field(default_factory=lambda: np.empty((0, 0)))
+    control_names: List[str] = field(default_factory=list)
 
     @property
     def seat_acceleration(self) -> np.ndarray:
@@ -164,6 +168,8 @@ class Simulation:
         for name, values in zip(COLUMNS["history_road"], road):
             data[name] = values
         data[COLUMNS["history_battery"]] = self.battery_acceleration
+        for j, name in enumerate(self.control_names):
+            data[name] = self.control[:, j]
         return pd.DataFrame(data)
 
 
@@ -186,6 +192,8 @@ def simulate(config: Config) -> Simulation:
         state_names=list(raw["state_names"]),
         acceleration_names=list(raw["acceleration_names"]),
         metrics=dict(raw["metrics"]),
+        control=raw.get("control", np.empty((len(raw["t"]), 0))),
+        control_names=list(raw.get("control_names", [])),
     )
 
 
@@ -198,6 +206,29 @@ def equilibrium(config: Config) -> Union[Dict[str, Any], pd.DataFrame]:
     if study.case_count == 1:
         return dict(study.equilibrium().items())
     return _frame(study.equilibria())
+
+
+_CONTROL_MATRICES = ("a", "b", "c", "d", "q", "r", "n", "p", "k")
+
+
+def control(config: Config) -> Union[Dict[str, Any], List[Dict[str, Any]]]:
+    """The LQR design of ``config`` (``control.law: lqr``), as ``halfcar control --json`` gives
+    it: ``A``, ``B``, ``C``, ``D`` of the model linearised at its static equilibrium (states in
+    the order of ``history.csv``), ``Q``, ``R``, ``N`` exactly as they enter the Riccati equation,
+    its solution ``P`` and the gain ``K`` as numpy arrays under the keys ``"a"`` … ``"k"``;
+    ``"poles"`` the closed-loop poles (complex), ``"states"``, ``"inputs"`` and ``"outputs"``
+    the names of the rows and columns. One dict for a single vehicle; a list with one per
+    distinct vehicle and cost of a sweep, each with its swept keys under ``"case"``. Writes no
+    file."""
+    designs = json.loads(load(config).control_json())
+    for design in designs:
+        for key in _CONTROL_MATRICES:
+            design[key] = np.array(design[key], dtype=float)
+        design["poles"] = np.array([complex(p["re"], p["im"]) for p in design["poles"]])
+    if len(designs) == 1:
+        single: Dict[str, Any] = designs[0]
+        return single
+    return list(designs)
 
 
 def road_profile(config: Config) -> "tuple[np.ndarray, np.ndarray]":

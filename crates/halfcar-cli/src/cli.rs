@@ -77,6 +77,17 @@ pub enum Command {
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },
+    /// The LQR design of each distinct vehicle of a configuration with `control.law: lqr`: the
+    /// linearised A, B, C, D, the cost's Q, R, N as they enter the Riccati equation, its
+    /// solution P, the gain K and the closed-loop poles (all of them with --json).
+    Control {
+        /// The YAML configuration.
+        #[arg(long, short, value_name = "FILE")]
+        config: PathBuf,
+        /// Print JSON (every matrix) instead of a table of the gain and the poles.
+        #[arg(long)]
+        json: bool,
+    },
     /// Natural frequencies, damping ratios and dominant coordinates of the model linearised at its
     /// static equilibrium; a swept configuration writes modes.csv (one row per distinct vehicle
     /// and mode: road and speed change no mode).

@@ -10,7 +10,8 @@ use clap::{CommandFactory, Parser};
 
 use crate::cli::{Cli, Command};
 use crate::commands::{
-    check, equilibrium, exit, fmu, frf, keys, modes, optimize, road, run, sensitivity, CommandError,
+    check, control, equilibrium, exit, fmu, frf, keys, modes, optimize, road, run, sensitivity,
+    CommandError,
 };
 
 fn main() -> ExitCode {
@@ -45,6 +46,7 @@ fn dispatch(command: Command) -> Result<u8, CommandError> {
         Command::Sensitivity(flags) => sensitivity::sensitivity(flags.options()),
         Command::Equilibrium { config, json, out } => equilibrium::equilibrium(&config, json, out),
         Command::Check { config } => check::check(&config),
+        Command::Control { config, json } => control::control(&config, json),
         Command::Frf { config, out, quiet } => frf::frf(&config, out, quiet),
         Command::Modes { config, json, out } => modes::modes(&config, json, out),
         Command::Road { config, json } => road::road(&config, json),

@@ -3,6 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::control::lqr::LqrDesign;
+use crate::control::{Control, Controller};
 use crate::fatigue::FatigueOptions;
 use crate::frequency::response::Track;
 use crate::model::{HalfCar, ModelOptions};
@@ -134,6 +136,9 @@ pub struct Case {
     pub solver: Solver,
     /// Which metrics to compute beyond the seat-acceleration RMS.
     pub metrics: MetricOptions,
+    /// The suspensions' control law (absent: the passive car).
+    #[serde(skip_serializing_if = "Control::is_default")]
+    pub control: Control,
 }
 
 /// Optional metrics (each adds states to the integration).
@@ -158,6 +163,7 @@ impl Default for Case {
             speed_kmh: 60.0,
             solver: Solver::default(),
             metrics: MetricOptions::default(),
+            control: Control::default(),
         }
     }
 }
@@ -190,6 +196,10 @@ impl Case {
         }
         if let Some(fds) = &self.metrics.battery_fds {
             fds.validate("metrics.battery_fds")?;
+        }
+        self.control.validate("control")?;
+        if self.solver.method == Method::Spectral {
+            self.control.check_linear()?;
         }
         if self.solver.max_steps == 0 {
             return Err(Error::InvalidParameter {
@@ -296,7 +306,8 @@ impl Case {
         self.speed_kmh / 3.6
     }
 
-    /// The flattened model of this case, its suspensions' stops placed about their static
+    /// The flattened passive model of this case (its control law is added by
+    /// [`Case::controlled_model`]), its suspensions' stops placed about their static
     /// deflections (a model without an equilibrium keeps them about zero: its case fails at its
     /// own equilibrium before it rides).
     pub fn model(&self) -> HalfCar {
@@ -308,6 +319,20 @@ impl Case {
             }
         }
         car
+    }
+
+    /// [`Case::model`] under this case's control law: the LQR's gain designed on the passive
+    /// car's linearisation ([`LqrDesign`]), any other law applied as it is.
+    pub fn controlled_model(&self) -> Result<HalfCar, Error> {
+        let car = self.model();
+        let controller = match Controller::direct(&self.control) {
+            Some(controller) => controller,
+            None => {
+                let limit = self.control.force_max_n.unwrap_or(f64::INFINITY);
+                Controller::Lqr(LqrDesign::of(&car, &self.control.lqr)?.feedback(limit))
+            }
+        };
+        Ok(car.with_controller(controller))
     }
 
     /// The road as a time signal at this case's speed, under the tyres' contact patches.

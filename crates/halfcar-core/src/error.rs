@@ -120,6 +120,23 @@ pub enum Error {
         /// Iterations taken.
         iterations: usize,
     },
+    /// A switching (semi-active) or saturating law asked of the frequency domain, which needs
+    /// the closed loop to be linear.
+    #[error("control.law = {law} is not linear ({why}): the frequency response and solver.method: spectral need a linear closed loop — passive, lqr, or active_skyhook without control.force_max_n; ride it in the time domain (rk4, dopri5, tsit5, vern6)")]
+    NotLinear {
+        /// The law's name.
+        law: &'static str,
+        /// Why it is not linear, in words.
+        why: &'static str,
+    },
+    /// The Riccati equation of the LQR design did not converge.
+    #[error("the LQR's Riccati equation did not converge: relative residual {residual:.3e} after {iterations} Newton–Kleinman iterations; check control.lqr.weights and control.lqr.force_weight")]
+    RiccatiNotConverged {
+        /// Iterations taken.
+        iterations: usize,
+        /// The relative residual at the last iterate.
+        residual: f64,
+    },
     /// The run was asked to stop (Ctrl-C, a cancelled sweep) before the end of its road.
     #[error("stopped on request at t = {t} s")]
     Stopped {
@@ -152,6 +169,7 @@ impl Error {
     /// The dotted key of the parameter an input error is about; `None` for a numerical failure.
     pub fn path(&self) -> Option<&str> {
         match self {
+            Error::NotLinear { .. } => Some("control.law"),
             Error::InvalidParameter { path, .. }
             | Error::OutOfRange { path, .. }
             | Error::InvalidChoice { path, .. }
@@ -171,11 +189,12 @@ impl Error {
             | Error::InvalidProfile { .. }
             | Error::SofteningSpring { .. }
             | Error::StepTooCoarse { .. }
-            | Error::StepBudget { .. } => Status::Invalid,
+            | Error::StepBudget { .. }
+            | Error::NotLinear { .. } => Status::Invalid,
             // Both say the linearisation at the static equilibrium is not to be had.
-            Error::EquilibriumNotConverged { .. } | Error::ModesNotConverged { .. } => {
-                Status::NoEquilibrium
-            }
+            Error::EquilibriumNotConverged { .. }
+            | Error::ModesNotConverged { .. }
+            | Error::RiccatiNotConverged { .. } => Status::NoEquilibrium,
             Error::Diverged { .. } => Status::Diverged,
             Error::MaxSteps { .. } => Status::MaxSteps,
             Error::StepSizeUnderflow { .. } => Status::StepUnderflow,

@@ -31,6 +31,7 @@ pub mod body;
 pub mod brent;
 mod case;
 pub mod comfort;
+pub mod control;
 pub mod driven;
 pub mod element;
 pub mod end_stop;

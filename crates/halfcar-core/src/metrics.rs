@@ -1,6 +1,7 @@
 //! Ride-comfort figures (spec §7).
 
 use crate::comfort::ComfortMetrics;
+use crate::control::ControlMetrics;
 use crate::end_stop::AxleStops;
 
 /// The metrics of one case.
@@ -14,6 +15,8 @@ pub struct Metrics {
     pub comfort: Option<ComfortMetrics>,
     /// Body pitch, suspension travel, road holding and tyre lift-off.
     pub chassis: ChassisMetrics,
+    /// What the dampers and actuators do and cost.
+    pub control: ControlMetrics,
 }
 
 /// What the ride does to the body, the suspensions and the tyres' grip, from the output points.

@@ -6,6 +6,7 @@ use nalgebra::SVector;
 
 use crate::body::BodyProperties;
 use crate::comfort::{self, ComfortMetrics, RunningRms, WkFilter};
+use crate::control::{SuspensionForces, WorkRecorder};
 use crate::equilibrium::{self, Equilibrium};
 use crate::fatigue::{FatigueSpectrum, TimeDomainFatigue};
 use crate::frequency::spectral::{spectral_fatigue, spectral_metrics, spectral_rms};
@@ -155,6 +156,8 @@ pub struct Sample<'a> {
     pub battery_acceleration: f64,
     /// The road signal, for [`Sample::road`].
     pub signal: &'a RoadSignal,
+    /// The suspensions' damper and actuator forces under the case's control law.
+    pub suspension: &'a SuspensionForces,
 }
 
 impl Sample<'_> {
@@ -187,7 +190,7 @@ pub fn simulate_until(
         return spectral_outcome(case);
     }
     case.check_rk4_step()?;
-    let car = case.model();
+    let car = case.controlled_model()?;
     let signal = case.road_signal();
     let road = RecentRoad::new(&signal);
     let equilibrium = equilibrium::solve(&car)?;
@@ -205,7 +208,9 @@ pub fn simulate_until(
         .as_ref()
         .map(TimeDomainFatigue::new);
     let mut on_point = |t: f64, x: &State, dx: &State| {
-        recorder.add(&car, t, x, dx, &road.at(t));
+        let input = road.at(t);
+        let suspension = car.suspension_forces(x, &input);
+        recorder.add(&car, t, x, dx, &input, &suspension);
         let battery_acceleration = car.battery_acceleration(x, dx);
         if let Some(fatigue) = fatigue.as_mut() {
             fatigue.add(t, battery_acceleration);
@@ -216,6 +221,7 @@ pub fn simulate_until(
             derivative: dx,
             battery_acceleration,
             signal: &signal,
+            suspension: &suspension,
         });
     };
     let mut comfort_metrics = None;
@@ -290,7 +296,7 @@ pub fn simulate_until(
 /// spectrum; the frequencies evaluated count as right-hand-side evaluations, the quadrature's
 /// intervals as steps.
 fn spectral_outcome(case: &Case) -> Result<Outcome, Error> {
-    let car = case.model();
+    let car = case.controlled_model()?;
     let model = Linearised::of(&car)?;
     let spectral = spectral_rms(case, &model)?;
     let fatigue = match &case.metrics.battery_fds {
@@ -318,6 +324,7 @@ fn spectral_outcome(case: &Case) -> Result<Outcome, Error> {
 pub(crate) struct CaseRecorder {
     seat: SampledRms,
     chassis: ChassisRecorder,
+    work: WorkRecorder,
 }
 
 impl CaseRecorder {
@@ -329,12 +336,22 @@ impl CaseRecorder {
             seat: SampledRms::default(),
             chassis: ChassisRecorder::new([static_rear, static_front], [load_rear, load_front])
                 .with_end_stops(car.end_stops()),
+            work: WorkRecorder::new(car.controller().is_active()),
         }
     }
 
-    /// Records the output point `(t, x, ẋ)` over road input `road`.
+    /// Records the output point `(t, x, ẋ)` over road input `road`, its suspensions' forces
+    /// `suspension`.
     #[inline(always)]
-    pub(crate) fn add(&mut self, car: &HalfCar, t: f64, x: &State, dx: &State, road: &RoadInput) {
+    pub(crate) fn add(
+        &mut self,
+        car: &HalfCar,
+        t: f64,
+        x: &State,
+        dx: &State,
+        road: &RoadInput,
+        suspension: &SuspensionForces,
+    ) {
         let (travel, tires) = car.suspension_and_tires(x, road);
         self.add_point(
             t,
@@ -343,12 +360,15 @@ impl CaseRecorder {
             car.battery_acceleration(x, dx),
             travel,
             tires,
+            suspension,
         );
     }
 
     /// Records an output point from its seat, pitch and battery accelerations, suspension
-    /// deflections and tyre forces ([`HalfCar::suspension_and_tires`]).
+    /// deflections and tyre forces ([`HalfCar::suspension_and_tires`]) and its suspensions'
+    /// forces ([`HalfCar::suspension_forces`]).
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn add_point(
         &mut self,
         t: f64,
@@ -357,8 +377,10 @@ impl CaseRecorder {
         battery_acceleration: f64,
         travel: [f64; 2],
         tires: [f64; 2],
+        forces: &SuspensionForces,
     ) {
         self.seat.add(seat_acceleration);
+        self.work.add(t, forces);
         self.chassis
             .add(t, pitch_acceleration, battery_acceleration, travel, tires);
     }
@@ -379,6 +401,7 @@ impl CaseRecorder {
                 seat_acc_peak_m_s2: self.seat.peak(),
                 comfort,
                 chassis: self.chassis.finish(),
+                control: self.work.finish(),
             },
             body: *car.body(),
             seat_arm_m: car.seat_arm_m(),
@@ -400,6 +423,8 @@ pub struct History {
     pub accelerations: Vec<SVector<f64, 7>>,
     /// Road inputs.
     pub road: Vec<RoadInput>,
+    /// The suspensions' damper and actuator forces.
+    pub suspension: Vec<SuspensionForces>,
 }
 
 /// As [`simulate`], also recording the whole time history.
@@ -420,6 +445,7 @@ pub fn simulate_with_history_until(
             .accelerations
             .push(s.derivative.fixed_rows::<7>(dof::VELOCITY).into_owned());
         history.road.push(s.road());
+        history.suspension.push(*s.suspension);
     })?;
     Ok((outcome, history))
 }

@@ -6,6 +6,7 @@
 use std::f64::consts::PI;
 
 use halfcar_core::comfort::weight_samples;
+use halfcar_core::control::Law;
 use halfcar_core::frequency::{frequency_response, FrfInput, Linearised, Track, FRF_OUTPUTS};
 use halfcar_core::model::dof;
 use halfcar_core::{simulate_with_history, Case, Road, SineRoad};
@@ -35,7 +36,7 @@ fn sine_case(f_hz: f64, nonlinear: bool, duration_s: f64) -> Case {
 
 /// The slowest decay rate `min(−Re λ)` of the linearised model, 1/s.
 fn slowest_decay(case: &Case) -> f64 {
-    let model = Linearised::of(&case.model()).unwrap();
+    let model = Linearised::of(&case.controlled_model().unwrap()).unwrap();
     model
         .a
         .complex_eigenvalues()
@@ -75,9 +76,20 @@ fn worst_difference_under(
     nonlinear: bool,
     footprints_m: (f64, f64),
 ) -> (f64, &'static str) {
-    let on_patches = |mut case: Case| {
+    worst_difference_of(f_hz, nonlinear, &|case| {
         case.vehicle.front.tire.footprint_m = footprints_m.0;
         case.vehicle.rear.tire.footprint_m = footprints_m.1;
+    })
+}
+
+/// [`worst_difference`] of the case that `adjust` makes of the sinusoid's.
+fn worst_difference_of(
+    f_hz: f64,
+    nonlinear: bool,
+    adjust: &dyn Fn(&mut Case),
+) -> (f64, &'static str) {
+    let on_patches = |mut case: Case| {
+        adjust(&mut case);
         case
     };
     let probe = on_patches(sine_case(f_hz, nonlinear, 1.0));
@@ -87,7 +99,7 @@ fn worst_difference_under(
     let window_s = periods / f_hz;
     let case = on_patches(sine_case(f_hz, nonlinear, settle_s + window_s));
     let (outcome, history) = simulate_with_history(&case).unwrap();
-    let car = case.model();
+    let car = case.controlled_model().unwrap();
     let static_state = outcome.equilibrium.state();
     let (static_suspension, static_tires) =
         car.suspension_and_tires(&static_state, &halfcar_core::RoadInput::default());
@@ -161,6 +173,38 @@ fn under_contact_patches_the_frequency_response_is_the_linear_models_steady_stat
             "{f:.3} Hz: {output} differs by {:.4} %",
             100.0 * difference
         );
+    }
+}
+
+#[test]
+fn the_closed_loop_frequency_response_of_a_linear_law_is_its_steady_state() {
+    // The linear model, so that the only thing between the two is the control: its closed loop
+    // in the frequency domain and its feedback in the time domain.
+    let skyhook = |case: &mut Case| {
+        case.control.law = Law::ActiveSkyhook;
+        case.control.c_sky = 3000.0;
+    };
+    let lqr = |case: &mut Case| {
+        case.control.law = Law::Lqr;
+        let w = &mut case.control.lqr.weights;
+        w.seat_acc = 1.0;
+        w.body_pitch_acc = 0.3;
+        w.suspension_travel = 1e4;
+        w.tire_deflection = 1e5;
+    };
+    for (law, adjust) in [
+        ("active_skyhook", &skyhook as &dyn Fn(&mut Case)),
+        ("lqr", &lqr),
+    ] {
+        for f in [1.0, 3.0, 10.0] {
+            let (difference, output) = worst_difference_of(f, false, adjust);
+            eprintln!("{law}, {f} Hz: worst {output}, {:.5} %", 100.0 * difference);
+            assert!(
+                difference < 5e-3,
+                "{law}, {f} Hz: {output} differs by {:.4} %",
+                100.0 * difference
+            );
+        }
     }
 }
 

@@ -3,12 +3,15 @@
 
 use halfcar_core::model::dof;
 use halfcar_study::keys::{POSITION_KEY, SPEED_KEY};
-use halfcar_study::table::columns::{always_present_names, end_stop_names, iso2631_names};
+use halfcar_study::table::columns::{
+    always_present_names, end_stop_names, iso2631_names, names_with, Presence,
+};
 use halfcar_study::table::{HISTORY_BATTERY_COLUMN, HISTORY_ROAD_COLUMNS, MODE_COLUMNS};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-/// `{group: [column, ...]}`: the metric, ISO 2631-1 and suspension-stop columns of `results.csv`, the states,
+/// `{group: [column, ...]}`: the metric, ISO 2631-1, suspension-stop, controlled damper and
+/// actuator columns of `results.csv`, the states,
 /// accelerations and road of `history.csv`, the columns of `modes.csv` after the swept keys; and
 /// under `keys` the swept keys the reductions look for (`position`, `speed`).
 #[pyfunction]
@@ -17,6 +20,8 @@ pub fn column_names(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     out.set_item("metrics", always_present_names())?;
     out.set_item("comfort", iso2631_names())?;
     out.set_item("end_stops", end_stop_names())?;
+    out.set_item("control", names_with(Presence::Control))?;
+    out.set_item("actuators", names_with(Presence::Actuators))?;
     let states: Vec<&str> = dof::NAMES
         .iter()
         .chain(dof::VELOCITY_NAMES.iter())

@@ -9,8 +9,8 @@ use halfcar_study::equilibrium::EquilibriumReport;
 use halfcar_study::summary::Summary;
 use halfcar_study::sweep::{sweep, watched, Finished, Watch};
 use halfcar_study::table::columns::{ColumnValue, RESULT_COLUMNS};
-use halfcar_study::table::sample_row;
 use halfcar_study::table::{self, Table};
+use halfcar_study::table::{history_control_columns, sample_row, HISTORY_WIDTH};
 use halfcar_study::thinning::Thinning;
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
@@ -224,7 +224,9 @@ impl Study {
     /// Simulates the single case with its time history (GIL released), a row at most every
     /// `output.history_every_s` (every output point by default). Returns a dict of
     /// `t` (n), `states` (n × 14), `accelerations` (n × 7), `road` (n × 4: u_F, u_R, u̇_F, u̇_R),
-    /// the history column names, and the case's metrics.
+    /// for a controlled suspension `control` (n × 2: each damper's coefficient or each
+    /// actuator's force, front then rear, named by `control_names`), the history column names,
+    /// and the case's metrics.
     fn simulate<'py>(&self, py: Python<'py>) -> Result<Bound<'py, PyDict>, Error> {
         let case = self.single_case("simulate")?;
         if case.solver.method == halfcar_core::Method::Spectral {
@@ -255,15 +257,18 @@ impl Study {
         let mut accelerations = Vec::with_capacity(reserved * 7);
         let mut road = Vec::with_capacity(reserved * 4);
         let mut battery = Vec::with_capacity(reserved);
+        let control_names = history_control_columns(case.control.law);
+        let mut control = Vec::with_capacity(reserved * control_names.len());
         let outcome = py.detach(|| {
             watched(
                 |stop| {
-                    let mut keep = |row: &[f64; 27]| {
+                    let mut keep = |row: &[f64; HISTORY_WIDTH]| {
                         t.push(row[0]);
                         states.extend_from_slice(&row[1..15]);
                         accelerations.extend_from_slice(&row[15..22]);
                         road.extend_from_slice(&row[22..26]);
                         battery.push(row[26]);
+                        control.extend_from_slice(&row[27..27 + control_names.len()]);
                     };
                     // `output.history_every_s` thins the rows as in the command line's files,
                     // the ride's last point kept.
@@ -292,6 +297,10 @@ impl Study {
         out.set_item("accelerations", matrix(py, accelerations, 7)?)?;
         out.set_item("road", matrix(py, road, 4)?)?;
         out.set_item("battery_acceleration", PyArray1::from_vec(py, battery))?;
+        if !control_names.is_empty() {
+            out.set_item("control", matrix(py, control, control_names.len())?)?;
+            out.set_item("control_names", PyList::new(py, control_names)?)?;
+        }
         let names: Vec<&str> = dof::NAMES
             .iter()
             .chain(dof::VELOCITY_NAMES.iter())
@@ -367,6 +376,19 @@ impl Study {
     /// swept (each road described once, with the GIL released).
     fn road_json(&self, py: Python<'_>) -> String {
         py.detach(|| halfcar_study::roads::roads_json(&self.inner).to_string())
+    }
+
+    /// `halfcar control --json`'s designs as JSON text: the LQR design of every distinct vehicle
+    /// whose `control.law` is `lqr` (designed with the GIL released).
+    fn control_json(&self, py: Python<'_>) -> Result<String, Error> {
+        let reports = py
+            .detach(|| halfcar_study::lqr_report::lqr_reports(&self.inner))
+            .map_err(|e| e.in_source(&self.inner.source_name))?;
+        let mut designs = Vec::with_capacity(reports.len());
+        for report in reports {
+            designs.push(report?);
+        }
+        Ok(serde_json::to_string(&designs).unwrap_or_default())
     }
 
     /// `equilibrium.csv` of the study as `{column: values}`: one row per distinct vehicle.

@@ -3,6 +3,7 @@
 //! fills (each serialised at its default), so the list cannot drift from what is read; the
 //! units and words come from the table below, and a test holds the two together.
 
+use halfcar_core::control::Control;
 use halfcar_core::fatigue::FatigueOptions;
 use halfcar_core::frequency::FrfSettings;
 use halfcar_core::{Case, CrgRoad, Iso8608Road, ProfileRoad, Road, SineRoad, SineSquaredRoad};
@@ -104,6 +105,21 @@ const TABLE: &[(&str, Words)] = &[
     ("solver.rtol", words("", "> 0", "relative tolerance of the adaptive methods")),
     ("solver.atol", words("", "> 0", "absolute tolerance of the adaptive methods (in each state's unit)")),
     ("solver.max_steps", words("", "whole number ≥ 1", "step budget of the adaptive methods, accepted and rejected steps (RK4's steps are known before it runs: at most ten billion)")),
+    ("control.law", words("", "`passive`, `skyhook`, `groundhook`, `hybrid`, `add`, `sh_add`, `active_skyhook`, `lqr`", "the suspensions' control: `passive` the vehicle's own dampers; semi-active (each suspension damper replaced by one whose coefficient the law sets within c_min … c_max) `skyhook`, `groundhook`, `hybrid`, `add` (acceleration-driven), `sh_add` (skyhook below the crossover, ADD above); active (an actuator per axle in parallel with the passive suspension) `active_skyhook` F = −c_sky v_corner, `lqr` full-state feedback")),
+    ("control.c_min", words("N·s/m", "0 … 1000000, ≤ c_max", "a semi-active damper's least coefficient")),
+    ("control.c_max", words("N·s/m", "0 … 1000000, ≥ c_min", "a semi-active damper's greatest coefficient")),
+    ("control.c_sky", words("N·s/m", "0 … 1000000", "the skyhook gain: the damper hooked from the body corner to the sky (semi-active `skyhook`, `hybrid`, and `active_skyhook`)")),
+    ("control.c_ground", words("N·s/m", "0 … 1000000", "the groundhook gain: the damper hooked from the wheel to the ground (`groundhook`, `hybrid`)")),
+    ("control.alpha", words("", "0 … 1", "the hybrid law's share of skyhook (1 − alpha of groundhook)")),
+    ("control.crossover_hz", words("Hz", "> 0", "SH-ADD's crossover α/2π: skyhook where the corner moves slower, ADD where faster")),
+    ("control.switching", words("", "`continuous`, `on_off`", "how a skyhook, groundhook or hybrid damper follows its law: the coefficient giving the asked-for force, clipped, or two states c_max/c_min (ADD and SH-ADD are two-state)")),
+    ("control.force_max_n", words("N", "> 0; absent: unlimited", "the active actuators' force limit (a saturating law is not linear: no frf, no spectral method)")),
+    ("control.lqr.weights.seat_acc", words("1/(m/s²)²", "0 … 1e12", "the LQR's weight on the seat's acceleration squared")),
+    ("control.lqr.weights.body_acc", words("1/(m/s²)²", "0 … 1e12", "the LQR's weight on the body's heave acceleration squared")),
+    ("control.lqr.weights.body_pitch_acc", words("1/(rad/s²)²", "0 … 1e12", "the LQR's weight on the body's pitch acceleration squared")),
+    ("control.lqr.weights.suspension_travel", words("1/m²", "0 … 1e12", "the LQR's weight on each suspension's travel from static, squared")),
+    ("control.lqr.weights.tire_deflection", words("1/m²", "0 … 1e12", "the LQR's weight on each tyre's deflection from static, squared")),
+    ("control.lqr.force_weight", words("1/N²", "1e-15 … 1e6", "ρ: the LQR's weight on each actuator force squared")),
     ("metrics.iso2631", words("", "`true`, `false`", "add the ISO 2631-1 columns: Wk-weighted RMS, VDV, MTVV, crest factor, comfort label")),
     ("metrics.battery_fds.f_min_hz", words("Hz", "> 0", "lowest natural frequency of the battery's fatigue damage spectrum (`battery_fds.csv`; `metrics.battery_fds: {}` asks for it with every default)")),
     ("metrics.battery_fds.f_max_hz", words("Hz", "≥ f_min_hz, ≤ 100000", "highest natural frequency of the spectrum")),
@@ -285,6 +301,15 @@ pub fn key_reference() -> Vec<KeyReference> {
             }
         }
     }
+    // The passive car leaves `control` out of its serialised form: its keys at their defaults.
+    let mut control = Vec::new();
+    flatten(
+        "control",
+        &serde_json::to_value(Control::default()).unwrap_or_default(),
+        &mut control,
+    );
+    leaves.extend(control.into_iter().map(|(k, v)| (k, None, v)));
+    leaves.push(("control.force_max_n".to_owned(), None, Value::Null));
     for (name, value) in &settings {
         let mut flat = Vec::new();
         flatten(name, value, &mut flat);

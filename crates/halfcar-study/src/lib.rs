@@ -14,6 +14,7 @@ pub mod failure;
 pub mod fingerprint;
 pub mod key_reference;
 pub mod keys;
+pub mod lqr_report;
 pub mod objective;
 pub mod refine;
 pub mod regular_file;

@@ -1,6 +1,7 @@
 //! One file per subcommand; each returns the exit status or a [`CommandError`].
 
 pub mod check;
+pub mod control;
 pub mod equilibrium;
 pub mod fmu;
 pub mod frf;

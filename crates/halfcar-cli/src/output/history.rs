@@ -14,8 +14,8 @@ use halfcar_core::sweep::Control;
 use halfcar_core::History;
 use halfcar_study::sweep::{self, observed, Finished};
 use halfcar_study::table::{
-    case_history_name, history_columns, history_index_columns, history_index_row, sample_row,
-    write_compact, HISTORY_DIGITS, HISTORY_TIME_DIGITS,
+    case_history_name, history_columns_for, history_index_columns, history_index_row, sample_row,
+    write_compact, HISTORY_DIGITS, HISTORY_TIME_DIGITS, HISTORY_WIDTH,
 };
 use halfcar_study::thinning::Thinning;
 use halfcar_study::Study;
@@ -164,10 +164,12 @@ fn ride_to_file(
 ) -> io::Result<Option<Finished>> {
     let mut staged = Staged::new(path)?;
     let mut writer = csv::Writer::from_writer(staged.writer());
-    writer.write_record(history_columns())?;
+    let columns = history_columns_for(study.case(flat).control.law);
+    let width = columns.len();
+    writer.write_record(columns)?;
     let mut thinning = Thinning::every(study.output.history_every_s);
     // The ride's last point is written even when thinning would skip it.
-    let mut last_unwritten: Option<[f64; 27]> = None;
+    let mut last_unwritten: Option<[f64; HISTORY_WIDTH]> = None;
     let mut written = Ok(());
     let mut text = String::new();
     let finished = observed(study, flat, stop, |sample: &Sample| {
@@ -179,11 +181,11 @@ fn ride_to_file(
         }
         last_unwritten = None;
         if written.is_ok() {
-            written = write_row(&mut writer, &row, &mut text);
+            written = write_row(&mut writer, &row[..width], &mut text);
         }
     });
     if let (Ok(()), Some(row)) = (&written, &last_unwritten) {
-        written = write_row(&mut writer, row, &mut text);
+        written = write_row(&mut writer, &row[..width], &mut text);
     }
     written?;
     writer.flush()?;
@@ -201,7 +203,7 @@ fn ride_to_file(
 /// One row: time to [`HISTORY_TIME_DIGITS`] significant digits, the rest to [`HISTORY_DIGITS`].
 fn write_row<W: io::Write>(
     writer: &mut csv::Writer<W>,
-    row: &[f64; 27],
+    row: &[f64],
     text: &mut String,
 ) -> io::Result<()> {
     for (i, &x) in row.iter().enumerate() {

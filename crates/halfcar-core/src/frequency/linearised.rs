@@ -4,6 +4,7 @@
 
 use nalgebra::{Complex, SMatrix, SVector};
 
+use crate::control::actuator::actuator_input;
 use crate::equilibrium::{self, deflection_gradient, Equilibrium};
 use crate::frequency::hessenberg::Reduced;
 use crate::model::{dof, HalfCar};
@@ -67,9 +68,13 @@ impl Linearised {
     /// `car` linearised at its static equilibrium.
     pub fn of(car: &HalfCar) -> Result<Self, Error> {
         let equilibrium = equilibrium::solve(car)?;
-        let a = state_matrix(car, &equilibrium);
         let q = equilibrium.coordinates;
         let (sin_theta, cos_theta) = car.pitch_sin_cos(q[dof::PITCH]);
+        // An active law closes the loop `u = −K x` through its actuators: `A − B_u K`.
+        let a = match car.controller().linear_gain(car, cos_theta)? {
+            Some(gain) => state_matrix(car, &equilibrium) - actuator_input(car, cos_theta) * gain,
+            None => state_matrix(car, &equilibrium),
+        };
         let d = car.deflections(q.as_slice(), sin_theta, &crate::road::RoadInput::default());
         let tire_stiffness = [
             car.rear_tire.spring.stiffness(d.rear_tire),

@@ -92,7 +92,7 @@ pub fn frequency_response(
     input: FrfInput,
     frequencies: &[f64],
 ) -> Result<Vec<Gains>, Error> {
-    let car = case.model();
+    let car = case.controlled_model()?;
     let model = Linearised::of(&car)?;
     let wk = WkFilter::new();
     let track = case.track();

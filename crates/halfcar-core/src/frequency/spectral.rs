@@ -13,6 +13,7 @@
 use nalgebra::Complex;
 
 use crate::comfort::{ComfortMetrics, WkFilter};
+use crate::control::ControlMetrics;
 use crate::fatigue::{psd_spectrum, FatigueOptions, FatigueSpectrum};
 use crate::frequency::quadrature::integrate;
 use crate::frequency::response::{gains, outputs, FrfInput, Track, OUTPUT_COUNT};
@@ -253,5 +254,6 @@ pub fn spectral_metrics(case: &Case, model: &Linearised, spectral: &SpectralRms)
             front_rebound_stop: None,
             rear_rebound_stop: None,
         },
+        control: ControlMetrics::not_computed(),
     }
 }

@@ -13,6 +13,7 @@
 
 use nalgebra::SVector;
 
+use crate::control::Law;
 use crate::equilibrium::{self, Equilibrium};
 use crate::lanes::{Lanes, Real};
 use crate::metrics::rms_from_integral;
@@ -34,7 +35,12 @@ pub const WIDE_LANES: usize = 8;
 /// Whether `b` can be integrated together with `a`: both stepped in time without the ISO 2631
 /// states or the battery's fatigue spectrum, and equal in everything but the battery's position (the solver included).
 pub fn can_run_together(a: &Case, b: &Case) -> bool {
-    if a.metrics.iso2631 || a.metrics.battery_fds.is_some() || a.solver.method == Method::Spectral {
+    // The LQR's gain follows the battery (each position has its own design): it rides alone.
+    if a.metrics.iso2631
+        || a.metrics.battery_fds.is_some()
+        || a.solver.method == Method::Spectral
+        || a.control.law == Law::Lqr
+    {
         return false;
     }
     let mut b = b.clone();
@@ -194,7 +200,11 @@ impl<const L: usize> Group<L> {
     /// The lanes' models and equilibria; `None` when an equilibrium fails (the group then runs
     /// case by case, so that the case reports its own error).
     fn new(cases: &[Case]) -> Option<Self> {
-        let cars: [HalfCar; L] = std::array::from_fn(|l| cases[l].model());
+        let mut controlled = Vec::with_capacity(L);
+        for case in cases {
+            controlled.push(case.controlled_model().ok()?);
+        }
+        let cars: [HalfCar; L] = controlled.try_into().ok()?;
         let mut equilibria = Vec::with_capacity(L);
         for car in &cars {
             equilibria.push(equilibrium::solve(car).ok()?);
@@ -259,8 +269,9 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
             stop,
             |t, y, dy| {
                 let x = unpack::<L, N>(y);
-                let (travel, tires) =
-                    cars[0].suspension_and_tires_of(&arms, &x, &road.at(t).splat());
+                let input = road.at(t).splat();
+                let (travel, tires) = cars[0].suspension_and_tires_of(&arms, &x, &input);
+                let forces = cars[0].suspension_forces_of(&arms, &x, &input);
                 // Every lane's battery acceleration at once, as each case alone computes it.
                 let lanes_of = |s: usize| Lanes(std::array::from_fn(|l| dy[s * L + l]));
                 let battery = cars[0].point_acceleration_at(
@@ -278,6 +289,7 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
                         battery.0[l],
                         [travel[0].0[l], travel[1].0[l]],
                         [tires[0].0[l], tires[1].0[l]],
+                        &forces.lane(l),
                     );
                 }
             },
@@ -336,8 +348,9 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
                 // The observers' deflections and tyre forces for every lane at once, each over the
                 // road at its own instant: for a seen lane, exactly what its case alone records.
                 let x: &[Lanes<L>; 14] = y[..14].try_into().expect("fourteen states");
-                let (travel, tires) =
-                    cars[0].suspension_and_tires_of(&system.arms, x, &signal.at_lanes(t));
+                let input = signal.at_lanes(t);
+                let (travel, tires) = cars[0].suspension_and_tires_of(&system.arms, x, &input);
+                let forces = cars[0].suspension_forces_of(&system.arms, x, &input);
                 let battery = cars[0].point_acceleration_at(
                     system.arms.battery,
                     cars[0].pitch_sin_cos_of(x[dof::PITCH]),
@@ -353,6 +366,7 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
                         battery.0[l],
                         [travel[0].0[l], travel[1].0[l]],
                         [tires[0].0[l], tires[1].0[l]],
+                        &forces.lane(l),
                     );
                 }
             },

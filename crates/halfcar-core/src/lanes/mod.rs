@@ -9,7 +9,7 @@ pub mod lockstep;
 pub(crate) mod powers;
 pub mod trig;
 
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// `1.5 · 2⁵²`: adding and subtracting it rounds a double below 2⁵¹ to the nearest integer (the
 /// argument reductions of [`trig`] and of the powers).
@@ -17,7 +17,12 @@ pub(crate) const ROUNDER: f64 = 6_755_399_441_055_744.0;
 
 /// A number the model's equations can be evaluated on.
 pub trait Real:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
 {
     /// The same value in every lane.
     fn splat(value: f64) -> Self;
@@ -27,6 +32,10 @@ pub trait Real:
     fn all_within(self, bound: f64) -> bool;
     /// `f` applied lane by lane.
     fn map2(self, f: impl Fn(f64) -> (f64, f64)) -> (Self, Self);
+    /// In every lane, `if_positive` where `self > 0` and `otherwise` elsewhere (NaN included).
+    fn select_positive(self, if_positive: Self, otherwise: Self) -> Self;
+    /// `self` clipped to `[low, high]` in every lane (`low ≤ high`; NaN becomes `low`).
+    fn clip(self, low: f64, high: f64) -> Self;
 }
 
 impl Real for f64 {
@@ -48,6 +57,20 @@ impl Real for f64 {
     #[inline(always)]
     fn map2(self, f: impl Fn(f64) -> (f64, f64)) -> (Self, Self) {
         f(self)
+    }
+
+    #[inline(always)]
+    fn select_positive(self, if_positive: Self, otherwise: Self) -> Self {
+        if self > 0.0 {
+            if_positive
+        } else {
+            otherwise
+        }
+    }
+
+    #[inline(always)]
+    fn clip(self, low: f64, high: f64) -> Self {
+        self.max(low).min(high)
     }
 }
 
@@ -75,6 +98,7 @@ macro_rules! lane_op {
 lane_op!(Add, add, +);
 lane_op!(Sub, sub, -);
 lane_op!(Mul, mul, *);
+lane_op!(Div, div, /);
 
 impl<const L: usize> Neg for Lanes<L> {
     type Output = Self;
@@ -109,6 +133,18 @@ impl<const L: usize> Real for Lanes<L> {
         }
         (Lanes(a), Lanes(b))
     }
+
+    #[inline(always)]
+    fn select_positive(self, if_positive: Self, otherwise: Self) -> Self {
+        Lanes(std::array::from_fn(|l| {
+            self.0[l].select_positive(if_positive.0[l], otherwise.0[l])
+        }))
+    }
+
+    #[inline(always)]
+    fn clip(self, low: f64, high: f64) -> Self {
+        Lanes(self.0.map(|v| v.clip(low, high)))
+    }
 }
 
 #[cfg(test)]
@@ -126,5 +162,12 @@ mod tests {
         }
         assert!(a.all_within(7.0) && !a.all_within(6.9));
         assert_eq!(Lanes::<3>::splat(2.0), Lanes([2.0; 3]));
+        let picked = (a - Lanes::splat(1.0)).select_positive(b, a / b);
+        let clipped = (a / b).clip(-1.0, 2.0);
+        for l in 0..4 {
+            let (x, y) = (a.0[l], b.0[l]);
+            assert_eq!(picked.0[l], if x - 1.0 > 0.0 { y } else { x / y });
+            assert_eq!(clipped.0[l], (x / y).clamp(-1.0, 2.0));
+        }
     }
 }

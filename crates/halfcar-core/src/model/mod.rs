@@ -13,6 +13,7 @@ use small_angle::small_angle_sin_cos_of;
 pub use unbalance::Unbalance;
 
 use crate::body::BodyProperties;
+use crate::control::{Controller, SuspensionForces};
 use crate::element::{Spring, SpringDamper};
 use crate::end_stop::AxleStops;
 use crate::lanes::trig;
@@ -82,7 +83,7 @@ pub struct HalfCar {
     inv_m_rear_unsprung: f64,
     inv_m_front_unsprung: f64,
     inv_m_seat: f64,
-    inv_m_body: f64,
+    pub(crate) inv_m_body: f64,
     inv_i_body: f64,
     /// `l_CG`: rear-suspension lever arm, m.
     pub(crate) arm_rear: f64,
@@ -113,6 +114,8 @@ pub struct HalfCar {
     suspension_rest: (f64, f64),
     /// Whether either suspension has a stop (the derivative skips them otherwise).
     has_end_stops: bool,
+    /// The suspensions' control law (passive: the dampers above).
+    pub(crate) controller: Controller,
 }
 
 impl HalfCar {
@@ -193,6 +196,7 @@ impl HalfCar {
             has_end_stops: [&vehicle.rear, &vehicle.front].iter().any(|axle| {
                 axle.suspension.bump_stop.is_some() || axle.suspension.rebound_stop.is_some()
             }),
+            controller: Controller::Passive,
         }
     }
 
@@ -472,19 +476,16 @@ impl HalfCar {
         let r_tf = v[dof::FRONT_UNSPRUNG] - road.front_rate;
         let r_st = v[dof::SEAT] - (v_b - arms.seat * pitch_rate);
 
-        let mut f_sr = self.rear_suspension.force(d.rear_suspension, r_sr);
-        let mut f_sf = self.front_suspension.force(d.front_suspension, r_sf);
-        if self.has_end_stops {
-            f_sr = f_sr + self.end_stops[0].force_of(d.rear_suspension - arms.rear_rest);
-            f_sf = f_sf + self.end_stops[1].force_of(d.front_suspension - arms.front_rest);
-        }
+        let f_st = self.seat.force(d.seat, r_st);
+        let [f_sr, f_sf] = self
+            .suspension_forces_at(arms, x, &d, [r_sr, r_sf], (sin_theta, cos_theta), f_st)
+            .total;
         let f_mr = self.rear_isolator.force(d.rear_isolator, r_mr);
         let f_mf = self.front_isolator.force(d.front_isolator, r_mf);
         let (f_tr, f_tf) = self.contact(
             self.rear_tire.force(d.rear_tire, r_tr),
             self.front_tire.force(d.front_tire, r_tf),
         );
-        let f_st = self.seat.force(d.seat, r_st);
 
         let g = c(self.g);
         let (unbalance_rear, unbalance_front) = unbalance;
@@ -502,6 +503,35 @@ impl HalfCar {
         [
             v[0], v[1], v[2], v[3], v[4], v[5], v[6], a_mr, a_mf, a_ur, a_uf, a_s, a_b, a_theta,
         ]
+    }
+
+    /// Both suspensions' forces at state `x` over `road` under this case's control law: the
+    /// damper's force and coefficient and the actuator's force that [`HalfCar::derivative`] uses.
+    pub fn suspension_forces(&self, x: &State, road: &RoadInput) -> SuspensionForces {
+        let x: &[f64; 14] = x.as_slice().try_into().expect("fourteen states");
+        self.suspension_forces_of(&self.arms(), x, road)
+    }
+
+    /// [`HalfCar::suspension_forces`] of several cases at once, laid out as in
+    /// [`HalfCar::derivative_of`].
+    #[inline(always)]
+    pub fn suspension_forces_of<T: Real>(
+        &self,
+        arms: &Arms<T>,
+        x: &[T; 14],
+        road: &RoadInput<T>,
+    ) -> SuspensionForces<T> {
+        let (q, v) = x.split_at(7);
+        let q: &[T; 7] = q.try_into().expect("seven coordinates");
+        let (sin_theta, cos_theta) = self.pitch_sin_cos_of(x[dof::PITCH]);
+        let d = deflections_of(arms, q, sin_theta, road);
+        let v_b = v[dof::BODY];
+        let pitch_rate = v[dof::PITCH] * cos_theta;
+        let r_sr = v_b + arms.rear * pitch_rate - v[dof::REAR_UNSPRUNG];
+        let r_sf = v_b - arms.front * pitch_rate - v[dof::FRONT_UNSPRUNG];
+        let r_st = v[dof::SEAT] - (v_b - arms.seat * pitch_rate);
+        let f_st = self.seat.force(d.seat, r_st);
+        self.suspension_forces_at(arms, x, &d, [r_sr, r_sf], (sin_theta, cos_theta), f_st)
     }
 
     /// Total mechanical energy `H` of spec §4 with the road flat (`u = 0`), J. Conserved when every

@@ -80,7 +80,9 @@ struct Built {
 
 impl Built {
     fn of(case: Case) -> Result<Self, FmiError> {
-        let car = case.model();
+        let car = case
+            .controlled_model()
+            .map_err(|e| FmiError(format!("no controlled model: {e}")))?;
         let equilibrium = equilibrium::solve(&car)
             .map_err(|e| FmiError(format!("no static equilibrium: {e}")))?;
         let rest = equilibrium.state();

@@ -1,6 +1,7 @@
 //! From a document to a typed value by serde, with serde's complaint turned into one that names the
 //! key, its position, and what would be valid.
 
+use halfcar_core::control::{Law, Switching};
 use halfcar_core::frequency::FrfInput;
 use halfcar_core::{Error as CoreError, Method, SeatOffset, TireContact};
 
@@ -288,6 +289,8 @@ fn choices(field: &str) -> String {
         "seat_offset" => names(&SeatOffset::ALL),
         "tire_contact" => names(&TireContact::ALL),
         "input" => names(&FrfInput::ALL),
+        "law" => names(&Law::ALL),
+        "switching" => names(&[Switching::Continuous, Switching::OnOff]),
         _ => "its names".to_owned(),
     }
 }

@@ -27,6 +27,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, OnceLock};
 
+use halfcar_core::control::Law;
 use halfcar_core::frequency::FrfSettings;
 use halfcar_core::grid::Grid;
 use halfcar_core::sweep::CaseSource;
@@ -43,6 +44,7 @@ use crate::config::node::{Node, Value};
 use crate::config::profile::Profiles;
 use crate::config::weights::Weights;
 use crate::fingerprint::Fnv1a;
+use crate::table::columns::ColumnGroups;
 use halfcar_core::road::describe::RoadDescription;
 
 /// The largest configuration file read, bytes.
@@ -149,6 +151,10 @@ pub struct Study {
     spectral: bool,
     /// Whether any case's suspension has a bump or rebound stop.
     end_stops: bool,
+    /// Whether any case's suspension is controlled (`control.law` other than `passive`).
+    controlled: bool,
+    /// Whether any case's law drives actuators (`active_skyhook`, `lqr`).
+    actuated: bool,
     /// How much each value of a swept key counts in the position means (`weights:`).
     weights: Weights,
     /// The design study's settings (`design:`), read by `halfcar optimize`; `run` ignores them.
@@ -285,6 +291,16 @@ impl Study {
     /// how each was met).
     pub fn has_end_stops(&self) -> bool {
         self.end_stops
+    }
+
+    /// The optional groups of result columns this study's cases fill.
+    pub fn column_groups(&self) -> ColumnGroups {
+        ColumnGroups {
+            iso2631: self.comfort,
+            end_stops: self.end_stops,
+            control: self.controlled,
+            actuators: self.actuated,
+        }
     }
 
     /// Whether any case is ridden by its spectrum (`solver.method: spectral`), which gives no
@@ -488,6 +504,8 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
         comfort: false,
         spectral: false,
         end_stops: false,
+        controlled: false,
+        actuated: false,
         weights,
         design,
         sensitivity,
@@ -501,6 +519,8 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     let comfort = AtomicBool::new(study.first.metrics.iso2631);
     let spectral = AtomicBool::new(study.first.solver.method == Method::Spectral);
     let end_stops = AtomicBool::new(has_end_stops(&study.first));
+    let controlled = AtomicBool::new(study.first.control.law != Law::Passive);
+    let actuated = AtomicBool::new(study.first.control.law.is_active());
     let first_error = (1..study.grid.len())
         .into_par_iter()
         .find_map_first(|flat| match study.build(flat) {
@@ -514,6 +534,12 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
                 if has_end_stops(&case) {
                     end_stops.store(true, Ordering::Relaxed);
                 }
+                if case.control.law != Law::Passive {
+                    controlled.store(true, Ordering::Relaxed);
+                }
+                if case.control.law.is_active() {
+                    actuated.store(true, Ordering::Relaxed);
+                }
                 None
             }
             Err(e) => Some(e),
@@ -524,6 +550,8 @@ fn resolve(root: Node, base: &Path) -> Result<Study, ConfigError> {
     study.comfort = comfort.into_inner();
     study.spectral = spectral.into_inner();
     study.end_stops = end_stops.into_inner();
+    study.controlled = controlled.into_inner();
+    study.actuated = actuated.into_inner();
     history::check(&study, history_locations)?;
     objective::check(&study, objective_location)?;
     Ok(study)

@@ -13,7 +13,7 @@ pub const DEFAULT_OBJECTIVE: &str = "seat_acc_rms_m_s2";
 /// ISO 2631-1 ones when any case computes them (`metrics.iso2631`), and of those only what a
 /// spectral ride computes when any case is spectral.
 pub fn objective_columns(study: &Study) -> Vec<&'static str> {
-    present_columns(study.has_comfort(), study.has_end_stops())
+    present_columns(study.column_groups())
         .filter(|c| c.is_rankable() && (c.spectral || !study.has_spectral()))
         .map(|c| c.name)
         .collect()
@@ -33,6 +33,12 @@ pub fn refusal(study: &Study, column: &str, what: &str) -> Option<String> {
         }
         Some(c) if c.presence == Presence::EndStops && !study.has_end_stops() => {
             format!("`{column}` is computed only for a suspension with a stop (`vehicle.front.suspension.bump_stop`, say); add one, or {what} one of {choices}")
+        }
+        Some(c) if c.presence == Presence::Control && !study.column_groups().control => {
+            format!("`{column}` is computed only for a controlled suspension (`control.law: skyhook`, say); control one, or {what} one of {choices}")
+        }
+        Some(c) if c.presence == Presence::Actuators && !study.column_groups().actuators => {
+            format!("`{column}` is computed only for an active suspension (`control.law: active_skyhook` or `lqr`); make one active, or {what} one of {choices}")
         }
         Some(c) if c.is_rankable() && !c.spectral => format!(
             "`{column}` needs a time history, which `solver.method: spectral` does not give; {what} one of {choices}, or ride the road with rk4, dopri5, tsit5 or vern6"

@@ -6,6 +6,7 @@
 //! This file names nothing else of the crate, so that every module may read it.
 
 use halfcar_core::comfort::ComfortMetrics;
+use halfcar_core::control::{ActuatorMetrics, DamperMetrics};
 use halfcar_core::metrics::StopContact;
 use halfcar_core::Outcome;
 
@@ -32,6 +33,23 @@ pub enum Presence {
     Iso2631,
     /// When any case's suspension has a bump or rebound stop.
     EndStops,
+    /// When any case's suspension is controlled (`control.law` other than `passive`).
+    Control,
+    /// When any case's law drives actuators (`active_skyhook`, `lqr`).
+    Actuators,
+}
+
+/// Which optional groups of columns a study has.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ColumnGroups {
+    /// The ISO 2631-1 metrics ([`Presence::Iso2631`]).
+    pub iso2631: bool,
+    /// The suspensions' stops ([`Presence::EndStops`]).
+    pub end_stops: bool,
+    /// The dampers of a controlled suspension ([`Presence::Control`]).
+    pub control: bool,
+    /// The actuators of an active one ([`Presence::Actuators`]).
+    pub actuators: bool,
 }
 
 /// A value of one result column, as a ride gives it.
@@ -142,6 +160,55 @@ const fn iso2631(
     column(name, unit, words, kind, Presence::Iso2631, spectral, value)
 }
 
+/// A column of a controlled suspension's dampers: a time-domain figure of the ride.
+const fn damper(
+    name: &'static str,
+    unit: &'static str,
+    words: &'static str,
+    value: fn(&Outcome) -> ColumnValue,
+) -> ResultColumn {
+    column(
+        name,
+        unit,
+        words,
+        ColumnKind::Ride,
+        Presence::Control,
+        false,
+        value,
+    )
+}
+
+/// A column of an active suspension's actuators: a time-domain figure of the ride.
+const fn actuator(
+    name: &'static str,
+    unit: &'static str,
+    words: &'static str,
+    value: fn(&Outcome) -> ColumnValue,
+) -> ResultColumn {
+    column(
+        name,
+        unit,
+        words,
+        ColumnKind::Ride,
+        Presence::Actuators,
+        false,
+        value,
+    )
+}
+
+/// A figure of one axle's damper.
+fn damper_figure(metrics: &DamperMetrics, f: fn(&DamperMetrics) -> f64) -> ColumnValue {
+    number(f(metrics))
+}
+
+/// A figure of one axle's actuator; empty for a law without one.
+fn actuator_figure(
+    metrics: Option<ActuatorMetrics>,
+    f: fn(&ActuatorMetrics) -> f64,
+) -> ColumnValue {
+    metrics.map_or(ColumnValue::Number(f64::NAN), |m| number(f(&m)))
+}
+
 fn number(x: f64) -> ColumnValue {
     ColumnValue::Number(x)
 }
@@ -160,7 +227,7 @@ fn comfort(outcome: &Outcome, pick: fn(&ComfortMetrics) -> f64) -> ColumnValue {
 }
 
 /// Every result column of `results.csv`, in the order it writes them after `status`.
-pub const RESULT_COLUMNS: [ResultColumn; 31] = [
+pub const RESULT_COLUMNS: [ResultColumn; 41] = [
     ride(
         "seat_acc_rms_m_s2",
         "m/s²",
@@ -300,6 +367,66 @@ pub const RESULT_COLUMNS: [ResultColumn; 31] = [
         "rear rebound stop force peak",
         |o| stop(o.metrics.chassis.rear_rebound_stop, |s| s.force_max_n),
     ),
+    damper(
+        "front_damper_force_rms_n",
+        "N",
+        "front damper force RMS",
+        |o| damper_figure(&o.metrics.control.front_damper, |d| d.force_rms_n),
+    ),
+    damper(
+        "front_damper_power_mean_w",
+        "W",
+        "front damper mean dissipated power",
+        |o| damper_figure(&o.metrics.control.front_damper, |d| d.power_mean_w),
+    ),
+    damper(
+        "rear_damper_force_rms_n",
+        "N",
+        "rear damper force RMS",
+        |o| damper_figure(&o.metrics.control.rear_damper, |d| d.force_rms_n),
+    ),
+    damper(
+        "rear_damper_power_mean_w",
+        "W",
+        "rear damper mean dissipated power",
+        |o| damper_figure(&o.metrics.control.rear_damper, |d| d.power_mean_w),
+    ),
+    actuator(
+        "front_actuator_force_max_n",
+        "N",
+        "front actuator force, largest",
+        |o| actuator_figure(o.metrics.control.front_actuator, |a| a.force_max_n),
+    ),
+    actuator(
+        "front_actuator_power_mean_w",
+        "W",
+        "front actuator mean power |F·v|",
+        |o| actuator_figure(o.metrics.control.front_actuator, |a| a.power_mean_w),
+    ),
+    actuator(
+        "front_actuator_power_peak_w",
+        "W",
+        "front actuator power peak",
+        |o| actuator_figure(o.metrics.control.front_actuator, |a| a.power_peak_w),
+    ),
+    actuator(
+        "rear_actuator_force_max_n",
+        "N",
+        "rear actuator force, largest",
+        |o| actuator_figure(o.metrics.control.rear_actuator, |a| a.force_max_n),
+    ),
+    actuator(
+        "rear_actuator_power_mean_w",
+        "W",
+        "rear actuator mean power |F·v|",
+        |o| actuator_figure(o.metrics.control.rear_actuator, |a| a.power_mean_w),
+    ),
+    actuator(
+        "rear_actuator_power_peak_w",
+        "W",
+        "rear actuator power peak",
+        |o| actuator_figure(o.metrics.control.rear_actuator, |a| a.power_peak_w),
+    ),
     column(
         "l_cg_m",
         "m",
@@ -396,40 +523,39 @@ pub fn result_column(name: &str) -> Option<&'static ResultColumn> {
     RESULT_COLUMNS.iter().find(|c| c.name == name)
 }
 
-/// The result columns present in a study, by whether it computes the ISO 2631-1 metrics and
-/// whether any of its suspensions has a stop.
-pub fn present_columns(
-    with_iso2631: bool,
-    with_end_stops: bool,
-) -> impl Iterator<Item = &'static ResultColumn> {
+/// The result columns present in a study with the optional `groups`.
+pub fn present_columns(groups: ColumnGroups) -> impl Iterator<Item = &'static ResultColumn> {
     RESULT_COLUMNS.iter().filter(move |c| match c.presence {
         Presence::Always => true,
-        Presence::Iso2631 => with_iso2631,
-        Presence::EndStops => with_end_stops,
+        Presence::Iso2631 => groups.iso2631,
+        Presence::EndStops => groups.end_stops,
+        Presence::Control => groups.control,
+        Presence::Actuators => groups.actuators,
     })
 }
 
 /// The names of the result columns that are always present (`results.csv` without ISO 2631-1).
 pub fn always_present_names() -> Vec<&'static str> {
-    present_columns(false, false).map(|c| c.name).collect()
+    names_with(Presence::Always)
+}
+
+/// The names of the columns present as `presence` says.
+pub fn names_with(presence: Presence) -> Vec<&'static str> {
+    RESULT_COLUMNS
+        .iter()
+        .filter(|c| c.presence == presence)
+        .map(|c| c.name)
+        .collect()
 }
 
 /// The names of the columns of the suspensions' stops.
 pub fn end_stop_names() -> Vec<&'static str> {
-    RESULT_COLUMNS
-        .iter()
-        .filter(|c| c.presence == Presence::EndStops)
-        .map(|c| c.name)
-        .collect()
+    names_with(Presence::EndStops)
 }
 
 /// The names of the ISO 2631-1 columns.
 pub fn iso2631_names() -> Vec<&'static str> {
-    RESULT_COLUMNS
-        .iter()
-        .filter(|c| c.presence == Presence::Iso2631)
-        .map(|c| c.name)
-        .collect()
+    names_with(Presence::Iso2631)
 }
 
 #[cfg(test)]

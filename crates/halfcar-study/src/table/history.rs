@@ -1,5 +1,6 @@
 //! `history.csv` and a sweep's `history/case-0001.csv`, …: one case's time history.
 
+use halfcar_core::control::Law;
 use halfcar_core::model::dof;
 use halfcar_core::simulate::Sample;
 
@@ -29,15 +30,51 @@ pub fn history_columns() -> Vec<String> {
     columns
 }
 
-/// The row of `history.csv` at one output point, in the order of [`history_columns`].
-pub fn sample_row(sample: &Sample) -> [f64; 27] {
-    let mut row = [0.0; 27];
+/// The columns a controlled suspension adds to `history.csv` under `law`, front then rear: each
+/// damper's coefficient (semi-active) or each actuator's force (active); none for the passive car.
+pub fn history_control_columns(law: Law) -> &'static [&'static str] {
+    if law.is_semi_active() {
+        &[
+            "front_damper_coefficient_n_s_m",
+            "rear_damper_coefficient_n_s_m",
+        ]
+    } else if law.is_active() {
+        &["front_actuator_force_n", "rear_actuator_force_n"]
+    } else {
+        &[]
+    }
+}
+
+/// The columns of `history.csv` for a case under `law`: [`history_columns`], then
+/// [`history_control_columns`].
+pub fn history_columns_for(law: Law) -> Vec<String> {
+    let mut columns = history_columns();
+    columns.extend(history_control_columns(law).iter().map(|c| c.to_string()));
+    columns
+}
+
+/// The values a row can hold: [`history_columns`] and two of [`history_control_columns`].
+pub const HISTORY_WIDTH: usize = 29;
+
+/// The row of `history.csv` at one output point, in the order of [`history_columns_for`] (a
+/// passive case's row is its first 27 values).
+pub fn sample_row(sample: &Sample) -> [f64; HISTORY_WIDTH] {
+    let mut row = [0.0; HISTORY_WIDTH];
     row[0] = sample.t;
     row[1..15].copy_from_slice(sample.state.as_slice());
     row[15..22].copy_from_slice(&sample.derivative.as_slice()[dof::VELOCITY..]);
     let r = sample.road();
     row[22..26].copy_from_slice(&[r.front, r.rear, r.front_rate, r.rear_rate]);
     row[26] = sample.battery_acceleration;
+    let forces = sample.suspension;
+    // A semi-active damper's coefficient; otherwise (NaN) the actuator's force.
+    let control = if forces.coefficient[0].is_nan() {
+        forces.actuator
+    } else {
+        forces.coefficient
+    };
+    row[27] = control[1];
+    row[28] = control[0];
     row
 }
 

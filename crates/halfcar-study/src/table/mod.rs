@@ -15,9 +15,9 @@ mod results;
 pub use equilibria::{equilibria, EQUILIBRIUM_COLUMNS};
 pub use frf::{frf_block, frf_blocks, frf_columns, frf_table, MAX_FRF_ROWS};
 pub use history::{
-    case_history_name, history_columns, history_index_columns, history_index_row, sample_row,
-    write_compact, HISTORY_BATTERY_COLUMN, HISTORY_DIGITS, HISTORY_ROAD_COLUMNS,
-    HISTORY_TIME_DIGITS,
+    case_history_name, history_columns, history_columns_for, history_control_columns,
+    history_index_columns, history_index_row, sample_row, write_compact, HISTORY_BATTERY_COLUMN,
+    HISTORY_DIGITS, HISTORY_ROAD_COLUMNS, HISTORY_TIME_DIGITS, HISTORY_WIDTH,
 };
 pub use modes::{modes, MODE_COLUMNS};
 pub use optimum::optimum;

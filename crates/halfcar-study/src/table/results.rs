@@ -5,7 +5,7 @@ use halfcar_core::{Error as CoreError, Outcome, Status};
 use crate::config::Study;
 use crate::keys::METHOD_KEY;
 use crate::roads::{descriptions, road_index, sweeps_roads};
-use crate::table::columns::{present_columns, ColumnValue};
+use crate::table::columns::{present_columns, ColumnGroups, ColumnValue};
 use crate::table::{
     axis_columns, case_axis_cells, seat_offset_cell, seat_offset_column, with_comfort, Cell,
 };
@@ -22,9 +22,7 @@ pub fn results_columns(study: &Study) -> Vec<String> {
         columns.push(IRI_COLUMN.into());
     }
     columns.push("status".into());
-    columns.extend(
-        present_columns(with_comfort(study), study.has_end_stops()).map(|c| c.name.to_owned()),
-    );
+    columns.extend(present_columns(column_groups(study)).map(|c| c.name.to_owned()));
     if seat_offset_column(study) {
         columns.push("seat_offset".into());
     }
@@ -41,7 +39,7 @@ pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreErro
         let road = &descriptions(study)[road_index(study, flat)];
         row.push(Cell::Number(road.iri_m_km));
     }
-    let present = present_columns(with_comfort(study), study.has_end_stops());
+    let present = present_columns(column_groups(study));
     match outcome {
         Ok(o) => {
             row.push(Cell::Text(Status::Ok.as_str().into()));
@@ -60,6 +58,14 @@ pub fn result_row(study: &Study, flat: usize, outcome: &Result<Outcome, CoreErro
         row.push(Cell::Text(study.first_case().solver.method.as_str().into()));
     }
     row
+}
+
+/// The optional column groups of `study`'s `results.csv`.
+fn column_groups(study: &Study) -> ColumnGroups {
+    ColumnGroups {
+        iso2631: with_comfort(study),
+        ..study.column_groups()
+    }
 }
 
 /// A result column's value as a cell: a metric the case's method cannot give (a peak or a dose

@@ -1,0 +1,3 @@
+control:
+  law: hybrid
+  alpha: 1.5

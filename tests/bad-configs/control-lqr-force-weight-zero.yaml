@@ -1,0 +1,3 @@
+control:
+  law: lqr
+  lqr: {force_weight: 0}
