@@ -18,13 +18,13 @@ speed_kmh: [30, 60, 100]
 zip: [[road, speed_kmh]]
 weights: { road: [0.40, 0.35, 0.25] }
 solver:
-  method: dopri5
+  method: rk4   # fixed steps: an on-off damper switches faster than an adaptive pair can follow
 metrics:
   iso2631: true
 control:
   law: skyhook
-  c_min: 300
-  c_max: 4000
+  c_min: 500
+  c_max: 6000
 design:
   variables:
     control.c_sky: { min: 0, max: 8000 }

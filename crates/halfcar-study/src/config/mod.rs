@@ -51,13 +51,14 @@ use halfcar_core::road::describe::RoadDescription;
 pub const MAX_CONFIG_BYTES: u64 = 64 << 20;
 
 /// The top-level keys a configuration may have.
-pub const TOP_LEVEL_KEYS: [&str; 12] = [
+pub const TOP_LEVEL_KEYS: [&str; 13] = [
     "vehicle",
     "model",
     "road",
     "speed_kmh",
     "solver",
     "metrics",
+    "control",
     "output",
     "frf",
     "weights",
