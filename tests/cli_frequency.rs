@@ -200,18 +200,31 @@ fn the_frequency_domain_gives_a_linear_laws_closed_loop_and_refuses_a_switching_
     passive.code(0);
     let (sky, sky_out) = frf("sky", "control: { law: active_skyhook, c_sky: 4000 }\n");
     sky.code(0);
-    let gain = |out: &std::path::Path, column: &str| -> Vec<f64> {
+    // The gain at frequencies up to `below_hz`.
+    let gain = |out: &std::path::Path, column: &str, below_hz: f64| -> Vec<f64> {
         let rows = read_csv(&out.join("frf.csv"));
-        let c = rows[0].iter().position(|n| n == column).unwrap();
-        rows[1..].iter().map(|r| r[c].parse().unwrap()).collect()
+        let at = |name: &str| rows[0].iter().position(|n| n == name).unwrap();
+        let (f, c) = (at("frequency_hz"), at(column));
+        rows[1..]
+            .iter()
+            .filter(|r| r[f].parse::<f64>().unwrap() <= below_hz)
+            .map(|r| r[c].parse().unwrap())
+            .collect()
     };
-    // Hooked to the sky, the body hardly resonates: its peak heave gain falls.
     let peak = |v: Vec<f64>| v.into_iter().fold(0.0, f64::max);
-    let passive_peak = peak(gain(&passive_out, "body_acc_gain"));
-    let sky_peak = peak(gain(&sky_out, "body_acc_gain"));
+    // Hooked to the sky, the body hardly resonates: its peak heave gain at the body's modes
+    // (below 3 Hz) falls; the wheels' modes above, which skyhook does not damp, stay.
+    let passive_peak = peak(gain(&passive_out, "body_acc_gain", 3.0));
+    let sky_peak = peak(gain(&sky_out, "body_acc_gain", 3.0));
     assert!(
         sky_peak < 0.8 * passive_peak,
         "{sky_peak} vs {passive_peak}"
+    );
+    let passive_wheel = peak(gain(&passive_out, "body_acc_gain", 20.0));
+    let sky_wheel = peak(gain(&sky_out, "body_acc_gain", 20.0));
+    assert!(
+        (sky_wheel / passive_wheel - 1.0).abs() < 0.1,
+        "{sky_wheel} vs {passive_wheel}"
     );
     for (law, why) in [
         ("skyhook", "it switches its damper's coefficient"),
@@ -225,9 +238,23 @@ fn the_frequency_domain_gives_a_linear_laws_closed_loop_and_refuses_a_switching_
         let (refused, _) = frf("refused", &control);
         refused
             .code(2)
-            .stderr(predicates::str::contains("control.law"))
+            .stderr(predicates::str::contains("refused.yaml:2:"))
+            .stderr(predicates::str::contains("`control.law`"))
             .stderr(predicates::str::contains(why));
     }
+    // In a sweep that mixes laws, the switching one fails alone and the linear one is written.
+    let (mixed, mixed_out) = frf(
+        "mixed",
+        "control: { law: [skyhook, active_skyhook] }
+",
+    );
+    mixed
+        .code(3)
+        .stderr(predicates::str::contains("control.law = skyhook"));
+    let rows = read_csv(&mixed_out.join("frf.csv"));
+    let law = rows[0].iter().position(|n| n == "control.law").unwrap();
+    assert_eq!(rows.len(), 31);
+    assert!(rows[1..].iter().all(|r| &r[law] == "active_skyhook"));
 }
 
 #[test]

@@ -10,12 +10,14 @@ use common::{halfcar, read_csv, run_quiet, run_with, write_config, SMALL_SWEEP};
 
 mod common;
 
-/// One Dormand–Prince case of many seconds: a long, rough sinusoid at tight tolerances.
+/// One Dormand–Prince case of many seconds: a long, rough sinusoid at tight tolerances, with a
+/// step budget no machine spends within the tests' waits (the default one a fast core spends in
+/// under a second).
 const ONE_LONG_CASE: &str = "\
 speed_kmh: 96
 model: {motor_unbalance: false}
 road: {kind: sine, amplitude_m: 0.05, wavelength_m: 0.5, length_m: 40000}
-solver: {method: dopri5, rtol: 1.0e-9, atol: 1.0e-12}
+solver: {method: dopri5, rtol: 1.0e-9, atol: 1.0e-12, max_steps: 1000000000}
 ";
 
 fn spawn_run(config: &Path, out: &Path) -> Child {

@@ -60,15 +60,23 @@ fn bench_cases(c: &mut Criterion) {
     group.finish();
 
     // A controlled suspension in the lanes against the passive car, LANES battery positions of
-    // the same sinusoid together; the LQR, which rides alone, against a passive case alone.
+    // the same sinusoid together (the LQR's designs, one per position, included).
     let mut group = c.benchmark_group("control");
     group.sample_size(10);
-    for law in [Law::Passive, Law::Skyhook, Law::ShAdd, Law::ActiveSkyhook] {
+    for law in [
+        Law::Passive,
+        Law::Skyhook,
+        Law::ShAdd,
+        Law::ActiveSkyhook,
+        Law::Lqr,
+    ] {
         let positions: Vec<Case> = (0..LANES)
             .map(|l| {
                 let mut case = sine_case(Method::Rk4, 0.02, 5.0, 50.0);
                 case.vehicle.battery.position_m = 0.3 + 0.6 * l as f64;
                 case.control.law = law;
+                case.control.lqr.weights.seat_acc = 1.0;
+                case.control.lqr.weights.suspension_travel = 1e4;
                 case
             })
             .collect();
@@ -76,15 +84,6 @@ fn bench_cases(c: &mut Criterion) {
             format!("sine_rk4_positions_together_{}", law.as_str()),
             |b| b.iter(|| simulate_lockstep(&positions)),
         );
-    }
-    for law in [Law::Passive, Law::Lqr] {
-        let mut case = sine_case(Method::Rk4, 0.02, 5.0, 50.0);
-        case.control.law = law;
-        case.control.lqr.weights.seat_acc = 1.0;
-        case.control.lqr.weights.suspension_travel = 1e4;
-        group.bench_function(format!("sine_rk4_alone_{}", law.as_str()), |b| {
-            b.iter(|| simulate(&case).unwrap())
-        });
     }
     group.finish();
 

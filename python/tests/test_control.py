@@ -100,6 +100,14 @@ def test_a_sweep_has_one_design_per_vehicle_as_the_command_line_prints(halfcar_b
     assert not np.array_equal(designs[0]["k"], designs[1]["k"])
 
 
+def test_the_frequency_response_of_a_switching_law_is_refused_by_name():
+    with pytest.raises(halfcar.ConfigError, match="control.law.*switches"):
+        halfcar.frf({"control": {"law": "skyhook"}})
+    closed = halfcar.frf({"control": {"law": "active_skyhook", "c_sky": 4000}})
+    open_loop = halfcar.frf({})
+    assert not np.array_equal(closed["body_acc_gain"].to_numpy(), open_loop["body_acc_gain"].to_numpy())
+
+
 def test_a_law_without_a_design_is_refused_by_name():
     with pytest.raises(halfcar.ConfigError, match="control.law"):
         halfcar.control({**LQR, "control": {"law": "skyhook"}})

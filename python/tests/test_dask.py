@@ -51,3 +51,23 @@ def test_a_design_search_on_a_cluster_gives_the_local_designs():
             remote = halfcar.optimize(config, client)
     pd.testing.assert_frame_equal(remote.designs, local.designs, check_exact=True)
     pd.testing.assert_frame_equal(remote.pareto, local.pareto, check_exact=True)
+
+
+def test_controlled_cases_on_a_cluster_give_the_local_dataframe():
+    config = {
+        "road": {"kind": "iso8608", "class": "C", "length_m": 60},
+        "speed_kmh": 60,
+        "vehicle": {"battery": {"position_m": [0.2, 0.9, 1.6, 2.3]}},
+        "control": {
+            "law": ["passive", "sh_add", "active_skyhook", "lqr"],
+            "lqr": {"weights": {"seat_acc": 1, "suspension_travel": 1.0e4}},
+        },
+    }
+    local = halfcar.run(config)
+    assert (local.cases["status"] == "ok").all()
+    assert local.cases["front_damper_power_mean_w"].gt(0).all()
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            remote = halfcar.run(config, client=client)
+    pd.testing.assert_frame_equal(remote.cases, local.cases, check_exact=True)
+    pd.testing.assert_frame_equal(remote.optimum, local.optimum, check_exact=True)

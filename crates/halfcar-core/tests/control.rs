@@ -156,12 +156,20 @@ fn a_semi_active_damper_only_dissipates_within_its_range() {
 #[test]
 fn controlled_cases_in_lanes_ride_exactly_as_alone() {
     for (road, base) in roads() {
-        for law in [Law::Skyhook, Law::Add, Law::ShAdd, Law::ActiveSkyhook] {
+        for law in [
+            Law::Skyhook,
+            Law::Add,
+            Law::ShAdd,
+            Law::ActiveSkyhook,
+            Law::Lqr,
+        ] {
             for method in [Method::Rk4, Method::Dopri5] {
                 let group: Vec<Case> = [0.4, 1.0, 1.6, 2.2]
                     .iter()
                     .map(|&position_m| {
+                        // Each position its own LQR design, each lane its own gain.
                         let mut case = with_law(&base, law);
+                        case.control.lqr = lqr_case().control.lqr;
                         case.vehicle.battery.position_m = position_m;
                         case.solver.method = method;
                         case.control.force_max_n = Some(1500.0);

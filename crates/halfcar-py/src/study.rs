@@ -357,6 +357,7 @@ impl Study {
     /// `frf.csv` of every case as `{column: values}`, and the `(case, status, reason)` of each
     /// case without a response.
     fn frf<'py>(&self, py: Python<'py>) -> Result<FrfColumns<'py>, Error> {
+        table::frf_refusal(&self.inner)?;
         let Some((table, failures)) = py.detach(|| table::frf_table(&self.inner)) else {
             return Err(Error::Unsuitable(format!(
                 "the frequency response of {} cases at {} frequencies would hold more than {} rows in memory; sweep fewer cases or frf.points, or write frf.csv with `halfcar frf`, which streams it",

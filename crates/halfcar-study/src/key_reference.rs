@@ -502,6 +502,7 @@ mod tests {
                 ("road.file", _) => Value::Null,
                 (key, Value::Null) if key.ends_with("stop.clearance_m") => Value::from(0.07),
                 (key, Value::Null) if key.ends_with("stop.stiffness_n_m") => Value::from(1e5),
+                ("control.force_max_n", Value::Null) => Value::from(2000.0),
                 (_, Value::Null) => panic!("`{}` has no default and no value to try", k.key),
                 (_, v) => v.clone(),
             };

@@ -22,14 +22,15 @@ fn debug_fields(text: &str) -> Vec<String> {
         .collect()
 }
 
-/// A study with every column: the ISO 2631-1 metrics and both stops on both suspensions.
+/// A study with every column: the ISO 2631-1 metrics, both stops on both suspensions and an
+/// active suspension.
 fn comfort_study() -> Study {
     let stops = "suspension: {bump_stop: {clearance_m: 0.05, stiffness_n_m: 1.0e7, exponent: 2}, \
                  rebound_stop: {clearance_m: 0.05, stiffness_n_m: 1.0e5}}";
     Study::from_yaml(
         &format!(
             "speed_kmh: 40\nmetrics: {{iso2631: true}}\nroad: {{length_m: 30, obstacle_length_m: 10, count: 2}}\n\
-             vehicle: {{front: {{{stops}}}, rear: {{{stops}}}}}\n"
+             vehicle: {{front: {{{stops}}}, rear: {{{stops}}}}}\ncontrol: {{law: active_skyhook}}\n"
         ),
         "columns.yaml",
     )
@@ -54,6 +55,28 @@ fn every_metric_a_ride_computes_has_its_entry() {
             vec![field]
         };
         for name in names {
+            assert!(result_column(&name).is_some(), "{name} has no entry");
+        }
+    }
+    // The controlled suspension's figures, axle by axle: `front_damper: DamperMetrics { .. }`.
+    let control = &outcome.metrics.control;
+    let devices = [
+        ("front_damper", format!("{:?}", control.front_damper)),
+        ("rear_damper", format!("{:?}", control.rear_damper)),
+        (
+            "front_actuator",
+            format!("{:?}", control.front_actuator.unwrap()),
+        ),
+        (
+            "rear_actuator",
+            format!("{:?}", control.rear_actuator.unwrap()),
+        ),
+    ];
+    for (device, figures) in devices {
+        let fields = debug_fields(&figures);
+        assert!(fields.len() >= 2, "{figures}");
+        for field in fields {
+            let name = format!("{device}_{field}");
             assert!(result_column(&name).is_some(), "{name} has no entry");
         }
     }

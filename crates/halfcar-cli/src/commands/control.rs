@@ -44,12 +44,12 @@ fn print_design(report: &LqrReport) {
         println!("LQR design for {}", case.join(", "));
     }
     println!(
-        "  gain K (u = -K (x - x0)), N per unit of each state:\n  {:<24} {:>14} {:>14}",
+        "  gain K (u = -K (x - x0)), N per unit of each state:\n  {:<24} {:>22} {:>22}",
         "state", report.inputs[0], report.inputs[1]
     );
     for (s, state) in report.states.iter().enumerate() {
         println!(
-            "  {state:<24} {:>14.6e} {:>14.6e}",
+            "  {state:<24} {:>22.6e} {:>22.6e}",
             report.k[0][s], report.k[1][s]
         );
     }

@@ -7,7 +7,7 @@ use std::time::Instant;
 
 use anyhow::Context;
 use halfcar_core::sweep::Control;
-use halfcar_study::table::{frf_blocks, frf_columns, Cell};
+use halfcar_study::table::{frf_blocks, frf_columns, frf_refusal, Cell};
 use halfcar_study::{CaseFailure, Study};
 
 use crate::commands::{exit, output_dir, CommandError};
@@ -23,6 +23,7 @@ const CHUNK_ROWS: usize = 65_536;
 pub fn frf(config: &Path, out: Option<PathBuf>, quiet: bool) -> Result<u8, CommandError> {
     let start = Instant::now();
     let study = halfcar_design::checked(Study::from_file(config)?)?;
+    frf_refusal(&study)?;
     let taken = output_dir(&study, out.as_deref(), &[])?;
     let dir = taken.path.clone();
     let control = Arc::new(Control::new());

@@ -14,7 +14,6 @@ use nalgebra::SMatrix;
 use crate::control::settings::{Control, Law, Switching, SATURATES, SWITCHES};
 use crate::lanes::{Lanes, Real};
 use crate::model::dof::{self, VELOCITY};
-use crate::model::{Arms, Deflections, HalfCar};
 use crate::Error;
 
 /// A semi-active law with its gains, resolved for the hot loop.
@@ -40,6 +39,71 @@ pub struct StateFeedback {
     pub rest: [f64; 14],
     /// The force limit, N (infinite: none).
     pub force_max_n: f64,
+    /// How many cases' gains [`StateFeedback::packed`] lays side by side: 1 for one case.
+    width: usize,
+    /// Every `K[axle][s]`, then every `x₀[s]`, each as `width` numbers (one per case), so that
+    /// lanes of cases whose battery positions (and so designs) differ each read their own.
+    packed: Vec<f64>,
+}
+
+impl StateFeedback {
+    /// The feedback of one case.
+    pub fn new(gain: [[f64; 14]; 2], rest: [f64; 14], force_max_n: f64) -> Self {
+        Self::side_by_side(&[(gain, rest)], force_max_n)
+    }
+
+    /// The feedback of several cases, one per lane, that share `force_max_n`; its own gain and
+    /// rest are the first case's.
+    fn side_by_side(cases: &[([[f64; 14]; 2], [f64; 14])], force_max_n: f64) -> Self {
+        let width = cases.len();
+        let mut packed = Vec::with_capacity(3 * 14 * width);
+        for axle in 0..2 {
+            for s in 0..14 {
+                packed.extend(cases.iter().map(|(gain, _)| gain[axle][s]));
+            }
+        }
+        for s in 0..14 {
+            packed.extend(cases.iter().map(|(_, rest)| rest[s]));
+        }
+        Self {
+            gain: cases[0].0,
+            rest: cases[0].1,
+            force_max_n,
+            width,
+            packed,
+        }
+    }
+
+    /// The feedback of `L` cases ridden side by side, one per lane: `None` unless every one is
+    /// an LQR's with the same force limit.
+    pub(crate) fn lanes_of(controllers: &[&Controller]) -> Option<Self> {
+        let mut cases = Vec::with_capacity(controllers.len());
+        let mut limit = None;
+        for controller in controllers {
+            let Controller::Lqr(feedback) = controller else {
+                return None;
+            };
+            if limit.is_some_and(|l: f64| l.to_bits() != feedback.force_max_n.to_bits()) {
+                return None;
+            }
+            limit = Some(feedback.force_max_n);
+            cases.push((feedback.gain, feedback.rest));
+        }
+        Some(Self::side_by_side(&cases, limit?))
+    }
+
+    /// The actuator's command `u = −K (x − x₀)` on `axle` (0 rear, 1 front), in the order of
+    /// summation that one case alone performs, each lane with its own case's gain.
+    #[inline(always)]
+    pub(crate) fn command<T: Real>(&self, axle: usize, x: &[T; 14]) -> T {
+        debug_assert_eq!(self.packed.len(), 3 * 14 * self.width);
+        let lanes = |i: usize| T::from_lanes(&self.packed[i * self.width..(i + 1) * self.width]);
+        let mut u = T::splat(0.0);
+        for (s, &x) in x.iter().enumerate() {
+            u = u - lanes(axle * 14 + s) * (x - lanes(28 + s));
+        }
+        u.clip(-self.force_max_n, self.force_max_n)
+    }
 }
 
 /// The control law of one case as the equations of motion apply it.
@@ -112,11 +176,12 @@ impl Controller {
     }
 
     /// The actuators' gain `K` of a linear law as the linearised model takes it, `u = −K x`
-    /// about the equilibrium whose pitch has cosine `cos_theta` (`None` for the passive car);
+    /// about the equilibrium whose pitch has cosine `cos_theta`, the body's lever arms to the
+    /// rear and front axles being `l_CG` and `l − l_CG` (`None` for the passive car);
     /// [`Error::NotLinear`] for a law that switches or saturates.
     pub fn linear_gain(
         &self,
-        car: &HalfCar,
+        (rear_arm, front_arm): (f64, f64),
         cos_theta: f64,
     ) -> Result<Option<SMatrix<f64, 2, 14>>, Error> {
         if let Err(why) = self.linearity() {
@@ -125,13 +190,12 @@ impl Controller {
                 why,
             });
         }
-        let arms = car.arms();
         Ok(match self {
             Controller::Passive | Controller::SemiActive(_) => None,
             // F = −c_sky (ẏ_B ± arm θ̇ cos θ₀): the tangent of `v_corner` at rest.
             Controller::ActiveSkyhook { c_sky, .. } => {
                 let mut k = SMatrix::<f64, 2, 14>::zeros();
-                for (axle, pitch_arm) in [(0, arms.rear), (1, -arms.front)] {
+                for (axle, pitch_arm) in [(0, rear_arm), (1, -front_arm)] {
                     k[(axle, VELOCITY + dof::BODY)] = *c_sky;
                     k[(axle, VELOCITY + dof::PITCH)] = c_sky * pitch_arm * cos_theta;
                 }
@@ -166,8 +230,14 @@ pub(crate) struct Corner<T> {
 impl SemiActive {
     /// Whether the law reads the body corners' accelerations.
     #[inline(always)]
-    fn needs_acceleration(&self) -> bool {
+    pub(crate) fn needs_acceleration(&self) -> bool {
         matches!(self.law, Law::Add | Law::ShAdd)
+    }
+
+    /// The softest coefficient, N·s/m.
+    #[inline(always)]
+    pub(crate) fn c_min(&self) -> f64 {
+        self.c_min
     }
 
     /// The damper coefficient the law sets at `corner`, within `c_min … c_max`, N·s/m.
@@ -249,166 +319,49 @@ impl<const L: usize> SuspensionForces<Lanes<L>> {
     }
 }
 
-impl HalfCar {
-    /// The rear and front suspension forces of spec §3 under this case's control law.
-    ///
-    /// `rates` are the suspensions' extension rates, `pitch` the model's `(sin θ, cos θ)` and
-    /// `seat_force` the seat's force (which enters the body's acceleration that ADD reads).
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn suspension_forces_at<T: Real>(
-        &self,
-        arms: &Arms<T>,
-        x: &[T; 14],
-        d: &Deflections<T>,
-        rates: [T; 2],
-        (sin_theta, cos_theta): (T, T),
-        seat_force: T,
-    ) -> SuspensionForces<T> {
-        let c = T::splat;
-        let [r_sr, r_sf] = rates;
-        let stops = |f_sr: T, f_sf: T| {
-            if self.has_end_stops() {
-                let [rear, front] = self.end_stops();
-                (
-                    f_sr + rear.force_of(d.rear_suspension - arms.rear_rest),
-                    f_sf + front.force_of(d.front_suspension - arms.front_rest),
-                )
-            } else {
-                (f_sr, f_sf)
-            }
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A made-up design of case `l`: every lane's gains and rest differ.
+    fn design(l: usize, force_max_n: f64) -> StateFeedback {
+        let scale = (l + 1) as f64;
+        StateFeedback::new(
+            [1.0, -0.7].map(|axle| std::array::from_fn(|s| axle * scale * (s as f64 - 6.5) * 1e3)),
+            std::array::from_fn(|s| 0.01 * s as f64 * scale),
+            force_max_n,
+        )
+    }
+
+    #[test]
+    fn each_lane_commands_what_its_case_alone_commands() {
+        let alone: Vec<StateFeedback> = (0..4).map(|l| design(l, 60.0)).collect();
+        let controllers: Vec<Controller> = alone.iter().cloned().map(Controller::Lqr).collect();
+        let side_by_side =
+            StateFeedback::lanes_of(&controllers.iter().collect::<Vec<_>>()).expect("four LQRs");
+        let x = |l: usize| -> [f64; 14] {
+            std::array::from_fn(|s| alone[l].rest[s] + 1e-4 * (s as f64 + 1.0) * (l as f64 - 1.5))
         };
-        let passive_dampers = || {
-            [
-                self.rear_suspension.damper.force(r_sr),
-                self.front_suspension.damper.force(r_sf),
-            ]
-        };
-        let v_b = x[VELOCITY + dof::BODY];
-        let pitch_rate = x[VELOCITY + dof::PITCH];
-        // As the rates are formed (spec §3), so that δ̇_S = v_corner − v_wheel exactly.
-        let corner_velocity = || {
-            let pitch_velocity = pitch_rate * cos_theta;
-            [
-                v_b + arms.rear * pitch_velocity,
-                v_b - arms.front * pitch_velocity,
-            ]
-        };
-        let springs = || {
-            stops(
-                self.rear_suspension.spring.force(d.rear_suspension),
-                self.front_suspension.spring.force(d.front_suspension),
-            )
-        };
-        match &self.controller {
-            Controller::Passive => {
-                let (f_sr, f_sf) = stops(
-                    self.rear_suspension.force(d.rear_suspension, r_sr),
-                    self.front_suspension.force(d.front_suspension, r_sf),
+        let lanes: [Lanes<4>; 14] =
+            std::array::from_fn(|s| Lanes(std::array::from_fn(|l| x(l)[s])));
+        let mut clipped = 0;
+        for (l, feedback) in alone.iter().enumerate() {
+            for axle in 0..2 {
+                let own = feedback.command::<f64>(axle, &x(l));
+                assert_eq!(
+                    side_by_side.command(axle, &lanes).0[l].to_bits(),
+                    own.to_bits()
                 );
-                SuspensionForces {
-                    total: [f_sr, f_sf],
-                    damper: passive_dampers(),
-                    coefficient: [c(f64::NAN); 2],
-                    actuator: [c(0.0); 2],
-                    rate: rates,
-                }
-            }
-            Controller::SemiActive(law) => {
-                let (spring_r, spring_f) = springs();
-                let acceleration = if law.needs_acceleration() {
-                    // The body corners' accelerations with both dampers soft: the motion the
-                    // damper is switched against, without the algebraic loop of its own force.
-                    let f_sr = spring_r + c(law.c_min) * r_sr;
-                    let f_sf = spring_f + c(law.c_min) * r_sf;
-                    let a_b = (-f_sr - f_sf + seat_force) * c(self.inv_m_body) - c(self.g);
-                    let a_theta = (-seat_force * arms.seat + f_sf * arms.front - f_sr * arms.rear)
-                        * cos_theta
-                        * arms.inv_inertia;
-                    let at = |arm: T| {
-                        self.point_acceleration_at(
-                            arm,
-                            (sin_theta, cos_theta),
-                            pitch_rate,
-                            a_b,
-                            a_theta,
-                        )
-                    };
-                    [at(-arms.rear), at(arms.front)]
-                } else {
-                    [c(0.0); 2]
-                };
-                let body = corner_velocity();
-                let wheel = [
-                    x[VELOCITY + dof::REAR_UNSPRUNG],
-                    x[VELOCITY + dof::FRONT_UNSPRUNG],
-                ];
-                let coefficient = [0, 1].map(|k| {
-                    law.coefficient(&Corner {
-                        rate: rates[k],
-                        body: body[k],
-                        wheel: wheel[k],
-                        acceleration: acceleration[k],
-                    })
-                });
-                let damper = [coefficient[0] * r_sr, coefficient[1] * r_sf];
-                SuspensionForces {
-                    total: [spring_r + damper[0], spring_f + damper[1]],
-                    damper,
-                    coefficient,
-                    actuator: [c(0.0); 2],
-                    rate: rates,
-                }
-            }
-            Controller::ActiveSkyhook { c_sky, force_max_n } => {
-                let actuator =
-                    corner_velocity().map(|v| (-(c(*c_sky) * v)).clip(-force_max_n, *force_max_n));
-                with_actuators(springs(), passive_dampers(), actuator, rates)
-            }
-            Controller::Lqr(feedback) => {
-                let actuator = [0, 1].map(|axle| {
-                    let mut u = c(0.0);
-                    for (s, (&k, &rest)) in
-                        feedback.gain[axle].iter().zip(&feedback.rest).enumerate()
-                    {
-                        u = u - c(k) * (x[s] - c(rest));
-                    }
-                    u.clip(-feedback.force_max_n, feedback.force_max_n)
-                });
-                with_actuators(springs(), passive_dampers(), actuator, rates)
+                clipped += usize::from(own.abs() == 60.0);
             }
         }
-    }
-
-    /// The case's control law.
-    pub fn controller(&self) -> &Controller {
-        &self.controller
-    }
-
-    /// This model under `controller` (the model is otherwise unchanged: the controller adds no
-    /// force at the static equilibrium, so the equilibrium is the passive car's).
-    pub fn with_controller(mut self, controller: Controller) -> Self {
-        self.controller = controller;
-        self
-    }
-}
-
-/// The passive suspension (springs with stops, `dampers`) with an actuator in parallel: `f_S − F`.
-#[inline(always)]
-fn with_actuators<T: Real>(
-    (spring_r, spring_f): (T, T),
-    damper: [T; 2],
-    actuator: [T; 2],
-    rate: [T; 2],
-) -> SuspensionForces<T> {
-    SuspensionForces {
-        total: [
-            spring_r + damper[0] - actuator[0],
-            spring_f + damper[1] - actuator[1],
-        ],
-        damper,
-        coefficient: [T::splat(f64::NAN); 2],
-        actuator,
-        rate,
+        assert!(
+            clipped > 0 && clipped < 8,
+            "{clipped} of 8 commands at the limit"
+        );
+        // Lanes share one force limit, and only LQRs ride side by side.
+        let other_limit = Controller::Lqr(design(1, 900.0));
+        assert!(StateFeedback::lanes_of(&[&controllers[0], &other_limit]).is_none());
+        assert!(StateFeedback::lanes_of(&[&controllers[0], &Controller::Passive]).is_none());
     }
 }

@@ -151,10 +151,10 @@ impl LqrDesign {
 
     /// The feedback the equations of motion apply, limited to `force_max_n` (N; infinite: none).
     pub fn feedback(&self, force_max_n: f64) -> StateFeedback {
-        StateFeedback {
-            gain: [0, 1].map(|axle| std::array::from_fn(|s| self.k[(axle, s)])),
-            rest: std::array::from_fn(|s| self.equilibrium.state()[s]),
+        StateFeedback::new(
+            [0, 1].map(|axle| std::array::from_fn(|s| self.k[(axle, s)])),
+            std::array::from_fn(|s| self.equilibrium.state()[s]),
             force_max_n,
-        }
+        )
     }
 }

@@ -11,6 +11,7 @@ pub mod riccati;
 mod settings;
 mod work;
 
+pub(crate) use controller::Corner;
 pub use controller::{Controller, SemiActive, StateFeedback, SuspensionForces};
 pub use settings::{Control, Law, LqrSettings, LqrWeights, Switching, MAX_COEFFICIENT_N_S_M};
 pub use work::{ActuatorMetrics, ControlMetrics, DamperMetrics, WorkRecorder};

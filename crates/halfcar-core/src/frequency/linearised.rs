@@ -71,7 +71,11 @@ impl Linearised {
         let q = equilibrium.coordinates;
         let (sin_theta, cos_theta) = car.pitch_sin_cos(q[dof::PITCH]);
         // An active law closes the loop `u = −K x` through its actuators: `A − B_u K`.
-        let a = match car.controller().linear_gain(car, cos_theta)? {
+        let arms = car.arms();
+        let a = match car
+            .controller()
+            .linear_gain((arms.rear, arms.front), cos_theta)?
+        {
             Some(gain) => state_matrix(car, &equilibrium) - actuator_input(car, cos_theta) * gain,
             None => state_matrix(car, &equilibrium),
         };

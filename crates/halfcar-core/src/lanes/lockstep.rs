@@ -13,7 +13,7 @@
 
 use nalgebra::SVector;
 
-use crate::control::Law;
+use crate::control::{Controller, StateFeedback};
 use crate::equilibrium::{self, Equilibrium};
 use crate::lanes::{Lanes, Real};
 use crate::metrics::rms_from_integral;
@@ -35,12 +35,7 @@ pub const WIDE_LANES: usize = 8;
 /// Whether `b` can be integrated together with `a`: both stepped in time without the ISO 2631
 /// states or the battery's fatigue spectrum, and equal in everything but the battery's position (the solver included).
 pub fn can_run_together(a: &Case, b: &Case) -> bool {
-    // The LQR's gain follows the battery (each position has its own design): it rides alone.
-    if a.metrics.iso2631
-        || a.metrics.battery_fds.is_some()
-        || a.solver.method == Method::Spectral
-        || a.control.law == Law::Lqr
-    {
+    if a.metrics.iso2631 || a.metrics.battery_fds.is_some() || a.solver.method == Method::Spectral {
         return false;
     }
     let mut b = b.clone();
@@ -190,7 +185,11 @@ fn run_avx2<K: GroupKernel>(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcom
 
 /// What every lane of a group starts from.
 struct Group<const L: usize> {
+    /// Each lane's own model, for its recorder.
     cars: [HalfCar; L],
+    /// The model the lanes are stepped with: the first lane's, but for an LQR, whose gain follows
+    /// the battery, each lane's own design side by side.
+    shared: HalfCar,
     equilibria: [Equilibrium; L],
     rests: [State; L],
     arms: Arms<Lanes<L>>,
@@ -211,6 +210,13 @@ impl<const L: usize> Group<L> {
         }
         let equilibria: [Equilibrium; L] = equilibria.try_into().ok()?;
         let rests: [State; L] = std::array::from_fn(|l| equilibria[l].state());
+        let shared = if matches!(cars[0].controller(), Controller::Lqr(_)) {
+            let controllers: [&Controller; L] = std::array::from_fn(|l| cars[l].controller());
+            let feedback = StateFeedback::lanes_of(&controllers)?;
+            cars[0].clone().with_controller(Controller::Lqr(feedback))
+        } else {
+            cars[0].clone()
+        };
         let arm = |f: fn(&Arms<f64>) -> f64| Lanes(std::array::from_fn(|l| f(&cars[l].arms())));
         let arms = Arms {
             rear: arm(|a| a.rear),
@@ -223,6 +229,7 @@ impl<const L: usize> Group<L> {
         };
         Some(Self {
             cars,
+            shared,
             equilibria,
             rests,
             arms,
@@ -240,6 +247,7 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
         let one_by_one = || one_by_one(cases, stop);
         let Some(Group {
             cars,
+            shared,
             equilibria,
             rests,
             arms,
@@ -250,7 +258,7 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
         let signal = cases[0].road_signal();
         let road = RecentRoad::new(&signal);
         let system = LockstepRide::<L> {
-            car: &cars[0],
+            car: &shared,
             arms,
             road: &road,
         };
@@ -270,13 +278,13 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
             |t, y, dy| {
                 let x = unpack::<L, N>(y);
                 let input = road.at(t).splat();
-                let (travel, tires) = cars[0].suspension_and_tires_of(&arms, &x, &input);
-                let forces = cars[0].suspension_forces_of(&arms, &x, &input);
+                let (travel, tires) = shared.suspension_and_tires_of(&arms, &x, &input);
+                let forces = shared.suspension_forces_of(&arms, &x, &input);
                 // Every lane's battery acceleration at once, as each case alone computes it.
                 let lanes_of = |s: usize| Lanes(std::array::from_fn(|l| dy[s * L + l]));
-                let battery = cars[0].point_acceleration_at(
+                let battery = shared.point_acceleration_at(
                     arms.battery,
-                    cars[0].pitch_sin_cos_of(x[dof::PITCH]),
+                    shared.pitch_sin_cos_of(x[dof::PITCH]),
                     x[pitch],
                     lanes_of(body),
                     lanes_of(pitch),
@@ -313,6 +321,7 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
     fn run(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcome, Error>> {
         let Some(Group {
             cars,
+            shared,
             equilibria,
             rests,
             arms,
@@ -322,7 +331,7 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
         };
         let signal = cases[0].road_signal();
         let system = ClockedRide::<L> {
-            car: &cars[0],
+            car: &shared,
             arms,
             road: &signal,
         };
@@ -349,11 +358,11 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
                 // road at its own instant: for a seen lane, exactly what its case alone records.
                 let x: &[Lanes<L>; 14] = y[..14].try_into().expect("fourteen states");
                 let input = signal.at_lanes(t);
-                let (travel, tires) = cars[0].suspension_and_tires_of(&system.arms, x, &input);
-                let forces = cars[0].suspension_forces_of(&system.arms, x, &input);
-                let battery = cars[0].point_acceleration_at(
+                let (travel, tires) = shared.suspension_and_tires_of(&system.arms, x, &input);
+                let forces = shared.suspension_forces_of(&system.arms, x, &input);
+                let battery = shared.point_acceleration_at(
                     system.arms.battery,
-                    cars[0].pitch_sin_cos_of(x[dof::PITCH]),
+                    shared.pitch_sin_cos_of(x[dof::PITCH]),
                     x[pitch],
                     dy[dof::VELOCITY + dof::BODY],
                     dy[pitch],
@@ -411,6 +420,25 @@ mod tests {
                 case
             })
             .collect()
+    }
+
+    #[test]
+    fn an_lqr_group_steps_with_every_lanes_own_design() {
+        let mut cases = wide_group(0.02, WIDE_LANES);
+        for c in &mut cases {
+            c.control.law = crate::control::Law::Lqr;
+            c.control.lqr.weights.seat_acc = 1.0;
+        }
+        let group = Group::<WIDE_LANES>::new(&cases).expect("the lanes' designs");
+        let Controller::Lqr(shared) = group.shared.controller() else {
+            panic!("the lanes ride an LQR");
+        };
+        let own = |l: usize| StateFeedback::lanes_of(&[group.cars[l].controller()]).unwrap();
+        assert_eq!(
+            *shared,
+            StateFeedback::lanes_of(&group.cars.each_ref().map(|c| c.controller())).unwrap()
+        );
+        assert!(own(0).gain != own(WIDE_LANES - 1).gain);
     }
 
     #[test]

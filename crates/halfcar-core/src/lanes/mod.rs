@@ -36,6 +36,9 @@ pub trait Real:
     fn select_positive(self, if_positive: Self, otherwise: Self) -> Self;
     /// `self` clipped to `[low, high]` in every lane (`low ≤ high`; NaN becomes `low`).
     fn clip(self, low: f64, high: f64) -> Self;
+    /// Lane `l` from `values[l]`: a parameter that differs from case to case, laid side by side
+    /// (`values` holds at least as many numbers as there are lanes).
+    fn from_lanes(values: &[f64]) -> Self;
 }
 
 impl Real for f64 {
@@ -71,6 +74,11 @@ impl Real for f64 {
     #[inline(always)]
     fn clip(self, low: f64, high: f64) -> Self {
         self.max(low).min(high)
+    }
+
+    #[inline(always)]
+    fn from_lanes(values: &[f64]) -> Self {
+        values[0]
     }
 }
 
@@ -144,6 +152,11 @@ impl<const L: usize> Real for Lanes<L> {
     #[inline(always)]
     fn clip(self, low: f64, high: f64) -> Self {
         Lanes(self.0.map(|v| v.clip(low, high)))
+    }
+
+    #[inline(always)]
+    fn from_lanes(values: &[f64]) -> Self {
+        Lanes(std::array::from_fn(|l| values[l]))
     }
 }
 

@@ -4,6 +4,7 @@ mod corner_forces;
 pub mod dof;
 mod options;
 mod small_angle;
+mod suspension;
 mod unbalance;
 
 pub use corner_forces::CornerForces;

@@ -6,9 +6,11 @@ pub mod depth;
 mod deserialize;
 pub mod error;
 pub mod expand;
+mod file;
 mod history;
 pub mod node;
 pub(crate) mod objective;
+mod output;
 mod profile;
 pub(crate) mod road;
 pub mod suggest;
@@ -16,14 +18,15 @@ pub mod weights;
 pub mod yaml;
 mod zip;
 
+pub use file::{read_document, MAX_CONFIG_BYTES};
 pub use history::{
     history_rows_bound, thinned_rows_bound, MAX_HISTORY_ROWS, MAX_SWEEP_HISTORY_ROWS,
 };
+pub use output::Output;
 pub use road::EXTERNAL_ROAD;
 
-use std::io::Read;
 use std::ops::Range;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, OnceLock};
 
@@ -33,7 +36,6 @@ use halfcar_core::grid::Grid;
 use halfcar_core::sweep::CaseSource;
 use halfcar_core::{Case, Method};
 use rayon::prelude::*;
-use serde::Deserialize;
 
 use crate::config::battery_duty::BatteryDuty;
 use crate::config::case::deserialize_case;
@@ -46,9 +48,6 @@ use crate::config::weights::Weights;
 use crate::fingerprint::Fnv1a;
 use crate::table::columns::ColumnGroups;
 use halfcar_core::road::describe::RoadDescription;
-
-/// The largest configuration file read, bytes.
-pub const MAX_CONFIG_BYTES: u64 = 64 << 20;
 
 /// The top-level keys a configuration may have.
 pub const TOP_LEVEL_KEYS: [&str; 13] = [
@@ -70,60 +69,6 @@ pub const TOP_LEVEL_KEYS: [&str; 13] = [
 /// The top-level groups that say how to study the cases, not what they are: never swept, and
 /// not part of a case.
 const SETTINGS_KEYS: [&str; 6] = ["output", "frf", "weights", "zip", "design", "sensitivity"];
-
-/// Where and what to write (`output:`); not sweepable.
-#[derive(Clone, Debug, PartialEq, Deserialize, serde::Serialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct Output {
-    /// Output directory; the command line's `--out` overrides it.
-    pub dir: PathBuf,
-    /// Also write the time history: `history.csv` (and `history.svg`) for a single case,
-    /// `history/case-0001.csv`, … with `history/index.csv` for a sweep.
-    pub time_history: bool,
-    /// The least time between two rows of a history (s); 0 keeps every output point.
-    pub history_every_s: f64,
-    /// Draw the study's figures as SVG next to the CSV files.
-    pub figures: bool,
-    /// Refine each optimum between the grid's neighbours by Brent's method (a few more
-    /// simulations per scenario) and report it in `optimum.csv`.
-    pub refine_optimum: bool,
-    /// The `results.csv` column the optima, the refinement, the position means and the figures
-    /// minimise.
-    pub objective: String,
-}
-
-impl Default for Output {
-    fn default() -> Self {
-        Self {
-            dir: PathBuf::from("out"),
-            time_history: false,
-            history_every_s: 0.0,
-            figures: true,
-            refine_optimum: true,
-            objective: objective::DEFAULT_OBJECTIVE.to_owned(),
-        }
-    }
-}
-
-/// The configuration file at `path` parsed, not yet validated: a regular file of at most
-/// [`MAX_CONFIG_BYTES`], its errors labelled with the path.
-pub fn read_document(path: &Path) -> Result<Node, ConfigError> {
-    let name = path.display().to_string();
-    let cannot = |why: String| ConfigError::new("", None, why).in_source(&name);
-    let mut text = String::new();
-    crate::regular_file::open(path, "the configuration")
-        .map_err(cannot)?
-        .take(MAX_CONFIG_BYTES + 1)
-        .read_to_string(&mut text)
-        .map_err(|e| cannot(format!("cannot read the configuration: {e}")))?;
-    if text.len() as u64 > MAX_CONFIG_BYTES {
-        return Err(cannot(format!(
-            "the configuration is larger than {} MiB; a sweep's values belong in ranges (`{{from, to, step}}`), not in the file",
-            MAX_CONFIG_BYTES >> 20
-        )));
-    }
-    crate::config::yaml::parse(&text).map_err(|e| e.in_source(&name))
-}
 
 /// A validated configuration: its sweep axes, and the document every case is built from when a
 /// sweep reaches it (each was built and validated once on loading), so that a study of a million
@@ -302,6 +247,12 @@ impl Study {
             control: self.controlled,
             actuators: self.actuated,
         }
+    }
+
+    /// `error`, raised by one of this study's cases, located at the key it names
+    /// (`error.path()`) in the configuration.
+    pub fn located(&self, error: halfcar_core::Error) -> ConfigError {
+        core_error(&self.document, error).in_source(&self.source_name)
     }
 
     /// Whether any case is ridden by its spectrum (`solver.method: spectral`), which gives no

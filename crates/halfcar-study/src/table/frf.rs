@@ -3,8 +3,10 @@
 use halfcar_core::frequency::{frequency_response, Gains, FRF_OUTPUTS};
 use rayon::prelude::*;
 
+use crate::config::error::ConfigError;
 use crate::config::Study;
 use crate::failure::CaseFailure;
+use crate::sub_sweep::SubSweep;
 use crate::table::{axis_columns, case_axis_cells, Cell, Table};
 
 /// The columns of `frf.csv`: the swept keys, `frequency_hz`, then `<output>_gain` and
@@ -41,6 +43,23 @@ fn row(keys: &[Cell], f: f64, gains: &Gains) -> Vec<Cell> {
         row.push(Cell::Number(g.arg().to_degrees()));
     }
     row
+}
+
+/// Refuses, at `control.law`, a study none of whose control laws is linear (each switches or
+/// saturates): no case would have a frequency response. Where some are linear, the others fail
+/// case by case, as any failing case of a sweep does.
+pub fn frf_refusal(study: &Study) -> Result<(), ConfigError> {
+    let laws = SubSweep::of(study, |key| key.starts_with("control."));
+    let mut refusal = None;
+    for r in 0..laws.len() {
+        match study.case(laws.case_of(study, r)).control.check_linear() {
+            Ok(()) => return Ok(()),
+            Err(why) => {
+                refusal.get_or_insert(why);
+            }
+        }
+    }
+    refusal.map_or(Ok(()), |why| Err(study.located(why)))
 }
 
 /// The blocks of cases `range`, computed in parallel, in case order.

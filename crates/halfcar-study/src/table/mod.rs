@@ -13,7 +13,7 @@ pub(crate) mod position_mean;
 mod results;
 
 pub use equilibria::{equilibria, EQUILIBRIUM_COLUMNS};
-pub use frf::{frf_block, frf_blocks, frf_columns, frf_table, MAX_FRF_ROWS};
+pub use frf::{frf_block, frf_blocks, frf_columns, frf_refusal, frf_table, MAX_FRF_ROWS};
 pub use history::{
     case_history_name, history_columns, history_columns_for, history_control_columns,
     history_index_columns, history_index_row, sample_row, write_compact, HISTORY_BATTERY_COLUMN,

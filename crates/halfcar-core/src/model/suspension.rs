@@ -1,0 +1,165 @@
+//! The suspensions' forces under the case's control law ([`crate::control`]): the vehicle's
+//! own springs and dampers, a semi-active damper in place of the damper, or an actuator in
+//! parallel. Sign conventions as in [`crate::control`]: `f_S` in tension, an actuator's `F`
+//! pushing the corner and the wheel apart, entering as `f_S − F`.
+
+use crate::control::{Controller, Corner, SuspensionForces};
+use crate::lanes::Real;
+use crate::model::dof::{self, VELOCITY};
+use crate::model::{Arms, Deflections, HalfCar};
+
+impl HalfCar {
+    /// The rear and front suspension forces of spec §3 under this case's control law.
+    ///
+    /// `rates` are the suspensions' extension rates, `pitch` the model's `(sin θ, cos θ)` and
+    /// `seat_force` the seat's force (which enters the body's acceleration that ADD reads).
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn suspension_forces_at<T: Real>(
+        &self,
+        arms: &Arms<T>,
+        x: &[T; 14],
+        d: &Deflections<T>,
+        rates: [T; 2],
+        (sin_theta, cos_theta): (T, T),
+        seat_force: T,
+    ) -> SuspensionForces<T> {
+        let c = T::splat;
+        let [r_sr, r_sf] = rates;
+        let stops = |f_sr: T, f_sf: T| {
+            if self.has_end_stops() {
+                let [rear, front] = self.end_stops();
+                (
+                    f_sr + rear.force_of(d.rear_suspension - arms.rear_rest),
+                    f_sf + front.force_of(d.front_suspension - arms.front_rest),
+                )
+            } else {
+                (f_sr, f_sf)
+            }
+        };
+        let passive_dampers = || {
+            [
+                self.rear_suspension.damper.force(r_sr),
+                self.front_suspension.damper.force(r_sf),
+            ]
+        };
+        let v_b = x[VELOCITY + dof::BODY];
+        let pitch_rate = x[VELOCITY + dof::PITCH];
+        // As the rates are formed (spec §3), so that δ̇_S = v_corner − v_wheel exactly.
+        let corner_velocity = || {
+            let pitch_velocity = pitch_rate * cos_theta;
+            [
+                v_b + arms.rear * pitch_velocity,
+                v_b - arms.front * pitch_velocity,
+            ]
+        };
+        let springs = || {
+            stops(
+                self.rear_suspension.spring.force(d.rear_suspension),
+                self.front_suspension.spring.force(d.front_suspension),
+            )
+        };
+        match &self.controller {
+            Controller::Passive => {
+                let (f_sr, f_sf) = stops(
+                    self.rear_suspension.force(d.rear_suspension, r_sr),
+                    self.front_suspension.force(d.front_suspension, r_sf),
+                );
+                SuspensionForces {
+                    total: [f_sr, f_sf],
+                    damper: passive_dampers(),
+                    coefficient: [c(f64::NAN); 2],
+                    actuator: [c(0.0); 2],
+                    rate: rates,
+                }
+            }
+            Controller::SemiActive(law) => {
+                let (spring_r, spring_f) = springs();
+                let acceleration = if law.needs_acceleration() {
+                    // The body corners' accelerations with both dampers soft: the motion the
+                    // damper is switched against, without the algebraic loop of its own force.
+                    let f_sr = spring_r + c(law.c_min()) * r_sr;
+                    let f_sf = spring_f + c(law.c_min()) * r_sf;
+                    let a_b = (-f_sr - f_sf + seat_force) * c(self.inv_m_body) - c(self.g);
+                    let a_theta = (-seat_force * arms.seat + f_sf * arms.front - f_sr * arms.rear)
+                        * cos_theta
+                        * arms.inv_inertia;
+                    let at = |arm: T| {
+                        self.point_acceleration_at(
+                            arm,
+                            (sin_theta, cos_theta),
+                            pitch_rate,
+                            a_b,
+                            a_theta,
+                        )
+                    };
+                    [at(-arms.rear), at(arms.front)]
+                } else {
+                    [c(0.0); 2]
+                };
+                let body = corner_velocity();
+                let wheel = [
+                    x[VELOCITY + dof::REAR_UNSPRUNG],
+                    x[VELOCITY + dof::FRONT_UNSPRUNG],
+                ];
+                let coefficient = [0, 1].map(|k| {
+                    law.coefficient(&Corner {
+                        rate: rates[k],
+                        body: body[k],
+                        wheel: wheel[k],
+                        acceleration: acceleration[k],
+                    })
+                });
+                let damper = [coefficient[0] * r_sr, coefficient[1] * r_sf];
+                SuspensionForces {
+                    total: [spring_r + damper[0], spring_f + damper[1]],
+                    damper,
+                    coefficient,
+                    actuator: [c(0.0); 2],
+                    rate: rates,
+                }
+            }
+            Controller::ActiveSkyhook { c_sky, force_max_n } => {
+                let actuator =
+                    corner_velocity().map(|v| (-(c(*c_sky) * v)).clip(-force_max_n, *force_max_n));
+                with_actuators(springs(), passive_dampers(), actuator, rates)
+            }
+            Controller::Lqr(feedback) => {
+                let actuator = [0, 1].map(|axle| feedback.command(axle, x));
+                with_actuators(springs(), passive_dampers(), actuator, rates)
+            }
+        }
+    }
+
+    /// The case's control law.
+    pub fn controller(&self) -> &Controller {
+        &self.controller
+    }
+
+    /// This model under `controller` (the model is otherwise unchanged: the controller adds no
+    /// force at the static equilibrium, so the equilibrium is the passive car's).
+    pub fn with_controller(mut self, controller: Controller) -> Self {
+        self.controller = controller;
+        self
+    }
+}
+
+/// The passive suspension (springs with stops, `dampers`) with an actuator in parallel: `f_S − F`.
+#[inline(always)]
+fn with_actuators<T: Real>(
+    (spring_r, spring_f): (T, T),
+    damper: [T; 2],
+    actuator: [T; 2],
+    rate: [T; 2],
+) -> SuspensionForces<T> {
+    SuspensionForces {
+        total: [
+            spring_r + damper[0] - actuator[0],
+            spring_f + damper[1] - actuator[1],
+        ],
+        damper,
+        coefficient: [T::splat(f64::NAN); 2],
+        actuator,
+        rate,
+    }
+}
