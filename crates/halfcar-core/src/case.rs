@@ -329,7 +329,9 @@ impl Case {
             Some(controller) => controller,
             None => {
                 let limit = self.control.force_max_n.unwrap_or(f64::INFINITY);
-                Controller::Lqr(LqrDesign::of(&car, &self.control.lqr)?.feedback(limit))
+                Controller::Lqr(Box::new(
+                    LqrDesign::of(&car, &self.control.lqr)?.feedback(limit),
+                ))
             }
         };
         Ok(car.with_controller(controller))

@@ -122,7 +122,7 @@ pub enum Controller {
         force_max_n: f64,
     },
     /// The LQR's actuators in parallel with each passive suspension.
-    Lqr(StateFeedback),
+    Lqr(Box<StateFeedback>),
 }
 
 impl Controller {
@@ -336,7 +336,10 @@ mod tests {
     #[test]
     fn each_lane_commands_what_its_case_alone_commands() {
         let alone: Vec<StateFeedback> = (0..4).map(|l| design(l, 60.0)).collect();
-        let controllers: Vec<Controller> = alone.iter().cloned().map(Controller::Lqr).collect();
+        let controllers: Vec<Controller> = alone
+            .iter()
+            .map(|f| Controller::Lqr(Box::new(f.clone())))
+            .collect();
         let side_by_side =
             StateFeedback::lanes_of(&controllers.iter().collect::<Vec<_>>()).expect("four LQRs");
         let x = |l: usize| -> [f64; 14] {
@@ -360,7 +363,7 @@ mod tests {
             "{clipped} of 8 commands at the limit"
         );
         // Lanes share one force limit, and only LQRs ride side by side.
-        let other_limit = Controller::Lqr(design(1, 900.0));
+        let other_limit = Controller::Lqr(Box::new(design(1, 900.0)));
         assert!(StateFeedback::lanes_of(&[&controllers[0], &other_limit]).is_none());
         assert!(StateFeedback::lanes_of(&[&controllers[0], &Controller::Passive]).is_none());
     }

@@ -127,7 +127,7 @@ impl LqrDesign {
         let mut poles: Vec<Complex<f64>> = closed.complex_eigenvalues().iter().copied().collect();
         // Slowest first, each conjugate pair negative frequency first: the order of a report.
         poles.sort_by(|x, y| x.norm().total_cmp(&y.norm()).then(x.im.total_cmp(&y.im)));
-        if poles.iter().any(|p| !(p.re < 0.0)) {
+        if poles.iter().any(|p| p.re >= 0.0 || p.re.is_nan()) {
             return Err(Error::RiccatiNotConverged {
                 iterations: solution.iterations,
                 residual: solution.relative_residual,

@@ -213,7 +213,9 @@ impl<const L: usize> Group<L> {
         let shared = if matches!(cars[0].controller(), Controller::Lqr(_)) {
             let controllers: [&Controller; L] = std::array::from_fn(|l| cars[l].controller());
             let feedback = StateFeedback::lanes_of(&controllers)?;
-            cars[0].clone().with_controller(Controller::Lqr(feedback))
+            cars[0]
+                .clone()
+                .with_controller(Controller::Lqr(Box::new(feedback)))
         } else {
             cars[0].clone()
         };
@@ -435,7 +437,7 @@ mod tests {
         };
         let own = |l: usize| StateFeedback::lanes_of(&[group.cars[l].controller()]).unwrap();
         assert_eq!(
-            *shared,
+            **shared,
             StateFeedback::lanes_of(&group.cars.each_ref().map(|c| c.controller())).unwrap()
         );
         assert!(own(0).gain != own(WIDE_LANES - 1).gain);
