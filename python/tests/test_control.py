@@ -135,7 +135,7 @@ def test_results_gain_the_control_columns_only_where_a_case_is_controlled():
     columns = halfcar._api.COLUMNS
     plain = halfcar.run({"road": LQR["road"], "speed_kmh": 60}).cases
     assert not set(columns["control"] + columns["actuators"]) & set(plain.columns)
-    mixed = halfcar.run({**LQR, "control": {"law": ["skyhook", "lqr"]}}).cases
+    mixed = halfcar.run({**LQR, "control": {**LQR["control"], "law": ["skyhook", "lqr"]}}).cases
     for column in columns["control"] + columns["actuators"]:
         assert column in mixed.columns
     semi, active = mixed.iloc[0], mixed.iloc[1]

@@ -187,8 +187,7 @@ fn run_avx2<K: GroupKernel>(cases: &[Case], stop: Stop<'_>) -> Vec<Result<Outcom
 struct Group<const L: usize> {
     /// Each lane's own model, for its recorder.
     cars: [HalfCar; L],
-    /// The model the lanes are stepped with: the first lane's, but for an LQR, whose gain follows
-    /// the battery, each lane's own design side by side.
+    /// The model the lanes step with: the first lane's, with every lane's LQR design side by side.
     shared: HalfCar,
     equilibria: [Equilibrium; L],
     rests: [State; L],
@@ -548,8 +547,7 @@ mod tests {
 
     #[test]
     fn an_adaptive_group_gives_each_case_exactly_its_single_run() {
-        // A sinusoid with the motors' unbalance (each lane's own instants), and the humps, whose
-        // breakpoints each lane reaches at its own step; for every pair.
+        // The unbalance at each lane's instants and the humps' breakpoints at its own steps.
         for method in Method::ADAPTIVE {
             let mut humps = adaptive(vec![Case::default(); WIDE_LANES], method);
             for (l, c) in humps.iter_mut().enumerate() {
