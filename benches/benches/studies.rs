@@ -1,7 +1,8 @@
 //! Whole cases of each study, and sweep throughput.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use halfcar_core::control::Law;
+use halfcar_core::control::lqr::LqrDesign;
+use halfcar_core::control::{Law, Switching};
 use halfcar_core::lanes::lockstep::{simulate_lockstep, LANES};
 use halfcar_core::{simulate, sweep, Case, Method, Road, SineRoad};
 
@@ -63,28 +64,45 @@ fn bench_cases(c: &mut Criterion) {
     // the same sinusoid together (the LQR's designs, one per position, included).
     let mut group = c.benchmark_group("control");
     group.sample_size(10);
-    for law in [
-        Law::Passive,
-        Law::Skyhook,
-        Law::ShAdd,
-        Law::ActiveSkyhook,
-        Law::Lqr,
+    for (law, switching) in [
+        (Law::Passive, Switching::Continuous),
+        (Law::Skyhook, Switching::Continuous),
+        (Law::Skyhook, Switching::OnOff),
+        (Law::ShAdd, Switching::OnOff),
+        (Law::ActiveSkyhook, Switching::Continuous),
+        (Law::Lqr, Switching::Continuous),
     ] {
         let positions: Vec<Case> = (0..LANES)
             .map(|l| {
                 let mut case = sine_case(Method::Rk4, 0.02, 5.0, 50.0);
                 case.vehicle.battery.position_m = 0.3 + 0.6 * l as f64;
                 case.control.law = law;
+                case.control.switching = switching;
                 case.control.lqr.weights.seat_acc = 1.0;
                 case.control.lqr.weights.suspension_travel = 1e4;
                 case
             })
             .collect();
         group.bench_function(
-            format!("sine_rk4_positions_together_{}", law.as_str()),
+            match (law, switching) {
+                (Law::Skyhook, Switching::OnOff) => {
+                    "sine_rk4_positions_together_skyhook_on_off".to_string()
+                }
+                _ => format!("sine_rk4_positions_together_{}", law.as_str()),
+            },
             |b| b.iter(|| simulate_lockstep(&positions)),
         );
     }
+    // One LQR design alone (equilibrium, linearisation, Riccati equation and closed-loop poles):
+    // what each LQR case adds before it rides.
+    let mut lqr = sine_case(Method::Rk4, 0.02, 5.0, 50.0);
+    lqr.control.law = Law::Lqr;
+    lqr.control.lqr.weights.seat_acc = 1.0;
+    lqr.control.lqr.weights.suspension_travel = 1e4;
+    let car = lqr.model();
+    group.bench_function("lqr_design", |b| {
+        b.iter(|| LqrDesign::of(&car, &lqr.control.lqr).unwrap())
+    });
     group.finish();
 
     // One (A, λ, V) scenario of the sinusoid study: its 36 battery positions.

@@ -12,7 +12,7 @@
 use nalgebra::SMatrix;
 
 use crate::control::settings::{Control, Law, Switching, SATURATES, SWITCHES};
-use crate::lanes::{Lanes, Real};
+use crate::lanes::{Lanes, Real, MAX_LANES};
 use crate::model::dof::{self, VELOCITY};
 use crate::Error;
 
@@ -39,12 +39,14 @@ pub struct StateFeedback {
     pub rest: [f64; 14],
     /// The force limit, N (infinite: none).
     pub force_max_n: f64,
-    /// How many cases' gains [`StateFeedback::packed`] lays side by side: 1 for one case.
-    width: usize,
-    /// Every `K[axle][s]`, then every `x₀[s]`, each as `width` numbers (one per case), so that
-    /// lanes of cases whose battery positions (and so designs) differ each read their own.
-    packed: Vec<f64>,
+    /// Every `K[axle][s]`, then every `x₀[s]`, each as [`MAX_LANES`] numbers (one per case, the
+    /// first case's repeated in lanes no case fills), so that lanes of cases whose battery
+    /// positions (and so designs) differ each read their own — at indices fixed when compiled.
+    packed: [[f64; MAX_LANES]; PACKED],
 }
+
+/// The rows of [`StateFeedback`]'s packing: two axles' 14 gains and the 14 rest states.
+const PACKED: usize = 3 * 14;
 
 impl StateFeedback {
     /// The feedback of one case.
@@ -52,24 +54,25 @@ impl StateFeedback {
         Self::side_by_side(&[(gain, rest)], force_max_n)
     }
 
-    /// The feedback of several cases, one per lane, that share `force_max_n`; its own gain and
-    /// rest are the first case's.
+    /// The feedback of one to [`MAX_LANES`] cases, one per lane, that share `force_max_n`; its
+    /// own gain and rest are the first case's.
     fn side_by_side(cases: &[([[f64; 14]; 2], [f64; 14])], force_max_n: f64) -> Self {
-        let width = cases.len();
-        let mut packed = Vec::with_capacity(3 * 14 * width);
-        for axle in 0..2 {
-            for s in 0..14 {
-                packed.extend(cases.iter().map(|(gain, _)| gain[axle][s]));
-            }
-        }
-        for s in 0..14 {
-            packed.extend(cases.iter().map(|(_, rest)| rest[s]));
-        }
+        debug_assert!((1..=MAX_LANES).contains(&cases.len()));
+        let case = |l: usize| &cases[l.min(cases.len() - 1)];
+        let packed = std::array::from_fn(|i| {
+            std::array::from_fn(|l| {
+                let (gain, rest) = case(l);
+                if i < 28 {
+                    gain[i / 14][i % 14]
+                } else {
+                    rest[i - 28]
+                }
+            })
+        });
         Self {
             gain: cases[0].0,
             rest: cases[0].1,
             force_max_n,
-            width,
             packed,
         }
     }
@@ -77,6 +80,9 @@ impl StateFeedback {
     /// The feedback of `L` cases ridden side by side, one per lane: `None` unless every one is
     /// an LQR's with the same force limit.
     pub(crate) fn lanes_of(controllers: &[&Controller]) -> Option<Self> {
+        if controllers.len() > MAX_LANES {
+            return None;
+        }
         let mut cases = Vec::with_capacity(controllers.len());
         let mut limit = None;
         for controller in controllers {
@@ -92,17 +98,17 @@ impl StateFeedback {
         Some(Self::side_by_side(&cases, limit?))
     }
 
-    /// The actuator's command `u = −K (x − x₀)` on `axle` (0 rear, 1 front), in the order of
-    /// summation that one case alone performs, each lane with its own case's gain.
+    /// The actuator's command `u = −K (x − x₀)` on `axle` (0 rear, 1 front), each lane with its
+    /// own case's gain. The fourteen products are summed pairwise, in a fixed order that one
+    /// case alone follows too: four additions deep rather than a chain of fourteen.
     #[inline(always)]
     pub(crate) fn command<T: Real>(&self, axle: usize, x: &[T; 14]) -> T {
-        debug_assert_eq!(self.packed.len(), 3 * 14 * self.width);
-        let lanes = |i: usize| T::from_lanes(&self.packed[i * self.width..(i + 1) * self.width]);
-        let mut u = T::splat(0.0);
-        for (s, &x) in x.iter().enumerate() {
-            u = u - lanes(axle * 14 + s) * (x - lanes(28 + s));
-        }
-        u.clip(-self.force_max_n, self.force_max_n)
+        let lanes = |i: usize| T::from_lanes(&self.packed[i]);
+        let term = |s: usize| lanes(axle * 14 + s) * (x[s] - lanes(28 + s));
+        let pair = |s: usize| term(s) + term(s + 1);
+        let first = (pair(0) + pair(2)) + (pair(4) + pair(6));
+        let second = (pair(8) + pair(10)) + pair(12);
+        (-(first + second)).clip(-self.force_max_n, self.force_max_n)
     }
 }
 
@@ -240,51 +246,62 @@ impl SemiActive {
         self.c_min
     }
 
-    /// The damper coefficient the law sets at `corner`, within `c_min … c_max`, N·s/m.
+    /// The damper's force in tension, N, and the coefficient the law sets at `corner`, within
+    /// `c_min … c_max`, N·s/m: the force is the coefficient times the rate `δ̇_S`.
     #[inline(always)]
-    pub(crate) fn coefficient<T: Real>(&self, corner: &Corner<T>) -> T {
+    pub(crate) fn damper<T: Real>(&self, corner: &Corner<T>) -> (T, T) {
         let c = T::splat;
         let (low, high) = (self.c_min, self.c_max);
+        let rate = corner.rate;
         let two_state = |on: T| on.select_positive(c(high), c(low));
+        let coefficient = |coefficient: T| (coefficient * rate, coefficient);
         // Each law's force is one the damper can give only where it has the sign of `c · δ̇_S`:
         // where that force times the rate is positive.
-        let sky_on = corner.body * corner.rate;
-        let ground_on = -corner.wheel * corner.rate;
-        // The coefficient giving `force`, clipped; `c_min` where the force cannot be given.
+        let sky_on = corner.body * rate;
+        let ground_on = -corner.wheel * rate;
+        // The force clipped to what `c_min … c_max` give at this rate (compared as forces, so the
+        // equations need no division), `c_min`'s where the force cannot be given at all.
         let following = |force: T| {
-            (force * corner.rate).select_positive((force / corner.rate).clip(low, high), c(low))
+            let (soft, hard) = (c(low) * rate, c(high) * rate);
+            let extending = rate.select_positive(soft, hard);
+            let given = force.clamp_between(extending, rate.select_positive(hard, soft));
+            let can = force * rate;
+            (
+                can.select_positive(given, soft),
+                can.select_positive((force / rate).clip(low, high), c(low)),
+            )
         };
         match (self.law, self.switching) {
             // Skyhook: F = c_sky · v_corner (Karnopp et al. 1974).
-            (Law::Skyhook, Switching::OnOff) => two_state(sky_on),
+            (Law::Skyhook, Switching::OnOff) => coefficient(two_state(sky_on)),
             (Law::Skyhook, Switching::Continuous) => following(c(self.c_sky) * corner.body),
             // Groundhook: the wheel's force −c_ground · v_wheel, the damper's +f_S (Valášek 1997).
-            (Law::Groundhook, Switching::OnOff) => two_state(ground_on),
+            (Law::Groundhook, Switching::OnOff) => coefficient(two_state(ground_on)),
             (Law::Groundhook, Switching::Continuous) => {
                 following(-(c(self.c_ground) * corner.wheel))
             }
             // Hybrid: α σ_sky + (1 − α) σ_ground, each σ the part its damper can give (Ahmadian).
-            (Law::Hybrid, Switching::OnOff) => {
-                c(self.alpha) * two_state(sky_on) + c(1.0 - self.alpha) * two_state(ground_on)
-            }
+            (Law::Hybrid, Switching::OnOff) => coefficient(
+                c(self.alpha) * two_state(sky_on) + c(1.0 - self.alpha) * two_state(ground_on),
+            ),
             (Law::Hybrid, Switching::Continuous) => {
                 let sky = sky_on.select_positive(c(self.c_sky) * corner.body, c(0.0));
                 let ground = ground_on.select_positive(-(c(self.c_ground) * corner.wheel), c(0.0));
                 following(c(self.alpha) * sky + c(1.0 - self.alpha) * ground)
             }
             // ADD: c_max while z̈ · ż_def > 0 (Savaresi et al. 2005, eq. 16).
-            (Law::Add, _) => two_state(corner.acceleration * corner.rate),
+            (Law::Add, _) => coefficient(two_state(corner.acceleration * rate)),
             // SH-ADD: ADD where z̈² − α² ż² > 0, skyhook's two states elsewhere (Savaresi and
             // Spelta 2007, eq. 12).
             (Law::ShAdd, _) => {
                 let alpha = c(self.crossover_rad_s);
-                let add = two_state(corner.acceleration * corner.rate);
+                let add = two_state(corner.acceleration * rate);
                 let fast = corner.acceleration * corner.acceleration
                     - alpha * alpha * corner.body * corner.body;
-                fast.select_positive(add, two_state(sky_on))
+                coefficient(fast.select_positive(add, two_state(sky_on)))
             }
             // Not semi-active: never built ([`Controller::direct`]).
-            (Law::Passive | Law::ActiveSkyhook | Law::Lqr, _) => c(low),
+            (Law::Passive | Law::ActiveSkyhook | Law::Lqr, _) => coefficient(c(low)),
         }
     }
 }

@@ -4,11 +4,13 @@
 //! quadratically to the stabilising solution.
 //!
 //! The passive half-car is damped, so its `A` is stable and the iteration starts from `K = 0`. Each
-//! Lyapunov equation `A_kᵀ P + P A_k + Q_k = 0` of the 14 states is solved as the 196 × 196
-//! linear system of its Kronecker form, by LU with one step of iterative refinement: exact to
-//! rounding at this size, where a Schur-based solver would buy nothing.
+//! Lyapunov equation `A_kᵀ P + P A_k + Q_k = 0` is solved by Bartels and Stewart's method (1972)
+//! on the complex Schur form `A_k = U T Uᴴ`: with `P = U X Uᴴ` the equation becomes
+//! `Tᴴ X + X T = −Uᴴ Q_k U`, which a triangular `T` solves element by element, and one step of
+//! iterative refinement on the same form takes the residual to rounding. `O(n³)` for the 14
+//! states where the 196 × 196 Kronecker system costs `O(n⁶)`.
 
-use nalgebra::DMatrix;
+use nalgebra::{Complex, DMatrix, Schur};
 
 use crate::Error;
 
@@ -29,20 +31,96 @@ pub struct RiccatiSolution {
     pub relative_residual: f64,
 }
 
-/// Solves `Aᵀ P + P A + Q = 0` for `P` (`A` stable): the Kronecker form
-/// `(I ⊗ Aᵀ + Aᵀ ⊗ I) vec P = −vec Q`, refined once.
+/// Solves `Aᵀ P + P A + Q = 0` for `P` (`A` stable, `Q` symmetric), refined once; `None` when `A`
+/// has eigenvalues `λ_i`, `λ_j` with `λ̄_i + λ_j = 0` (no unique solution) or its Schur form does
+/// not converge.
 pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
-    let n = a.nrows();
-    let identity = DMatrix::<f64>::identity(n, n);
-    let at = a.transpose();
-    let m = identity.kronecker(&at) + at.kronecker(&identity);
-    let rhs = -DMatrix::from_column_slice(n * n, 1, q.as_slice());
-    let lu = m.clone().lu();
-    let mut p = lu.solve(&rhs)?;
-    let correction = lu.solve(&(&rhs - &m * &p))?;
-    p += correction;
-    let p = DMatrix::from_column_slice(n, n, p.as_slice());
+    let form = SchurLyapunov::new(a)?;
+    let p = form.solve(q)?;
+    let residual = a.transpose() * &p + &p * a + q;
+    let p = p + form.solve(&residual)?;
     Some((&p + p.transpose()) * 0.5)
+}
+
+/// `A = U T Uᴴ`, the complex Schur form a Lyapunov equation in `A` is solved on.
+struct SchurLyapunov {
+    u: DMatrix<Complex<f64>>,
+    t: DMatrix<Complex<f64>>,
+}
+
+impl SchurLyapunov {
+    /// Iterations of the QR algorithm allowed per eigenvalue before the form is given up.
+    const SWEEPS_PER_EIGENVALUE: usize = 100;
+
+    /// The real Schur form `A = V S Vᵀ` (quasi-triangular: a 2 × 2 block on the diagonal for each
+    /// complex pair), each block then triangularised by a unitary change of basis: the complex
+    /// form at the real one's cost rather than a complex QR algorithm's, some four times more.
+    fn new(a: &DMatrix<f64>) -> Option<Self> {
+        let sweeps = Self::SWEEPS_PER_EIGENVALUE * a.nrows().max(1);
+        let (v, s) = Schur::try_new(a.clone(), f64::EPSILON, sweeps)?.unpack();
+        let complex = |m: &DMatrix<f64>| m.map(|x| Complex::new(x, 0.0));
+        let (mut u, mut t) = (complex(&v), complex(&s));
+        let n = t.nrows();
+        for m in (1..n).rev() {
+            let below = t[(m, m - 1)];
+            if below == Complex::new(0.0, 0.0) {
+                continue;
+            }
+            // The block [[a, b], [c, d]] at rows and columns m − 1, m has the eigenvector
+            // (λ − d, c) for its eigenvalue λ; W = [v, w], w ⊥ v, makes Wᴴ B W upper triangular.
+            let (a, b, d) = (t[(m - 1, m - 1)], t[(m - 1, m)], t[(m, m)]);
+            let half = (a - d) * 0.5;
+            let lambda = (a + d) * 0.5 + (half * half + b * below).sqrt();
+            let mu = lambda - d;
+            let r = (mu.norm_sqr() + below.norm_sqr()).sqrt();
+            let (v0, v1) = (mu / r, below / r);
+            let (w0, w1) = (-v1.conj(), v0.conj());
+            for j in (m - 1)..n {
+                let (x, y) = (t[(m - 1, j)], t[(m, j)]);
+                t[(m - 1, j)] = v0.conj() * x + v1.conj() * y;
+                t[(m, j)] = w0.conj() * x + w1.conj() * y;
+            }
+            let rotate_columns = |matrix: &mut DMatrix<Complex<f64>>, rows: usize| {
+                for i in 0..rows {
+                    let (x, y) = (matrix[(i, m - 1)], matrix[(i, m)]);
+                    matrix[(i, m - 1)] = x * v0 + y * v1;
+                    matrix[(i, m)] = x * w0 + y * w1;
+                }
+            };
+            rotate_columns(&mut t, m + 1);
+            rotate_columns(&mut u, n);
+            t[(m, m - 1)] = Complex::new(0.0, 0.0);
+        }
+        Some(Self { u, t })
+    }
+
+    /// `P` with `Aᵀ P + P A + Q = 0`: `Tᴴ X + X T = −C`, `C = Uᴴ Q U`, solved for `X` column by
+    /// column, each column from the top (`X_ij` needs the `X_kj` above it and the `X_ik` to its
+    /// left), then `P = Re(U X Uᴴ)`.
+    fn solve(&self, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+        let (u, t) = (&self.u, &self.t);
+        let n = t.nrows();
+        let c = u.adjoint() * q.map(|v| Complex::new(v, 0.0)) * u;
+        let mut x = DMatrix::<Complex<f64>>::zeros(n, n);
+        for j in 0..n {
+            for i in 0..n {
+                let mut sum = -c[(i, j)];
+                for k in 0..i {
+                    sum -= t[(k, i)].conj() * x[(k, j)];
+                }
+                for k in 0..j {
+                    sum -= x[(i, k)] * t[(k, j)];
+                }
+                let diagonal = t[(i, i)].conj() + t[(j, j)];
+                if diagonal.norm() == 0.0 {
+                    return None;
+                }
+                x[(i, j)] = sum / diagonal;
+            }
+        }
+        let p = (u * x * u.adjoint()).map(|v| v.re);
+        p.iter().all(|v| v.is_finite()).then_some(p)
+    }
 }
 
 /// The stabilising solution of `Aᵀ P + P A − (P B + N) R⁻¹ (Bᵀ P + Nᵀ) + Q = 0` for a stable `A`,
@@ -148,6 +226,46 @@ mod tests {
         assert!(s.p.clone().cholesky().is_some());
         let closed = &a - &b * &s.k;
         assert!(closed.complex_eigenvalues().iter().all(|l| l.re < 0.0));
+    }
+
+    /// A stable `A` with two complex pairs and a real pole: Bartels–Stewart's `P` solves the
+    /// equation to rounding and equals the Kronecker form's `(I ⊗ Aᵀ + Aᵀ ⊗ I) vec P = −vec Q`.
+    #[test]
+    fn lyapunov_agrees_with_the_kronecker_form() {
+        let a = DMatrix::from_row_slice(
+            5,
+            5,
+            &[
+                -0.2, 3.0, 0.0, 0.1, 0.0, //
+                -3.0, -0.2, 0.5, 0.0, 0.0, //
+                0.0, 0.0, -1.0, 7.0, 0.3, //
+                0.2, 0.0, -7.0, -1.0, 0.0, //
+                0.0, 0.4, 0.0, 0.0, -5.0,
+            ],
+        );
+        let b = DMatrix::from_fn(5, 5, |i, j| ((i * 7 + j * 3) % 5) as f64 - 2.0);
+        let q = &b * b.transpose() + DMatrix::identity(5, 5);
+        let p = lyapunov(&a, &q).unwrap();
+        let res = a.transpose() * &p + &p * &a + &q;
+        assert!(res.norm() < 1e-14 * q.norm(), "{}", res.norm());
+        let identity = DMatrix::<f64>::identity(5, 5);
+        let at = a.transpose();
+        let kronecker = identity.kronecker(&at) + at.kronecker(&identity);
+        let rhs = -DMatrix::from_column_slice(25, 1, q.as_slice());
+        let vec_p = kronecker.lu().solve(&rhs).unwrap();
+        let expected = DMatrix::from_column_slice(5, 5, vec_p.as_slice());
+        assert!(
+            (&p - &expected).norm() < 1e-13 * expected.norm(),
+            "{}",
+            (&p - &expected).norm()
+        );
+    }
+
+    /// `A` with eigenvalues `λ` and `−λ̄` has no unique solution, and none is offered.
+    #[test]
+    fn lyapunov_refuses_an_equation_without_a_unique_solution() {
+        let a = DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, -1.0]);
+        assert!(lyapunov(&a, &DMatrix::identity(2, 2)).is_none());
     }
 
     #[test]

@@ -15,10 +15,11 @@ use nalgebra::SVector;
 
 use crate::control::{Controller, StateFeedback};
 use crate::equilibrium::{self, Equilibrium};
+use crate::lanes::recording::{ClockedRecorders, GridRecorders};
 use crate::lanes::{Lanes, Real};
 use crate::metrics::rms_from_integral;
-use crate::model::{dof, Arms, HalfCar, State};
-use crate::ode::embedded_lanes::{self, Block, LaneSystem};
+use crate::model::{Arms, HalfCar, State};
+use crate::ode::embedded_lanes::{self, Block, LaneObserver, LaneSystem};
 use crate::ode::rk4;
 use crate::ode::tableau::EmbeddedPair;
 use crate::ode::{OdeSystem, Problem, Stop};
@@ -30,7 +31,7 @@ use crate::Error;
 /// Cases per group: groups of eight where a run of neighbours allows, then of four.
 pub const LANES: usize = 4;
 /// The larger group.
-pub const WIDE_LANES: usize = 8;
+pub const WIDE_LANES: usize = crate::lanes::MAX_LANES;
 
 /// Whether `b` can be integrated together with `a`: both stepped in time without the ISO 2631
 /// states or the battery's fatigue spectrum, and equal in everything but the battery's position (the solver included).
@@ -264,45 +265,17 @@ impl<const L: usize, const N: usize> GroupKernel for Rk4Group<L, N> {
             road: &road,
         };
         let y0 = SVector::<f64, N>::from_fn(|i, _| rests[i % L][i / L]);
-        let mut recorders: [CaseRecorder; L] =
-            std::array::from_fn(|l| CaseRecorder::new(&cars[l], &rests[l]));
-        let seat = dof::VELOCITY + dof::SEAT;
-        let pitch = dof::VELOCITY + dof::PITCH;
-        let body = dof::VELOCITY + dof::BODY;
+        let mut grid = GridRecorders::<L, N> {
+            car: &shared,
+            arms: &system.arms,
+            road: &road,
+            recorders: std::array::from_fn(|l| CaseRecorder::new(&cars[l], &rests[l])),
+        };
         let breakpoints = signal.breakpoints();
         let problem = Problem::new(y0, signal.duration_s()).with_breakpoints(&breakpoints);
-        let integrated = rk4::integrate(
-            &system,
-            &problem,
-            cases[0].solver.step_s,
-            stop,
-            |t, y, dy| {
-                let x = unpack::<L, N>(y);
-                let input = road.at(t).splat();
-                let (travel, tires) = shared.suspension_and_tires_of(&arms, &x, &input);
-                let forces = shared.suspension_forces_of(&arms, &x, &input);
-                // Every lane's battery acceleration at once, as each case alone computes it.
-                let lanes_of = |s: usize| Lanes(std::array::from_fn(|l| dy[s * L + l]));
-                let battery = shared.point_acceleration_at(
-                    arms.battery,
-                    shared.pitch_sin_cos_of(x[dof::PITCH]),
-                    x[pitch],
-                    lanes_of(body),
-                    lanes_of(pitch),
-                );
-                for (l, recorder) in recorders.iter_mut().enumerate() {
-                    recorder.add_point(
-                        t,
-                        dy[seat * L + l],
-                        dy[pitch * L + l],
-                        battery.0[l],
-                        [travel[0].0[l], travel[1].0[l]],
-                        [tires[0].0[l], tires[1].0[l]],
-                        &forces.lane(l),
-                    );
-                }
-            },
-        );
+        let integrated =
+            rk4::integrate_observed(&system, &problem, cases[0].solver.step_s, stop, &mut grid);
+        let recorders = grid.recorders;
         match integrated {
             Ok((_, stats)) => (0..L)
                 .map(|l| Ok(recorders[l].outcome(&cars[l], equilibria[l], None, None, stats)))
@@ -341,12 +314,15 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
                 |l| if s < 14 { rests[l][s] } else { 0.0 },
             ))
         });
-        let mut recorders: [CaseRecorder; L] =
-            std::array::from_fn(|l| CaseRecorder::new(&cars[l], &rests[l]));
+        let mut clocked = ClockedRecorders::<L> {
+            car: &shared,
+            arms: &system.arms,
+            road: &signal,
+            recorders: std::array::from_fn(|l| CaseRecorder::new(&cars[l], &rests[l])),
+        };
         let solver = &cases[0].solver;
         let options = solver.adaptive_options();
         let duration = signal.duration_s();
-        let pitch = dof::VELOCITY + dof::PITCH;
         let breakpoints = signal.breakpoints();
         let problem = Problem::new(y0, duration).with_breakpoints(&breakpoints);
         let integrated = embedded_lanes::integrate::<L, 15, S, P, _>(
@@ -354,33 +330,13 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
             &problem,
             &options,
             stop,
-            |seen, t, y, dy| {
-                // The observers' deflections and tyre forces for every lane at once, each over the
-                // road at its own instant: for a seen lane, exactly what its case alone records.
-                let x: &[Lanes<L>; 14] = y[..14].try_into().expect("fourteen states");
-                let input = signal.at_lanes(t);
-                let (travel, tires) = shared.suspension_and_tires_of(&system.arms, x, &input);
-                let forces = shared.suspension_forces_of(&system.arms, x, &input);
-                let battery = shared.point_acceleration_at(
-                    system.arms.battery,
-                    shared.pitch_sin_cos_of(x[dof::PITCH]),
-                    x[pitch],
-                    dy[dof::VELOCITY + dof::BODY],
-                    dy[pitch],
-                );
-                for l in (0..L).filter(|&l| seen[l]) {
-                    recorders[l].add_point(
-                        t.0[l],
-                        dy[SEAT_ACCELERATION].0[l],
-                        dy[pitch].0[l],
-                        battery.0[l],
-                        [travel[0].0[l], travel[1].0[l]],
-                        [tires[0].0[l], tires[1].0[l]],
-                        &forces.lane(l),
-                    );
-                }
+            // Through a closure, which the optimiser keeps out of line: forced into each pair's
+            // loop, the recorders multiply the kernels' compile time many times over.
+            &mut |seen: &[bool; L], t, y: &Block<L, 15>, dy: &Block<L, 15>| {
+                clocked.observe(seen, t, y, dy)
             },
         );
+        let recorders = clocked.recorders;
         let mut l = 0;
         integrated
             .map(|result| {

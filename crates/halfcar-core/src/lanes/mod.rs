@@ -7,6 +7,7 @@
 
 pub mod lockstep;
 pub(crate) mod powers;
+mod recording;
 pub mod trig;
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
@@ -36,6 +37,8 @@ pub trait Real:
     fn select_positive(self, if_positive: Self, otherwise: Self) -> Self;
     /// `self` clipped to `[low, high]` in every lane (`low ≤ high`; NaN becomes `low`).
     fn clip(self, low: f64, high: f64) -> Self;
+    /// `self` clipped to `[low, high]` lane by lane (`low ≤ high`; NaN stays NaN).
+    fn clamp_between(self, low: Self, high: Self) -> Self;
     /// Lane `l` from `values[l]`: a parameter that differs from case to case, laid side by side
     /// (`values` holds at least as many numbers as there are lanes).
     fn from_lanes(values: &[f64]) -> Self;
@@ -77,14 +80,41 @@ impl Real for f64 {
     }
 
     #[inline(always)]
+    fn clamp_between(self, low: Self, high: Self) -> Self {
+        if self < low {
+            low
+        } else if self > high {
+            high
+        } else {
+            self
+        }
+    }
+
+    #[inline(always)]
     fn from_lanes(values: &[f64]) -> Self {
         values[0]
     }
 }
 
+/// The most lanes a group rides ([`lockstep::WIDE_LANES`]): what a per-case parameter laid side
+/// by side makes room for.
+pub const MAX_LANES: usize = 8;
+
 /// `L` numbers, one per case, operated on lane by lane.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Lanes<const L: usize>(pub [f64; L]);
+
+/// `f(l)` in every lane `l`, by a plain loop: `array::map` and `array::from_fn` go through a
+/// closure wrapper that the optimiser may leave out of line, and a function out of line loses
+/// the AVX2 of the group kernel it is called from.
+#[inline(always)]
+fn lane_by_lane<const L: usize>(f: impl Fn(usize) -> f64) -> Lanes<L> {
+    let mut out = [0.0; L];
+    for (l, o) in out.iter_mut().enumerate() {
+        *o = f(l);
+    }
+    Lanes(out)
+}
 
 macro_rules! lane_op {
     ($trait:ident, $method:ident, $op:tt) => {
@@ -112,7 +142,7 @@ impl<const L: usize> Neg for Lanes<L> {
     type Output = Self;
     #[inline(always)]
     fn neg(self) -> Self {
-        Lanes(self.0.map(|v| -v))
+        lane_by_lane(|l| -self.0[l])
     }
 }
 
@@ -124,7 +154,7 @@ impl<const L: usize> Real for Lanes<L> {
 
     #[inline(always)]
     fn min_zero(self) -> Self {
-        Lanes(self.0.map(|v| v.min(0.0)))
+        lane_by_lane(|l| self.0[l].min(0.0))
     }
 
     #[inline(always)]
@@ -144,19 +174,23 @@ impl<const L: usize> Real for Lanes<L> {
 
     #[inline(always)]
     fn select_positive(self, if_positive: Self, otherwise: Self) -> Self {
-        Lanes(std::array::from_fn(|l| {
-            self.0[l].select_positive(if_positive.0[l], otherwise.0[l])
-        }))
+        lane_by_lane(|l| self.0[l].select_positive(if_positive.0[l], otherwise.0[l]))
     }
 
     #[inline(always)]
     fn clip(self, low: f64, high: f64) -> Self {
-        Lanes(self.0.map(|v| v.clip(low, high)))
+        lane_by_lane(|l| self.0[l].clip(low, high))
+    }
+
+    #[inline(always)]
+    fn clamp_between(self, low: Self, high: Self) -> Self {
+        lane_by_lane(|l| self.0[l].clamp_between(low.0[l], high.0[l]))
     }
 
     #[inline(always)]
     fn from_lanes(values: &[f64]) -> Self {
-        Lanes(std::array::from_fn(|l| values[l]))
+        let values: &[f64; L] = values[..L].try_into().expect("a number for every lane");
+        Lanes(*values)
     }
 }
 
@@ -177,10 +211,14 @@ mod tests {
         assert_eq!(Lanes::<3>::splat(2.0), Lanes([2.0; 3]));
         let picked = (a - Lanes::splat(1.0)).select_positive(b, a / b);
         let clipped = (a / b).clip(-1.0, 2.0);
+        let clamped = a.clamp_between(-b, b);
         for l in 0..4 {
             let (x, y) = (a.0[l], b.0[l]);
             assert_eq!(picked.0[l], if x - 1.0 > 0.0 { y } else { x / y });
             assert_eq!(clipped.0[l], (x / y).clamp(-1.0, 2.0));
+            if -y <= y {
+                assert_eq!(clamped.0[l], x.clamp(-y, y));
+            }
         }
     }
 }

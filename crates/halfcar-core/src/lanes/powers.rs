@@ -38,7 +38,11 @@ pub fn pow_positive_lanes<const L: usize>(x: Lanes<L>, a: f64) -> Lanes<L> {
     let ln_m = ln_near_one(m);
     let k = Lanes::<L>::splat;
     let y = k(a) * (exponent * k(LN_2_HIGH) + (exponent * k(LN_2_LOW) + ln_m));
-    Lanes(y.0.map(exp_of))
+    let mut out = y.0;
+    for o in out.iter_mut() {
+        *o = exp_of(*o);
+    }
+    Lanes(out)
 }
 
 /// `x = 2^e · m` with `m` in `[√½, √2)`, as `(e, m)`.

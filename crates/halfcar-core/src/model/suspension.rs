@@ -102,15 +102,19 @@ impl HalfCar {
                     x[VELOCITY + dof::REAR_UNSPRUNG],
                     x[VELOCITY + dof::FRONT_UNSPRUNG],
                 ];
-                let coefficient = [0, 1].map(|k| {
-                    law.coefficient(&Corner {
+                // Written out rather than by `array::map`, which may be left out of line (and
+                // so out of the group kernel's AVX2).
+                let damper_at = |k: usize| {
+                    law.damper(&Corner {
                         rate: rates[k],
                         body: body[k],
                         wheel: wheel[k],
                         acceleration: acceleration[k],
                     })
-                });
-                let damper = [coefficient[0] * r_sr, coefficient[1] * r_sf];
+                };
+                let ((rear, rear_coefficient), (front, front_coefficient)) =
+                    (damper_at(0), damper_at(1));
+                let (damper, coefficient) = ([rear, front], [rear_coefficient, front_coefficient]);
                 SuspensionForces {
                     total: [spring_r + damper[0], spring_f + damper[1]],
                     damper,
@@ -120,12 +124,13 @@ impl HalfCar {
                 }
             }
             Controller::ActiveSkyhook { c_sky, force_max_n } => {
-                let actuator =
-                    corner_velocity().map(|v| (-(c(*c_sky) * v)).clip(-force_max_n, *force_max_n));
+                let [rear, front] = corner_velocity();
+                let force = |v: T| (-(c(*c_sky) * v)).clip(-force_max_n, *force_max_n);
+                let actuator = [force(rear), force(front)];
                 with_actuators(springs(), passive_dampers(), actuator, rates)
             }
             Controller::Lqr(feedback) => {
-                let actuator = [0, 1].map(|axle| feedback.command(axle, x));
+                let actuator = [feedback.command(0, x), feedback.command(1, x)];
                 with_actuators(springs(), passive_dampers(), actuator, rates)
             }
         }

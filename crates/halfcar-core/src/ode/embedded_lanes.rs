@@ -198,8 +198,26 @@ enum Progress {
     Finished(Result<Stats, Error>),
 }
 
+/// What [`integrate`] calls after each trial: `observe(seen, t, y, f)`. Any closure is one; a hot
+/// observer of its own type with an `#[inline(always)]` method is compiled into the integrator's
+/// loop (as [`crate::ode::Observer`] for the fixed-step integrator).
+pub trait LaneObserver<const L: usize, const N: usize> {
+    /// Observes the lanes `seen` at their times `t`, states `y` and derivatives `dy`.
+    fn observe(&mut self, seen: &[bool; L], t: Lanes<L>, y: &Block<L, N>, dy: &Block<L, N>);
+}
+
+impl<const L: usize, const N: usize, F> LaneObserver<L, N> for F
+where
+    F: FnMut(&[bool; L], Lanes<L>, &Block<L, N>, &Block<L, N>),
+{
+    #[inline(always)]
+    fn observe(&mut self, seen: &[bool; L], t: Lanes<L>, y: &Block<L, N>, dy: &Block<L, N>) {
+        self(seen, t, y, dy)
+    }
+}
+
 /// [`embedded::integrate`] of `L` cases at once, each from its lane of the problem's `y0` at `t0` to
-/// `t_end` over the same breakpoints and options. `observe(seen, t, y, f)` is called at `t0` with every lane
+/// `t_end` over the same breakpoints and options. `observer` is called at `t0` with every lane
 /// seen, and after each trial with the lanes `seen` that have just accepted a step: for those
 /// lanes, `t`, `y` and `f` hold their new time, state and derivative (the other lanes hold values
 /// to be ignored). A lane is seen exactly where [`embedded::integrate`] observes its case alone. Returns each lane's
@@ -218,7 +236,7 @@ pub fn integrate<
     problem: &Problem<'_, Block<L, N>>,
     opts: &AdaptiveOptions,
     stop: Stop<'_>,
-    mut observe: impl FnMut(&[bool; L], Lanes<L>, &Block<L, N>, &Block<L, N>),
+    observer: &mut impl LaneObserver<L, N>,
 ) -> [Result<([f64; N], Stats), Error>; L] {
     let Problem {
         t0,
@@ -233,7 +251,7 @@ pub fn integrate<
         k: [system.rhs(Lanes::splat(t0), &y); S],
         end: y,
     };
-    observe(&[true; L], Lanes::splat(t0), &y, &stages.k[0]);
+    observer.observe(&[true; L], Lanes::splat(t0), &y, &stages.k[0]);
     let mut spent = Stats {
         rhs_evals: 1,
         ..Stats::default()
@@ -333,7 +351,7 @@ pub fn integrate<
             let (first, rest) = k.split_at_mut(1);
             take_lanes(&mut first[0], &rest[S - 2], &mask);
             let t_now = Lanes(std::array::from_fn(|l| clocks[l].t));
-            observe(&accepted, t_now, &y, &stages.k[0]);
+            observer.observe(&accepted, t_now, &y, &stages.k[0]);
         }
         if restarting.contains(&true) {
             // A breakpoint restarts the method with a fresh f (the input may have a kink there):

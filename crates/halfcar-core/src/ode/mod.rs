@@ -26,6 +26,23 @@ pub trait OdeSystem<const N: usize> {
     fn rhs(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N>;
 }
 
+/// What a fixed-step integrator calls at every output point: `observe(t, y, f(t, y))`.
+///
+/// Any closure is one. A hot observer of its own type, whose method is `#[inline(always)]`, is
+/// compiled into the integrator's loop wherever that loop goes — into a group kernel's AVX2
+/// included — where a closure the optimiser leaves out of line would lose it.
+pub trait Observer<const N: usize> {
+    /// Observes the point `(t, y)` and its derivative `dy`.
+    fn observe(&mut self, t: f64, y: &SVector<f64, N>, dy: &SVector<f64, N>);
+}
+
+impl<const N: usize, F: FnMut(f64, &SVector<f64, N>, &SVector<f64, N>)> Observer<N> for F {
+    #[inline(always)]
+    fn observe(&mut self, t: f64, y: &SVector<f64, N>, dy: &SVector<f64, N>) {
+        self(t, y, dy)
+    }
+}
+
 /// Work done by an integration.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 pub struct Stats {

@@ -2,7 +2,7 @@
 
 use nalgebra::SVector;
 
-use crate::ode::{all_finite, interior, OdeSystem, Problem, Stats, Stop};
+use crate::ode::{all_finite, interior, Observer, OdeSystem, Problem, Stats, Stop};
 use crate::Error;
 
 /// One classic RK4 step of size `h` from `(t, y)`, given `k1 = f(t, y)` (Kutta 1901; Hairer,
@@ -40,6 +40,18 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
     stop: Stop<'_>,
     mut observe: impl FnMut(f64, &SVector<f64, N>, &SVector<f64, N>),
 ) -> Result<(SVector<f64, N>, Stats), Error> {
+    integrate_observed(system, problem, h, stop, &mut observe)
+}
+
+/// [`integrate`] with any [`Observer`].
+#[inline(always)]
+pub fn integrate_observed<const N: usize, S: OdeSystem<N>>(
+    system: &S,
+    problem: &Problem<'_, SVector<f64, N>>,
+    h: f64,
+    stop: Stop<'_>,
+    observer: &mut impl Observer<N>,
+) -> Result<(SVector<f64, N>, Stats), Error> {
     let Problem {
         t0: start,
         y0,
@@ -58,7 +70,7 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
     let mut y = y0;
     let mut k1 = system.rhs(start, &y);
     stats.rhs_evals += 1;
-    observe(start, &y, &k1);
+    observer.observe(start, &y, &k1);
     for k in 0..n_steps {
         // From t0 = 0 this is k h exactly, the thesis' grid.
         let t0 = start + k as f64 * h;
@@ -70,22 +82,20 @@ pub fn integrate<const N: usize, S: OdeSystem<N>>(
         } else {
             start + (k + 1) as f64 * h
         };
+        // To each breakpoint inside the step, then to the grid point, by one call of the step:
+        // the equations are compiled into this loop once, not once per kind of step.
         let mut t = t0;
-        for b in interior(breakpoints, t0, t1, eps) {
-            y = step(system, t, &y, &k1, b - t);
-            t = b;
-            k1 = system.rhs(t, &y);
+        for end in interior(breakpoints, t0, t1, eps).chain(std::iter::once(t1)) {
+            y = step(system, t, &y, &k1, end - t);
             stats.rhs_evals += 4;
             stats.steps += 1;
+            if end == t1 && !all_finite(&y) {
+                return Err(Error::Diverged { t: t0, step: h });
+            }
+            t = end;
+            k1 = system.rhs(t, &y);
         }
-        y = step(system, t, &y, &k1, t1 - t);
-        stats.rhs_evals += 4;
-        stats.steps += 1;
-        if !all_finite(&y) {
-            return Err(Error::Diverged { t: t0, step: h });
-        }
-        k1 = system.rhs(t1, &y);
-        observe(t1, &y, &k1);
+        observer.observe(t1, &y, &k1);
     }
     stats.accepted = stats.steps;
     Ok((y, stats))
