@@ -330,8 +330,8 @@ impl<const L: usize, const S: usize, P: EmbeddedPair<S>> GroupKernel for Clocked
             &problem,
             &options,
             stop,
-            // Through a closure, which the optimiser keeps out of line: forced into each pair's
-            // loop, the recorders multiply the kernels' compile time many times over.
+            // Through a closure, which the optimiser keeps out of line: the recorders are not
+            // compiled into every pair's loop (see `lanes::recording`).
             &mut |seen: &[bool; L], t, y: &Block<L, 15>, dy: &Block<L, 15>| {
                 clocked.observe(seen, t, y, dy)
             },

@@ -3,8 +3,11 @@
 //! [`CaseRecorder`] exactly as its case alone hands them — at every grid point of an RK4 group,
 //! after each trial for the lanes an adaptive group has just moved on.
 //!
-//! Observers of their own types rather than closures, so that this work — a fifth of a passive
-//! group's time — is compiled into the group kernel's AVX2 and not left out of line without it.
+//! Observers of their own types rather than closures: the RK4 group's is compiled into the group
+//! kernel's AVX2 (this work was a fifth of a passive group's time, left out of line without it).
+//! The adaptive groups call theirs through a closure on purpose: forced into the loop of every
+//! embedded pair it would be compiled once per pair, lane width and kernel, for a smaller share
+//! of the work (an adaptive group records only its accepted steps).
 
 use nalgebra::SVector;
 
