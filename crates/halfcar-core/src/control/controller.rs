@@ -35,40 +35,43 @@ pub struct SemiActive {
 pub struct StateFeedback {
     /// `K`: the rear and front actuators' gains on the 14 states (history order), N per unit.
     pub gain: [[f64; 14]; 2],
-    /// `x₀`: the static equilibrium the model was linearised at.
-    pub rest: [f64; 14],
+    /// `x₀`'s coordinates: the static equilibrium the model was linearised at (its velocities
+    /// are zero).
+    pub rest: [f64; 7],
     /// The force limit, N (infinite: none).
     pub force_max_n: f64,
-    /// Every `K[axle][s]`, then every `x₀[s]`, each as [`MAX_LANES`] numbers (one per case, the
-    /// first case's repeated in lanes no case fills), so that lanes of cases whose battery
-    /// positions (and so designs) differ each read their own — at indices fixed when compiled.
-    packed: [[f64; MAX_LANES]; PACKED],
+    /// The gains and rests of every lane, at indices fixed when compiled.
+    packed: Packed,
 }
 
-/// The rows of [`StateFeedback`]'s packing: two axles' 14 gains and the 14 rest states.
-const PACKED: usize = 3 * 14;
+/// [`StateFeedback`]'s numbers laid side by side, each as [`MAX_LANES`] numbers (one per case,
+/// the first case's repeated in lanes no case fills), so that lanes of cases whose battery
+/// positions (and so designs) differ each read their own.
+#[derive(Clone, Debug, PartialEq)]
+struct Packed {
+    /// `K[axle][s]`.
+    gain: [[[f64; MAX_LANES]; 14]; 2],
+    /// `x₀[s]` of the seven coordinates.
+    rest: [[f64; MAX_LANES]; 7],
+}
 
 impl StateFeedback {
-    /// The feedback of one case.
-    pub fn new(gain: [[f64; 14]; 2], rest: [f64; 14], force_max_n: f64) -> Self {
+    /// The feedback of one case about the equilibrium coordinates `rest`.
+    pub fn new(gain: [[f64; 14]; 2], rest: [f64; 7], force_max_n: f64) -> Self {
         Self::side_by_side(&[(gain, rest)], force_max_n)
     }
 
     /// The feedback of one to [`MAX_LANES`] cases, one per lane, that share `force_max_n`; its
     /// own gain and rest are the first case's.
-    fn side_by_side(cases: &[([[f64; 14]; 2], [f64; 14])], force_max_n: f64) -> Self {
+    fn side_by_side(cases: &[([[f64; 14]; 2], [f64; 7])], force_max_n: f64) -> Self {
         debug_assert!((1..=MAX_LANES).contains(&cases.len()));
         let case = |l: usize| &cases[l.min(cases.len() - 1)];
-        let packed = std::array::from_fn(|i| {
-            std::array::from_fn(|l| {
-                let (gain, rest) = case(l);
-                if i < 28 {
-                    gain[i / 14][i % 14]
-                } else {
-                    rest[i - 28]
-                }
-            })
-        });
+        let packed = Packed {
+            gain: std::array::from_fn(|axle| {
+                std::array::from_fn(|s| std::array::from_fn(|l| case(l).0[axle][s]))
+            }),
+            rest: std::array::from_fn(|s| std::array::from_fn(|l| case(l).1[s])),
+        };
         Self {
             gain: cases[0].0,
             rest: cases[0].1,
@@ -98,17 +101,42 @@ impl StateFeedback {
         Some(Self::side_by_side(&cases, limit?))
     }
 
-    /// The actuator's command `u = −K (x − x₀)` on `axle` (0 rear, 1 front), each lane with its
-    /// own case's gain. The fourteen products are summed pairwise, in a fixed order that one
-    /// case alone follows too: four additions deep rather than a chain of fourteen.
+    /// The rear and front actuators' commands `u = −K (x − x₀)`, each lane with its own case's
+    /// gain, limited to the force limit.
+    ///
+    /// Written without closures and loops over runtime indices: each of the 28 products must be
+    /// compiled into the group kernel's AVX2 (a closure called 28 times was left out of line).
     #[inline(always)]
-    pub(crate) fn command<T: Real>(&self, axle: usize, x: &[T; 14]) -> T {
-        let lanes = |i: usize| T::from_lanes(&self.packed[i]);
-        let term = |s: usize| lanes(axle * 14 + s) * (x[s] - lanes(28 + s));
-        let pair = |s: usize| term(s) + term(s + 1);
-        let first = (pair(0) + pair(2)) + (pair(4) + pair(6));
-        let second = (pair(8) + pair(10)) + pair(12);
-        (-(first + second)).clip(-self.force_max_n, self.force_max_n)
+    pub(crate) fn commands<T: Real>(&self, x: &[T; 14]) -> [T; 2] {
+        // The velocities are their own deviations: the equilibrium's are zero.
+        let mut deviation = *x;
+        for (d, rest) in deviation.iter_mut().zip(&self.packed.rest) {
+            *d = *d - T::from_lanes(rest);
+        }
+        let [rear, front] = &self.packed.gain;
+        [
+            command(rear, &deviation, self.force_max_n),
+            command(front, &deviation, self.force_max_n),
+        ]
+    }
+}
+
+/// One actuator's command `−Σ K_s (x_s − x₀_s)` from its gains laid side by side, limited to
+/// `±limit` (infinite: none). The fourteen products are summed pairwise, in a fixed order that
+/// one case alone follows too: four additions deep rather than a chain of fourteen.
+#[inline(always)]
+fn command<T: Real>(gain: &[[f64; MAX_LANES]; 14], deviation: &[T; 14], limit: f64) -> T {
+    let mut t = [T::splat(0.0); 14];
+    for ((t, gain), d) in t.iter_mut().zip(gain).zip(deviation) {
+        *t = T::from_lanes(gain) * *d;
+    }
+    let first = ((t[0] + t[1]) + (t[2] + t[3])) + ((t[4] + t[5]) + (t[6] + t[7]));
+    let second = ((t[8] + t[9]) + (t[10] + t[11])) + (t[12] + t[13]);
+    let u = -(first + second);
+    if limit.is_finite() {
+        u.clip(-limit, limit)
+    } else {
+        u
     }
 }
 
@@ -345,9 +373,38 @@ mod tests {
         let scale = (l + 1) as f64;
         StateFeedback::new(
             [1.0, -0.7].map(|axle| std::array::from_fn(|s| axle * scale * (s as f64 - 6.5) * 1e3)),
-            std::array::from_fn(|s| 0.01 * s as f64 * scale),
+            std::array::from_fn(|s| 0.01 * (s as f64 + 1.0) * scale),
             force_max_n,
         )
+    }
+
+    /// The packed, pairwise sum is the matrix product `−K (x − x₀)` (with `x₀`'s velocities
+    /// zero), and an infinite limit leaves it as it is.
+    #[test]
+    fn the_command_is_minus_k_times_the_deviation() {
+        let feedback = design(2, f64::INFINITY);
+        let x: [f64; 14] = std::array::from_fn(|s| 0.03 * (s as f64 - 4.2).sin());
+        let k = SMatrix::<f64, 2, 14>::from_fn(|axle, s| feedback.gain[axle][s]);
+        let deviation = nalgebra::SVector::<f64, 14>::from_fn(|s, _| {
+            x[s] - feedback.rest.get(s).copied().unwrap_or(0.0)
+        });
+        let expected = -(k * deviation);
+        let commands = feedback.commands(&x);
+        for axle in 0..2 {
+            let scale: f64 = (0..14).map(|s| (k[(axle, s)] * deviation[s]).abs()).sum();
+            assert!(
+                (commands[axle] - expected[axle]).abs() <= 1e-15 * scale,
+                "axle {axle}: {} vs {}",
+                commands[axle],
+                expected[axle]
+            );
+        }
+        assert!(
+            commands[0].abs() > 100.0,
+            "{commands:?} is large enough to clip"
+        );
+        let limited = design(2, 100.0).commands(&x);
+        assert_eq!(limited[0].abs(), 100.0);
     }
 
     #[test]
@@ -360,16 +417,19 @@ mod tests {
         let side_by_side =
             StateFeedback::lanes_of(&controllers.iter().collect::<Vec<_>>()).expect("four LQRs");
         let x = |l: usize| -> [f64; 14] {
-            std::array::from_fn(|s| alone[l].rest[s] + 1e-4 * (s as f64 + 1.0) * (l as f64 - 1.5))
+            std::array::from_fn(|s| {
+                alone[l].rest.get(s).copied().unwrap_or(0.0)
+                    + 1e-4 * (s as f64 + 1.0) * (l as f64 - 1.5)
+            })
         };
         let lanes: [Lanes<4>; 14] =
             std::array::from_fn(|s| Lanes(std::array::from_fn(|l| x(l)[s])));
         let mut clipped = 0;
         for (l, feedback) in alone.iter().enumerate() {
             for axle in 0..2 {
-                let own = feedback.command::<f64>(axle, &x(l));
+                let own = feedback.commands::<f64>(&x(l))[axle];
                 assert_eq!(
-                    side_by_side.command(axle, &lanes).0[l].to_bits(),
+                    side_by_side.commands(&lanes)[axle].0[l].to_bits(),
                     own.to_bits()
                 );
                 clipped += usize::from(own.abs() == 60.0);

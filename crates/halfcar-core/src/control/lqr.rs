@@ -153,7 +153,7 @@ impl LqrDesign {
     pub fn feedback(&self, force_max_n: f64) -> StateFeedback {
         StateFeedback::new(
             [0, 1].map(|axle| std::array::from_fn(|s| self.k[(axle, s)])),
-            std::array::from_fn(|s| self.equilibrium.state()[s]),
+            std::array::from_fn(|s| self.equilibrium.coordinates[s]),
             force_max_n,
         )
     }

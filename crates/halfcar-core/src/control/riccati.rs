@@ -5,12 +5,13 @@
 //!
 //! The passive half-car is damped, so its `A` is stable and the iteration starts from `K = 0`. Each
 //! Lyapunov equation `A_kᵀ P + P A_k + Q_k = 0` is solved by Bartels and Stewart's method (1972)
-//! on the complex Schur form `A_k = U T Uᴴ`: with `P = U X Uᴴ` the equation becomes
-//! `Tᴴ X + X T = −Uᴴ Q_k U`, which a triangular `T` solves element by element, and one step of
-//! iterative refinement on the same form takes the residual to rounding. `O(n³)` for the 14
-//! states where the 196 × 196 Kronecker system costs `O(n⁶)`.
+//! on the real Schur form `A_k = V S Vᵀ`: with `P = V X Vᵀ` the equation becomes
+//! `Sᵀ X + X S = −Vᵀ Q_k V`, which the quasi-triangular `S` solves block by block (a 1 × 1 or
+//! 2 × 2 block of `X` at a time, each a Sylvester equation of at most four unknowns), and one
+//! step of iterative refinement on the same form takes the residual to rounding. `O(n³)` for the
+//! 14 states where the 196 × 196 Kronecker system costs `O(n⁶)`, in real arithmetic throughout.
 
-use nalgebra::{Complex, DMatrix, Schur};
+use nalgebra::{DMatrix, Schur};
 
 use crate::Error;
 
@@ -42,85 +43,142 @@ pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     Some((&p + p.transpose()) * 0.5)
 }
 
-/// `A = U T Uᴴ`, the complex Schur form a Lyapunov equation in `A` is solved on.
+/// `A = V S Vᵀ`, the real Schur form a Lyapunov equation in `A` is solved on: `S`
+/// quasi-triangular, with a 2 × 2 block on its diagonal for each complex pair of eigenvalues.
 struct SchurLyapunov {
-    u: DMatrix<Complex<f64>>,
-    t: DMatrix<Complex<f64>>,
+    v: DMatrix<f64>,
+    s: DMatrix<f64>,
+    /// The diagonal blocks of `S`: first row and size (1 or 2).
+    blocks: Vec<(usize, usize)>,
 }
 
 impl SchurLyapunov {
     /// Iterations of the QR algorithm allowed per eigenvalue before the form is given up.
     const SWEEPS_PER_EIGENVALUE: usize = 100;
 
-    /// The real Schur form `A = V S Vᵀ` (quasi-triangular: a 2 × 2 block on the diagonal for each
-    /// complex pair), each block then triangularised by a unitary change of basis: the complex
-    /// form at the real one's cost rather than a complex QR algorithm's, some four times more.
     fn new(a: &DMatrix<f64>) -> Option<Self> {
         let sweeps = Self::SWEEPS_PER_EIGENVALUE * a.nrows().max(1);
         let (v, s) = Schur::try_new(a.clone(), f64::EPSILON, sweeps)?.unpack();
-        let complex = |m: &DMatrix<f64>| m.map(|x| Complex::new(x, 0.0));
-        let (mut u, mut t) = (complex(&v), complex(&s));
-        let n = t.nrows();
-        for m in (1..n).rev() {
-            let below = t[(m, m - 1)];
-            if below == Complex::new(0.0, 0.0) {
-                continue;
-            }
-            // The block [[a, b], [c, d]] at rows and columns m − 1, m has the eigenvector
-            // (λ − d, c) for its eigenvalue λ; W = [v, w], w ⊥ v, makes Wᴴ B W upper triangular.
-            let (a, b, d) = (t[(m - 1, m - 1)], t[(m - 1, m)], t[(m, m)]);
-            let half = (a - d) * 0.5;
-            let lambda = (a + d) * 0.5 + (half * half + b * below).sqrt();
-            let mu = lambda - d;
-            let r = (mu.norm_sqr() + below.norm_sqr()).sqrt();
-            let (v0, v1) = (mu / r, below / r);
-            let (w0, w1) = (-v1.conj(), v0.conj());
-            for j in (m - 1)..n {
-                let (x, y) = (t[(m - 1, j)], t[(m, j)]);
-                t[(m - 1, j)] = v0.conj() * x + v1.conj() * y;
-                t[(m, j)] = w0.conj() * x + w1.conj() * y;
-            }
-            let rotate_columns = |matrix: &mut DMatrix<Complex<f64>>, rows: usize| {
-                for i in 0..rows {
-                    let (x, y) = (matrix[(i, m - 1)], matrix[(i, m)]);
-                    matrix[(i, m - 1)] = x * v0 + y * v1;
-                    matrix[(i, m)] = x * w0 + y * w1;
-                }
+        let n = s.nrows();
+        let mut blocks = Vec::with_capacity(n);
+        let mut row = 0;
+        while row < n {
+            let size = if row + 1 < n && s[(row + 1, row)] != 0.0 {
+                2
+            } else {
+                1
             };
-            rotate_columns(&mut t, m + 1);
-            rotate_columns(&mut u, n);
-            t[(m, m - 1)] = Complex::new(0.0, 0.0);
+            blocks.push((row, size));
+            row += size;
         }
-        Some(Self { u, t })
+        Some(Self { v, s, blocks })
     }
 
-    /// `P` with `Aᵀ P + P A + Q = 0`: `Tᴴ X + X T = −C`, `C = Uᴴ Q U`, solved for `X` column by
-    /// column, each column from the top (`X_ij` needs the `X_kj` above it and the `X_ik` to its
-    /// left), then `P = Re(U X Uᴴ)`.
+    /// `P` with `Aᵀ P + P A + Q = 0`: `Sᵀ X + X S = −C`, `C = Vᵀ Q V`, solved for `X` block by
+    /// block, each block column from the top (`X_ij` needs the `X_kj` above it and the `X_ik`
+    /// to its left), then `P = V X Vᵀ`.
     fn solve(&self, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
-        let (u, t) = (&self.u, &self.t);
-        let n = t.nrows();
-        let c = u.adjoint() * q.map(|v| Complex::new(v, 0.0)) * u;
-        let mut x = DMatrix::<Complex<f64>>::zeros(n, n);
-        for j in 0..n {
-            for i in 0..n {
-                let mut sum = -c[(i, j)];
-                for k in 0..i {
-                    sum -= t[(k, i)].conj() * x[(k, j)];
+        let (v, s) = (&self.v, &self.s);
+        let n = s.nrows();
+        let c = v.transpose() * q * v;
+        let mut x = DMatrix::<f64>::zeros(n, n);
+        for &(j0, nj) in &self.blocks {
+            for &(i0, ni) in &self.blocks {
+                // S_iiᵀ X_ij + X_ij S_jj = −C_ij − Σ_{k<i} S_kiᵀ X_kj − Σ_{k<j} X_ik S_kj.
+                let mut rhs = [[0.0; 2]; 2];
+                for (p, row) in rhs.iter_mut().enumerate().take(ni) {
+                    for (q, r) in row.iter_mut().enumerate().take(nj) {
+                        let (i, j) = (i0 + p, j0 + q);
+                        let mut sum = -c[(i, j)];
+                        for k in 0..i0 {
+                            sum -= s[(k, i)] * x[(k, j)];
+                        }
+                        for k in 0..j0 {
+                            sum -= x[(i, k)] * s[(k, j)];
+                        }
+                        *r = sum;
+                    }
                 }
-                for k in 0..j {
-                    sum -= x[(i, k)] * t[(k, j)];
+                let block = |start: usize, size: usize| {
+                    let mut b = [[0.0; 2]; 2];
+                    for (p, row) in b.iter_mut().enumerate().take(size) {
+                        for (q, e) in row.iter_mut().enumerate().take(size) {
+                            *e = s[(start + p, start + q)];
+                        }
+                    }
+                    b
+                };
+                let y = small_sylvester((&block(i0, ni), ni), (&block(j0, nj), nj), &rhs)?;
+                for (p, row) in y.iter().enumerate().take(ni) {
+                    for (q, e) in row.iter().enumerate().take(nj) {
+                        x[(i0 + p, j0 + q)] = *e;
+                    }
                 }
-                let diagonal = t[(i, i)].conj() + t[(j, j)];
-                if diagonal.norm() == 0.0 {
-                    return None;
-                }
-                x[(i, j)] = sum / diagonal;
             }
         }
-        let p = (u * x * u.adjoint()).map(|v| v.re);
+        let p = v * x * v.transpose();
         p.iter().all(|v| v.is_finite()).then_some(p)
     }
+}
+
+/// `Y` (`m × n`, each 1 or 2) with `Sᵢᵀ Y + Y Sⱼ = R` for the diagonal blocks `Sᵢ` (`m × m`) and
+/// `Sⱼ` (`n × n`): its Kronecker form `(Iₙ ⊗ Sᵢᵀ + Sⱼᵀ ⊗ Iₘ) vec Y = vec R`, at most 4 × 4, by
+/// Gaussian elimination with partial pivoting. `None` when that system is singular to rounding:
+/// `Sᵢ` and `Sⱼ` have eigenvalues with `λ̄ᵢ + λⱼ = 0`.
+fn small_sylvester(
+    (si, m): (&[[f64; 2]; 2], usize),
+    (sj, n): (&[[f64; 2]; 2], usize),
+    r: &[[f64; 2]; 2],
+) -> Option<[[f64; 2]; 2]> {
+    let size = m * n;
+    // Unknown `Y[p][q]` at `p n + q`; row `(p, q)` is `Σ_r Sᵢ[r][p] Y[r][q] + Σ_t Y[p][t] Sⱼ[t][q]`.
+    let mut system = [[0.0; 5]; 4];
+    for p in 0..m {
+        for q in 0..n {
+            let row = &mut system[p * n + q];
+            for k in 0..m {
+                row[k * n + q] += si[k][p];
+            }
+            for t in 0..n {
+                row[p * n + t] += sj[t][q];
+            }
+            row[4] = r[p][q];
+        }
+    }
+    let scale = system[..size]
+        .iter()
+        .flat_map(|row| row[..size].iter())
+        .fold(0.0_f64, |m, e| m.max(e.abs()));
+    for col in 0..size {
+        let pivot = (col..size)
+            .max_by(|&a, &b| system[a][col].abs().total_cmp(&system[b][col].abs()))
+            .unwrap_or(col);
+        let size_of_pivot = system[pivot][col].abs();
+        if size_of_pivot.is_nan() || size_of_pivot <= f64::EPSILON * scale {
+            return None;
+        }
+        system.swap(col, pivot);
+        // The right-hand side (column 4) with the rest; columns beyond `size` are zero.
+        let pivot_row = system[col];
+        for row in system[col + 1..size].iter_mut() {
+            let factor = row[col] / pivot_row[col];
+            for (e, p) in row.iter_mut().zip(&pivot_row).skip(col) {
+                *e -= factor * p;
+            }
+        }
+    }
+    let mut solution = [0.0; 4];
+    for row in (0..size).rev() {
+        let known: f64 = (row + 1..size).map(|k| system[row][k] * solution[k]).sum();
+        solution[row] = (system[row][4] - known) / system[row][row];
+    }
+    let mut y = [[0.0; 2]; 2];
+    for p in 0..m {
+        for q in 0..n {
+            y[p][q] = solution[p * n + q];
+        }
+    }
+    Some(y)
 }
 
 /// The stabilising solution of `Aᵀ P + P A − (P B + N) R⁻¹ (Bᵀ P + Nᵀ) + Q = 0` for a stable `A`,

@@ -26,55 +26,27 @@ impl HalfCar {
     ) -> SuspensionForces<T> {
         let c = T::splat;
         let [r_sr, r_sf] = rates;
-        let stops = |f_sr: T, f_sf: T| {
-            if self.has_end_stops() {
-                let [rear, front] = self.end_stops();
-                (
-                    f_sr + rear.force_of(d.rear_suspension - arms.rear_rest),
-                    f_sf + front.force_of(d.front_suspension - arms.front_rest),
-                )
-            } else {
-                (f_sr, f_sf)
-            }
-        };
-        let passive_dampers = || {
-            [
-                self.rear_suspension.damper.force(r_sr),
-                self.front_suspension.damper.force(r_sf),
-            ]
-        };
-        let v_b = x[VELOCITY + dof::BODY];
         let pitch_rate = x[VELOCITY + dof::PITCH];
-        // As the rates are formed (spec §3), so that δ̇_S = v_corner − v_wheel exactly.
-        let corner_velocity = || {
-            let pitch_velocity = pitch_rate * cos_theta;
-            [
-                v_b + arms.rear * pitch_velocity,
-                v_b - arms.front * pitch_velocity,
-            ]
-        };
-        let springs = || {
-            stops(
-                self.rear_suspension.spring.force(d.rear_suspension),
-                self.front_suspension.spring.force(d.front_suspension),
-            )
-        };
+        // The helpers are methods rather than closures: a closure called from several arms may
+        // be left out of line (and so out of the group kernel's AVX2).
         match &self.controller {
             Controller::Passive => {
-                let (f_sr, f_sf) = stops(
+                let (f_sr, f_sf) = self.with_stops(
+                    arms,
+                    d,
                     self.rear_suspension.force(d.rear_suspension, r_sr),
                     self.front_suspension.force(d.front_suspension, r_sf),
                 );
                 SuspensionForces {
                     total: [f_sr, f_sf],
-                    damper: passive_dampers(),
+                    damper: self.passive_dampers(rates),
                     coefficient: [c(f64::NAN); 2],
                     actuator: [c(0.0); 2],
                     rate: rates,
                 }
             }
             Controller::SemiActive(law) => {
-                let (spring_r, spring_f) = springs();
+                let (spring_r, spring_f) = self.springs(arms, d);
                 let acceleration = if law.needs_acceleration() {
                     // The body corners' accelerations with both dampers soft: the motion the
                     // damper is switched against, without the algebraic loop of its own force.
@@ -97,7 +69,7 @@ impl HalfCar {
                 } else {
                     [c(0.0); 2]
                 };
-                let body = corner_velocity();
+                let body = corner_velocities(arms, x, cos_theta);
                 let wheel = [
                     x[VELOCITY + dof::REAR_UNSPRUNG],
                     x[VELOCITY + dof::FRONT_UNSPRUNG],
@@ -124,16 +96,57 @@ impl HalfCar {
                 }
             }
             Controller::ActiveSkyhook { c_sky, force_max_n } => {
-                let [rear, front] = corner_velocity();
+                let [rear, front] = corner_velocities(arms, x, cos_theta);
                 let force = |v: T| (-(c(*c_sky) * v)).clip(-force_max_n, *force_max_n);
                 let actuator = [force(rear), force(front)];
-                with_actuators(springs(), passive_dampers(), actuator, rates)
+                with_actuators(
+                    self.springs(arms, d),
+                    self.passive_dampers(rates),
+                    actuator,
+                    rates,
+                )
             }
-            Controller::Lqr(feedback) => {
-                let actuator = [feedback.command(0, x), feedback.command(1, x)];
-                with_actuators(springs(), passive_dampers(), actuator, rates)
-            }
+            Controller::Lqr(feedback) => with_actuators(
+                self.springs(arms, d),
+                self.passive_dampers(rates),
+                feedback.commands(x),
+                rates,
+            ),
         }
+    }
+
+    /// The suspension springs' forces, end stops included (rear, front).
+    #[inline(always)]
+    fn springs<T: Real>(&self, arms: &Arms<T>, d: &Deflections<T>) -> (T, T) {
+        self.with_stops(
+            arms,
+            d,
+            self.rear_suspension.spring.force(d.rear_suspension),
+            self.front_suspension.spring.force(d.front_suspension),
+        )
+    }
+
+    /// `f_sr`, `f_sf` with the end stops' forces added, where the car has stops.
+    #[inline(always)]
+    fn with_stops<T: Real>(&self, arms: &Arms<T>, d: &Deflections<T>, f_sr: T, f_sf: T) -> (T, T) {
+        if self.has_end_stops() {
+            let [rear, front] = self.end_stops();
+            (
+                f_sr + rear.force_of(d.rear_suspension - arms.rear_rest),
+                f_sf + front.force_of(d.front_suspension - arms.front_rest),
+            )
+        } else {
+            (f_sr, f_sf)
+        }
+    }
+
+    /// The vehicle's own dampers' forces at the extension rates `rates` (rear, front).
+    #[inline(always)]
+    fn passive_dampers<T: Real>(&self, [r_sr, r_sf]: [T; 2]) -> [T; 2] {
+        [
+            self.rear_suspension.damper.force(r_sr),
+            self.front_suspension.damper.force(r_sf),
+        ]
     }
 
     /// The case's control law.
@@ -147,6 +160,18 @@ impl HalfCar {
         self.controller = controller;
         self
     }
+}
+
+/// The body corners' absolute velocities `v_corner` (rear, front), formed as the rates are
+/// (spec §3) so that `δ̇_S = v_corner − v_wheel` exactly.
+#[inline(always)]
+fn corner_velocities<T: Real>(arms: &Arms<T>, x: &[T; 14], cos_theta: T) -> [T; 2] {
+    let v_b = x[VELOCITY + dof::BODY];
+    let pitch_velocity = x[VELOCITY + dof::PITCH] * cos_theta;
+    [
+        v_b + arms.rear * pitch_velocity,
+        v_b - arms.front * pitch_velocity,
+    ]
 }
 
 /// The passive suspension (springs with stops, `dampers`) with an actuator in parallel: `f_S − F`.
