@@ -7,7 +7,8 @@
 //! Lyapunov equation `A_kᵀ P + P A_k + Q_k = 0` is solved by Bartels and Stewart's method (1972)
 //! on the real Schur form `A_k = V S Vᵀ`: with `P = V X Vᵀ` the equation becomes
 //! `Sᵀ X + X S = −Vᵀ Q_k V`, which the quasi-triangular `S` solves block by block (a 1 × 1 or
-//! 2 × 2 block of `X` at a time, each a Sylvester equation of at most four unknowns), and one
+//! 2 × 2 block of `X` at a time, each a Sylvester equation of at most four unknowns; `X` is
+//! symmetric, so only the blocks on and below the diagonal are solved), and near the solution one
 //! step of iterative refinement on the same form takes the residual to rounding. `O(n³)` for the
 //! 14 states where the 196 × 196 Kronecker system costs `O(n⁶)`, in real arithmetic throughout.
 
@@ -18,6 +19,10 @@ use crate::Error;
 /// Newton–Kleinman steps before giving up (quadratic convergence needs a dozen at most from a
 /// stable start; more means the equation has no stabilising solution).
 const MAX_ITERATIONS: usize = 60;
+
+/// The gain's relative change per step below which each step's Lyapunov solution is refined
+/// (two or three steps before convergence, which is quadratic).
+const REFINE_BELOW: f64 = 1e-4;
 
 /// The solution of a Riccati equation.
 #[derive(Clone, Debug, PartialEq)]
@@ -36,10 +41,17 @@ pub struct RiccatiSolution {
 /// has eigenvalues `λ_i`, `λ_j` with `λ̄_i + λ_j = 0` (no unique solution) or its Schur form does
 /// not converge.
 pub fn lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+    solve_lyapunov(a, q, true)
+}
+
+/// [`lyapunov`], refined or not.
+fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>, refined: bool) -> Option<DMatrix<f64>> {
     let form = SchurLyapunov::new(a)?;
-    let p = form.solve(q)?;
-    let residual = a.transpose() * &p + &p * a + q;
-    let p = p + form.solve(&residual)?;
+    let mut p = form.solve(q)?;
+    if refined {
+        let residual = a.transpose() * &p + &p * a + q;
+        p += form.solve(&residual)?;
+    }
     Some((&p + p.transpose()) * 0.5)
 }
 
@@ -75,28 +87,31 @@ impl SchurLyapunov {
     }
 
     /// `P` with `Aᵀ P + P A + Q = 0`: `Sᵀ X + X S = −C`, `C = Vᵀ Q V`, solved for `X` block by
-    /// block, each block column from the top (`X_ij` needs the `X_kj` above it and the `X_ik`
-    /// to its left), then `P = V X Vᵀ`.
+    /// block, each block column from the diagonal down (`X_ij` needs the `X_kj` above it and the
+    /// `X_ik` to its left), then `P = V X Vᵀ`. `Q` is symmetric, so `X` is: each block below the
+    /// diagonal is solved and mirrored above it, where the next columns read it.
     fn solve(&self, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
         let (v, s) = (&self.v, &self.s);
         let n = s.nrows();
         let c = v.transpose() * q * v;
         let mut x = DMatrix::<f64>::zeros(n, n);
-        for &(j0, nj) in &self.blocks {
-            for &(i0, ni) in &self.blocks {
-                // S_iiᵀ X_ij + X_ij S_jj = −C_ij − Σ_{k<i} S_kiᵀ X_kj − Σ_{k<j} X_ik S_kj.
+        // Column `j`'s first `len` entries (the matrices are stored by columns).
+        fn head(m: &DMatrix<f64>, j: usize, len: usize) -> &[f64] {
+            let n = m.nrows();
+            &m.as_slice()[j * n..j * n + len]
+        }
+        let dot = |a: &[f64], b: &[f64]| -> f64 { a.iter().zip(b).map(|(a, b)| a * b).sum() };
+        for (jb, &(j0, nj)) in self.blocks.iter().enumerate() {
+            for &(i0, ni) in &self.blocks[jb..] {
+                // S_iiᵀ X_ij + X_ij S_jj = −C_ij − Σ_{k<i} S_kiᵀ X_kj − Σ_{k<j} X_ik S_kj, the
+                // last sum read down `X`'s column `i` (`X_ik = X_kiᵀ`).
                 let mut rhs = [[0.0; 2]; 2];
                 for (p, row) in rhs.iter_mut().enumerate().take(ni) {
+                    let i = i0 + p;
+                    let (s_i, x_i) = (head(s, i, i0), head(&x, i, j0));
                     for (q, r) in row.iter_mut().enumerate().take(nj) {
-                        let (i, j) = (i0 + p, j0 + q);
-                        let mut sum = -c[(i, j)];
-                        for k in 0..i0 {
-                            sum -= s[(k, i)] * x[(k, j)];
-                        }
-                        for k in 0..j0 {
-                            sum -= x[(i, k)] * s[(k, j)];
-                        }
-                        *r = sum;
+                        let j = j0 + q;
+                        *r = -c[(i, j)] - dot(s_i, head(&x, j, i0)) - dot(x_i, head(s, j, j0));
                     }
                 }
                 let block = |start: usize, size: usize| {
@@ -112,6 +127,7 @@ impl SchurLyapunov {
                 for (p, row) in y.iter().enumerate().take(ni) {
                     for (q, e) in row.iter().enumerate().take(nj) {
                         x[(i0 + p, j0 + q)] = *e;
+                        x[(j0 + q, i0 + p)] = *e;
                     }
                 }
             }
@@ -204,14 +220,18 @@ pub fn solve_care(
     for iteration in 1..=MAX_ITERATIONS {
         let closed = a - b * &k;
         let cost = q - n * &k - k.transpose() * n.transpose() + k.transpose() * r * &k;
-        let p = lyapunov(&closed, &cost).ok_or_else(|| not_converged(iteration, f64::INFINITY))?;
+        // Newton's steps correct an early step's rounding; only those near the solution, whose
+        // rounding would stay in it, are refined.
+        let refined = change <= REFINE_BELOW;
+        let p = solve_lyapunov(&closed, &cost, refined)
+            .ok_or_else(|| not_converged(iteration, f64::INFINITY))?;
         let next = gain(&p);
         change = (&next - &k).norm() / next.norm().max(f64::MIN_POSITIVE);
         k = next;
         if !change.is_finite() {
             break;
         }
-        if change <= 1e-14 {
+        if change <= 1e-14 && refined {
             let relative_residual = residual(a, b, q, r, n, &p);
             return Ok(RiccatiSolution {
                 p,
