@@ -207,8 +207,9 @@ fn lqr_case() -> Case {
 fn the_lqr_gain_solves_its_riccati_equation_and_stabilises_the_car() {
     let case = lqr_case();
     let design = LqrDesign::of(&case.model(), &case.control.lqr).unwrap();
+    // At rounding: the Newton steps near the solution are refined.
     assert!(
-        design.relative_residual < 1e-10,
+        design.relative_residual < 1e-13,
         "{}",
         design.relative_residual
     );
